@@ -1,0 +1,23 @@
+#pragma once
+// stage "contacts": geometry and law for every candidate pair; each pair writes only its own
+// slot (force, torques, spring), so the kernels run in parallel without races.
+// reads sphere positions, velocities, body angular velocities; writes pair and wall-pair slots.
+#include "engine/model.h"
+#include "engine/state.h"
+
+namespace talus {
+
+// per-run constants of the law, derived once from the model.
+struct LawConstants {
+  double damping_ratio;     // zeta solved from the restitution (clamped law)
+  double tangential_ratio;  // k_t / k_n
+  double grain_friction;    // tan(phi_grain)
+  double grain_modulus;     // unit: Pa
+};
+
+LawConstants law_constants(const Model& model);
+
+void sphere_sphere_forces(State& state, const LawConstants& law, double dt);
+void sphere_wall_forces(State& state, const LawConstants& law, double dt);
+
+}  // namespace talus

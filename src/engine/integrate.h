@@ -1,0 +1,28 @@
+#pragma once
+// stages "integrate (first half)" and "integrate (second half)": velocity verlet for the
+// centre of mass; for the rotation, angular momentum kicks and a symplectic free-rotor drift of
+// the quaternion (NO_SQUISH splitting about the principal axes: 3, 2, 1, 2, 3). the contact law
+// thus sees half-step velocities (an error first order in dt in the rebound, DESIGN 1).
+// numerical damping (settling only) scales each force component by 1 - d sign(f v), as yade's
+// NewtonIntegrator does.
+#include "engine/state.h"
+
+namespace talus {
+
+// kick by dt/2, drift by dt, then place the members and set their velocities.
+// reads body forces, torques; writes body pose, velocities, momenta; sphere positions, velocities.
+void integrate_first_half(State& state, double dt, double numerical_damping);
+
+// kick by dt/2 with the new forces. reads body forces; writes body velocities, momenta.
+void integrate_second_half(State& state, double dt, double numerical_damping);
+
+// member positions and velocities from the body pose (after a pose is set by hand).
+void place_members(State& state);
+
+// the flume-frame angular velocity of a body from its momentum: R I^-1 R^T L.
+inline Vec3 angular_velocity_of(const Quat& q, const Vec3& inertia, const Vec3& momentum) {
+  const Vec3 body = q.conjugate() * momentum;
+  return q * Vec3(body.x() / inertia.x(), body.y() / inertia.y(), body.z() / inertia.z());
+}
+
+}  // namespace talus

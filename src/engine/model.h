@@ -1,0 +1,37 @@
+#pragma once
+// the constant part of a simulation (mujoco's mjModel): shapes, materials, contact law
+// settings. the engine never reads files: the scenario layer fills this in.
+#include <vector>
+
+#include "engine/clump_template.h"
+#include "engine/vec.h"
+
+namespace talus {
+
+enum class DampingMass {
+  body,    // m_eff from the two BODY masses (m_B against a wall): rebounds at epsilon
+  member,  // m_eff from the touching member SPHERES as full balls, walls infinitely massive
+           // (yade's ViscElMat): the damping is too weak for a clump's real mass
+};
+
+struct GrainMaterial {
+  double density = 2701.33;    // unit: kg/m^3 (gamma_s / g = 26.5 kN/m^3 / 9.81)
+  double young_modulus = 1e8;  // unit: Pa; sphere stiffness k_i = E d_i
+  double friction_deg = 30;    // unit: degree; grain-grain coulomb angle (paper silent)
+};
+
+struct ContactSettings {
+  double restitution = 0.3;             // normal, of the clamped head-on collision
+  double tangential_ratio = 2.0 / 7.0;  // k_t / k_n
+  DampingMass damping_mass = DampingMass::body;
+};
+
+struct Model {
+  Vec3 gravity{0, 0, -9.81};  // unit: m/s^2, flume frame
+  GrainMaterial grain;
+  ContactSettings contact;
+  std::vector<ClumpTemplate> shapes;  // per unit grain diameter; bodies index into this
+  double skin = 0.001;  // unit: m; verlet skin: a rebuild when a member moved skin/2
+};
+
+}  // namespace talus

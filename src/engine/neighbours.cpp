@@ -1,0 +1,205 @@
+#include "engine/neighbours.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace talus {
+
+bool neighbours_need_refresh(const State& state, double skin) {
+  if (state.neighbours_stale) return true;
+  const auto& s = state.spheres;
+  const double limit2 = 0.25 * skin * skin;
+  const long n = static_cast<long>(s.size());
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(|| : moved)
+  for (long i = 0; i < n; ++i) {
+    moved = moved || (s.position[i] - s.position_at_build[i]).squaredNorm() > limit2;
+  }
+  return moved;
+}
+
+namespace {
+
+struct Grid {
+  Vec3 lower;
+  double cell = 1;
+  int nx = 1, ny = 1, nz = 1;
+  std::vector<Index> cell_begin;  // (n_cells + 1)
+  std::vector<Index> members;     // sphere indices, by cell, ascending within a cell
+
+  int clamp_axis(double x, double lo, int n) const {
+    const int c = static_cast<int>(std::floor((x - lo) / cell));
+    return std::clamp(c, 0, n - 1);
+  }
+  int cell_of(const Vec3& x, int& ix, int& iy, int& iz) const {
+    ix = clamp_axis(x.x(), lower.x(), nx);
+    iy = clamp_axis(x.y(), lower.y(), ny);
+    iz = clamp_axis(x.z(), lower.z(), nz);
+    return (iz * ny + iy) * nx + ix;
+  }
+};
+
+Grid build_grid(const SphereArrays& s, double skin) {
+  Grid g;
+  const size_t n = s.size();
+  Vec3 lo = s.position[0], hi = s.position[0];
+  double largest = 0;
+  for (size_t i = 0; i < n; ++i) {
+    lo = lo.cwiseMin(s.position[i]);
+    hi = hi.cwiseMax(s.position[i]);
+    largest = std::max(largest, s.radius[i]);
+  }
+  g.cell = 2 * largest + skin;
+  g.lower = lo;
+  // cap the cell count so that a far-flung sphere cannot blow up memory; clamping into the
+  // edge cells keeps the search correct, only slower.
+  const double max_cells_per_axis = 4096;
+  auto count = [&](double span) {
+    return static_cast<int>(std::min(max_cells_per_axis, std::floor(span / g.cell) + 1));
+  };
+  g.nx = count(hi.x() - lo.x());
+  g.ny = count(hi.y() - lo.y());
+  g.nz = count(hi.z() - lo.z());
+  const size_t cells = static_cast<size_t>(g.nx) * g.ny * g.nz;
+  std::vector<Index> cell_of(n);
+  g.cell_begin.assign(cells + 1, 0);
+  int ix, iy, iz;
+  for (size_t i = 0; i < n; ++i) {
+    cell_of[i] = g.cell_of(s.position[i], ix, iy, iz);
+    ++g.cell_begin[cell_of[i] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) g.cell_begin[c + 1] += g.cell_begin[c];
+  g.members.resize(n);
+  std::vector<Index> fill(g.cell_begin.begin(), g.cell_begin.end() - 1);
+  for (size_t i = 0; i < n; ++i) g.members[fill[cell_of[i]]++] = static_cast<Index>(i);
+  return g;
+}
+
+// partners b > a of sphere a, ascending.
+void collect_partners(const Grid& g, const SphereArrays& s, Index a, double skin,
+                      std::vector<Index>& out) {
+  out.clear();
+  int ix, iy, iz;
+  g.cell_of(s.position[a], ix, iy, iz);
+  for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.nz - 1); ++z) {
+    for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.ny - 1); ++y) {
+      for (int x = std::max(ix - 1, 0); x <= std::min(ix + 1, g.nx - 1); ++x) {
+        const int c = (z * g.ny + y) * g.nx + x;
+        for (Index k = g.cell_begin[c]; k < g.cell_begin[c + 1]; ++k) {
+          const Index b = g.members[k];
+          if (b <= a || s.body[b] == s.body[a]) continue;  // one clump's members never touch
+          const double reach = s.radius[a] + s.radius[b] + skin;
+          if ((s.position[b] - s.position[a]).squaredNorm() < reach * reach) out.push_back(b);
+        }
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+}
+
+// the old spring of each new pair, by a merge walk over two lists sorted the same way.
+template <class KeyA, class KeyB>
+std::vector<Vec3> carry_springs(const std::vector<Index>& old_first,
+                                const std::vector<Index>& old_second,
+                                const std::vector<Vec3>& old_spring, const KeyA& new_first,
+                                const KeyB& new_second) {
+  std::vector<Vec3> spring(new_first.size(), Vec3::Zero());
+  size_t o = 0;
+  for (size_t k = 0; k < new_first.size(); ++k) {
+    while (o < old_first.size() && (old_first[o] < new_first[k] ||
+                                    (old_first[o] == new_first[k] && old_second[o] < new_second[k])))
+      ++o;
+    if (o < old_first.size() && old_first[o] == new_first[k] && old_second[o] == new_second[k]) {
+      spring[k] = old_spring[o];
+    }
+  }
+  return spring;
+}
+
+void build_sphere_pairs(State& state, double skin) {
+  const SphereArrays& s = state.spheres;
+  const Index n = static_cast<Index>(s.size());
+  const Grid grid = build_grid(s, skin);
+  const int threads = omp_get_max_threads();
+  std::vector<std::vector<Index>> local_a(threads), local_b(threads);
+  std::vector<Index> count(n + 1, 0);
+  // contiguous ranges of a per thread; concatenated in thread order the list is sorted by
+  // (a, b) for any thread count.
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const int used = omp_get_num_threads();
+    const Index begin = static_cast<Index>(static_cast<size_t>(n) * t / used);
+    const Index end = static_cast<Index>(static_cast<size_t>(n) * (t + 1) / used);
+    std::vector<Index> partners;
+    for (Index a = begin; a < end; ++a) {
+      collect_partners(grid, s, a, skin, partners);
+      count[a + 1] = static_cast<Index>(partners.size());
+      for (Index b : partners) {
+        local_a[t].push_back(a);
+        local_b[t].push_back(b);
+      }
+    }
+  }
+  SpherePairs fresh;
+  for (int t = 0; t < threads; ++t) {
+    fresh.a.insert(fresh.a.end(), local_a[t].begin(), local_a[t].end());
+    fresh.b.insert(fresh.b.end(), local_b[t].begin(), local_b[t].end());
+  }
+  const SpherePairs& old = state.pairs;
+  fresh.spring = carry_springs(old.a, old.b, old.spring, fresh.a, fresh.b);
+  const size_t m = fresh.size();
+  fresh.force.assign(m, Vec3::Zero());
+  fresh.torque_a.assign(m, Vec3::Zero());
+  fresh.torque_b.assign(m, Vec3::Zero());
+  fresh.outgoing_begin.assign(n + 1, 0);
+  for (Index i = 0; i < n; ++i) fresh.outgoing_begin[i + 1] = fresh.outgoing_begin[i] + count[i + 1];
+  // incoming lists: a counting sort over b, stable in pair order, hence ascending in a.
+  fresh.incoming_begin.assign(n + 1, 0);
+  for (size_t k = 0; k < m; ++k) ++fresh.incoming_begin[fresh.b[k] + 1];
+  for (Index i = 0; i < n; ++i) fresh.incoming_begin[i + 1] += fresh.incoming_begin[i];
+  fresh.incoming.resize(m);
+  std::vector<Index> fill(fresh.incoming_begin.begin(), fresh.incoming_begin.end() - 1);
+  for (size_t k = 0; k < m; ++k) fresh.incoming[fill[fresh.b[k]]++] = static_cast<Index>(k);
+  state.pairs = std::move(fresh);
+}
+
+void build_wall_pairs(State& state, double skin) {
+  const SphereArrays& s = state.spheres;
+  const Index n = static_cast<Index>(s.size());
+  WallPairs fresh;
+  fresh.sphere_begin.assign(n + 1, 0);
+  for (Index i = 0; i < n; ++i) {
+    for (Index w = 0; w < state.walls.size(); ++w) {
+      const double reach = s.radius[i] + skin;
+      if ((s.position[i] - closest_point(state.walls[w], s.position[i])).squaredNorm() <
+          reach * reach) {
+        fresh.sphere.push_back(i);
+        fresh.wall.push_back(w);
+      }
+    }
+    fresh.sphere_begin[i + 1] = static_cast<Index>(fresh.sphere.size());
+  }
+  const WallPairs& old = state.wall_pairs;
+  fresh.spring = carry_springs(old.sphere, old.wall, old.spring, fresh.sphere, fresh.wall);
+  const size_t m = fresh.size();
+  fresh.force.assign(m, Vec3::Zero());
+  fresh.torque.assign(m, Vec3::Zero());
+  fresh.contact_point.assign(m, Vec3::Zero());
+  state.wall_pairs = std::move(fresh);
+}
+
+}  // namespace
+
+void refresh_neighbours(State& state, double skin) {
+  if (state.spheres.size() == 0) return;
+  build_sphere_pairs(state, skin);
+  build_wall_pairs(state, skin);
+  state.spheres.position_at_build = state.spheres.position;
+  state.neighbours_stale = false;
+  ++state.neighbour_builds;
+}
+
+}  // namespace talus

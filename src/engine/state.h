@@ -1,0 +1,82 @@
+#pragma once
+// the mutable arrays of a simulation (mujoco's mjData), structure of arrays. a body's storage
+// index is its stable id today (no spatial sort yet); members of a body are contiguous.
+// every sum over bodies or contacts runs in id order, so results do not depend on threads.
+#include <cstdint>
+#include <vector>
+
+#include "engine/vec.h"
+#include "engine/wall.h"
+
+namespace talus {
+
+using Index = std::uint32_t;
+
+struct BodyArrays {  // shape: (n_bodies)
+  std::vector<Vec3> position;          // unit: m, centre of mass
+  std::vector<Vec3> velocity;          // unit: m/s
+  std::vector<Quat> orientation;       // body (principal) frame -> flume frame
+  std::vector<Vec3> angular_momentum;  // unit: kg m^2/s, flume frame
+  std::vector<Vec3> angular_velocity;  // unit: rad/s, flume frame, from the momentum
+  std::vector<Vec3> force;             // unit: N, total incl. gravity
+  std::vector<Vec3> torque;            // unit: N m, about the centre of mass
+  std::vector<double> mass;            // unit: kg
+  std::vector<Vec3> inertia;           // unit: kg m^2, principal moments
+  std::vector<double> diameter;        // unit: m, the grain diameter the shape was scaled to
+  std::vector<Index> shape;            // index into Model::shapes
+  std::vector<Index> first_sphere;     // members are [first_sphere, first_sphere + count)
+  std::vector<Index> sphere_count;
+  size_t size() const { return mass.size(); }
+};
+
+struct SphereArrays {  // shape: (n_spheres)
+  std::vector<Index> body;
+  std::vector<Vec3> offset;           // unit: m, from the body centre, body frame
+  std::vector<double> radius;         // unit: m
+  std::vector<double> stiffness;      // unit: N/m, k_i = E d_i
+  std::vector<double> damping_mass;   // unit: kg, body or ball mass by the damping convention
+  std::vector<Vec3> position;         // unit: m
+  std::vector<Vec3> velocity;         // unit: m/s, of the sphere centre
+  std::vector<Vec3> force;            // unit: N, sum of its contact forces
+  std::vector<Vec3> torque;           // unit: N m, of its contacts about the sphere centre
+  std::vector<Vec3> position_at_build;  // unit: m, where it was at the last neighbour build
+  size_t size() const { return radius.size(); }
+};
+
+// candidate sphere pairs a < b within r_a + r_b + skin at the last build, sorted by (a, b).
+struct SpherePairs {
+  std::vector<Index> a, b;
+  std::vector<Vec3> spring;    // unit: N, tangential spring force on b, carried across builds
+  std::vector<Vec3> force;     // unit: N, on b (a gets minus it)
+  std::vector<Vec3> torque_a;  // unit: N m, on a about its centre
+  std::vector<Vec3> torque_b;  // unit: N m, on b about its centre
+  // per sphere s: pairs with a == s are [outgoing_begin[s], outgoing_begin[s+1]);
+  // pairs with b == s are incoming[incoming_begin[s] .. incoming_begin[s+1]), in order of a.
+  std::vector<Index> outgoing_begin, incoming_begin, incoming;
+  size_t size() const { return a.size(); }
+};
+
+// candidate sphere-wall pairs within r + skin at the last build, sorted by (sphere, wall).
+struct WallPairs {
+  std::vector<Index> sphere, wall;
+  std::vector<Vec3> spring;         // unit: N, on the sphere
+  std::vector<Vec3> force;          // unit: N, on the sphere (the wall gets minus it)
+  std::vector<Vec3> torque;         // unit: N m, on the sphere about its centre
+  std::vector<Vec3> contact_point;  // unit: m
+  std::vector<Index> sphere_begin;  // per sphere s: [sphere_begin[s], sphere_begin[s+1])
+  size_t size() const { return sphere.size(); }
+};
+
+struct State {
+  BodyArrays bodies;
+  SphereArrays spheres;
+  SpherePairs pairs;
+  WallPairs wall_pairs;
+  std::vector<Wall> walls;  // change only between phases (gate removal), forcing a rebuild
+  double time = 0;          // unit: s
+  long long step = 0;
+  long long neighbour_builds = 0;
+  bool neighbours_stale = true;
+};
+
+}  // namespace talus

@@ -1,0 +1,141 @@
+#include "engine/world.h"
+
+#include <chrono>
+#include <numbers>
+#include <stdexcept>
+
+#include "engine/gather.h"
+#include "engine/integrate.h"
+#include "engine/neighbours.h"
+
+namespace talus {
+namespace {
+
+class StageTimer {
+ public:
+  StageTimer(std::array<double, 5>& seconds, Stage stage)
+      : seconds_(seconds), stage_(stage), start_(std::chrono::steady_clock::now()) {}
+  ~StageTimer() {
+    seconds_[static_cast<int>(stage_)] +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::array<double, 5>& seconds_;
+  Stage stage_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+template <class T>
+void append(std::vector<T>& v, const T& x) {
+  v.push_back(x);
+}
+
+}  // namespace
+
+World::World(Model model) : model_(std::move(model)), law_(law_constants(model_)) {
+  sensors_.reset(state_.walls);
+}
+
+Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) {
+  if (shape_index >= model_.shapes.size()) throw std::out_of_range("no such shape");
+  if (!(diameter > 0)) throw std::invalid_argument("grain diameter must be > 0");
+  const ClumpTemplate& shape = model_.shapes[shape_index];
+  const double rho = model_.grain.density;
+  const double d3 = diameter * diameter * diameter, d5 = d3 * diameter * diameter;
+  BodyArrays& b = state_.bodies;
+  SphereArrays& s = state_.spheres;
+  const Index id = static_cast<Index>(b.size());
+  const double mass = rho * shape.volume * d3;
+  const Vec3 inertia = rho * shape.inertia_per_density * d5;
+  const Quat q = pose.orientation.normalized();
+  append(b.position, pose.position);
+  append(b.velocity, pose.velocity);
+  append(b.orientation, q);
+  // L = R I R^T omega
+  const Vec3 body_omega = q.conjugate() * pose.angular_velocity;
+  append(b.angular_momentum, Vec3(q * inertia.cwiseProduct(body_omega)));
+  append(b.angular_velocity, pose.angular_velocity);
+  append(b.force, Vec3(mass * model_.gravity));
+  append(b.torque, Vec3(Vec3::Zero()));
+  append(b.mass, mass);
+  append(b.inertia, inertia);
+  append(b.diameter, diameter);
+  append(b.shape, shape_index);
+  append(b.first_sphere, static_cast<Index>(s.size()));
+  append(b.sphere_count, static_cast<Index>(shape.member_radius.size()));
+  for (size_t k = 0; k < shape.member_radius.size(); ++k) {
+    const double r = shape.member_radius[k] * diameter;
+    const Vec3 offset = shape.member_offset[k] * diameter;
+    append(s.body, id);
+    append(s.offset, offset);
+    append(s.radius, r);
+    append(s.stiffness, model_.grain.young_modulus * 2 * r);
+    const double ball = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    append(s.damping_mass, model_.contact.damping_mass == DampingMass::body ? mass : ball);
+    const Vec3 arm = q * offset;
+    append(s.position, Vec3(pose.position + arm));
+    append(s.velocity, Vec3(pose.velocity + pose.angular_velocity.cross(arm)));
+    append(s.force, Vec3(Vec3::Zero()));
+    append(s.torque, Vec3(Vec3::Zero()));
+    append(s.position_at_build, Vec3(pose.position + arm));
+  }
+  state_.neighbours_stale = true;
+  forces_current_ = false;
+  return id;
+}
+
+void World::set_walls(std::vector<Wall> walls) {
+  state_.walls = std::move(walls);
+  // wall pairs are keyed by wall index: a wall that vanished takes its springs with it at the
+  // rebuild, and walls that stay keep their index.
+  state_.neighbours_stale = true;
+  forces_current_ = false;
+  sensors_.reset(state_.walls);
+}
+
+void World::compute_forces() {
+  {
+    StageTimer timer(stage_seconds_, Stage::neighbours);
+    if (neighbours_need_refresh(state_, model_.skin)) refresh_neighbours(state_, model_.skin);
+  }
+  {
+    StageTimer timer(stage_seconds_, Stage::contacts);
+    sphere_sphere_forces(state_, law_, dt_);
+    sphere_wall_forces(state_, law_, dt_);
+  }
+  {
+    StageTimer timer(stage_seconds_, Stage::gather);
+    gather_sphere_forces(state_);
+    gather_body_forces(state_, model_.gravity);
+  }
+}
+
+void World::step() {
+  if (!(dt_ > 0)) throw std::logic_error("time step not set");
+  if (!forces_current_) {
+    // forces of the initial state, without advancing springs: a zero-dt contact pass.
+    const double dt = dt_;
+    dt_ = 0;
+    compute_forces();
+    dt_ = dt;
+    forces_current_ = true;
+  }
+  {
+    StageTimer timer(stage_seconds_, Stage::integrate);
+    integrate_first_half(state_, dt_, numerical_damping_);
+  }
+  compute_forces();
+  {
+    StageTimer timer(stage_seconds_, Stage::integrate);
+    integrate_second_half(state_, dt_, numerical_damping_);
+  }
+  {
+    StageTimer timer(stage_seconds_, Stage::sensors);
+    accumulate_sensors(state_, sensors_);
+  }
+  ++state_.step;
+  state_.time += dt_;
+}
+
+}  // namespace talus

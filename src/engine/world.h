@@ -1,0 +1,60 @@
+#pragma once
+// a simulation: the model, the state, and the step as a fixed list of named, timed stages:
+//   integrate (first half) -> refresh neighbours (if a member moved > skin/2) -> contacts ->
+//   gather -> integrate (second half) -> sensors
+// output triggers belong to the caller (the runner), which steps the world.
+#include <array>
+#include <string_view>
+
+#include "engine/contacts.h"
+#include "engine/model.h"
+#include "engine/sensors.h"
+#include "engine/state.h"
+
+namespace talus {
+
+enum class Stage { integrate, neighbours, contacts, gather, sensors, count };
+constexpr std::array<std::string_view, 5> stage_names{"integrate", "neighbours", "contacts",
+                                                      "gather", "sensors"};
+
+struct BodyPose {
+  Vec3 position{0, 0, 0};                 // unit: m
+  Quat orientation = Quat::Identity();    // body frame -> flume frame
+  Vec3 velocity{0, 0, 0};                 // unit: m/s
+  Vec3 angular_velocity{0, 0, 0};         // unit: rad/s
+};
+
+class World {
+ public:
+  explicit World(Model model);
+
+  // a body of model shape `shape` scaled to grain diameter `diameter` (m); returns its id.
+  Index add_body(Index shape, double diameter, const BodyPose& pose);
+  void set_walls(std::vector<Wall> walls);  // keeps the order of walls that stay
+  void set_time_step(double dt) { dt_ = dt; }
+  void set_numerical_damping(double damping) { numerical_damping_ = damping; }
+
+  void step();
+
+  const Model& model() const { return model_; }
+  const State& state() const { return state_; }
+  State& state() { return state_; }
+  SensorSums& sensors() { return sensors_; }
+  double time_step() const { return dt_; }
+  const LawConstants& law() const { return law_; }
+  // wall-clock seconds spent in each stage since construction.
+  const std::array<double, 5>& stage_seconds() const { return stage_seconds_; }
+
+ private:
+  Model model_;
+  LawConstants law_;
+  State state_;
+  SensorSums sensors_;
+  double dt_ = 1e-6;
+  double numerical_damping_ = 0;
+  bool forces_current_ = false;
+  std::array<double, 5> stage_seconds_{};
+  void compute_forces();
+};
+
+}  // namespace talus

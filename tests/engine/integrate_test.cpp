@@ -1,0 +1,116 @@
+// analytic trajectories: free fall, a dyad sliding down a rough slope, a dyad at rest below
+// its friction angle, and a free symmetric top precessing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "engine/contact_law.h"
+#include "engine/integrate.h"
+#include "engine/sensors.h"
+#include "scene.h"
+
+namespace talus {
+namespace {
+
+using testing::dyad_shape;
+using testing::floor_wall;
+using testing::radians;
+using testing::test_model;
+
+TEST(Integrate, FreeFallIsExact) {
+  Model model = test_model();
+  model.gravity = Vec3(0, 0, -9.81);
+  World world(model);
+  BodyPose pose;
+  pose.position = Vec3(0.1, 0.2, 3.0);
+  pose.velocity = Vec3(1.0, 0.0, 2.0);
+  world.add_body(dyad_shape, 0.015, pose);
+  const double dt = 1e-4;
+  world.set_time_step(dt);
+  for (int i = 0; i < 5000; ++i) world.step();
+  const double t = 5000 * dt;
+  const Vec3& x = world.state().bodies.position[0];
+  EXPECT_NEAR(x.z(), 3.0 + 2.0 * t - 0.5 * 9.81 * t * t, 1e-9);
+  EXPECT_NEAR(x.x(), 0.1 + 1.0 * t, 1e-12);
+  EXPECT_NEAR(world.state().bodies.velocity[0].z(), 2.0 - 9.81 * t, 1e-10);
+}
+
+// a dyad lying along the slope on a base of friction angle phi, at slope alpha.
+World dyad_on_slope(double slope_deg, double friction_deg) {
+  Model model = test_model(0.3);
+  const double a = radians(slope_deg);
+  model.gravity = 9.81 * Vec3(std::sin(a), 0, -std::cos(a));
+  World world(model);
+  world.set_walls({floor_wall(5.0, friction_deg)});
+  const ClumpTemplate& dyad = model.shapes[dyad_shape];
+  const double D = 0.015, r = dyad.member_radius[0] * D;
+  const double mass = model.grain.density * dyad.volume * D * D * D;
+  const double kn = series_stiffness(1e8 * 2 * r, 1e9 * 2 * r);
+  BodyPose pose;
+  // axis (body z) turned onto the flume x axis; resting on both members at their static overlap.
+  pose.orientation = Quat(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitY()));
+  pose.position = Vec3(0, 0, r - mass * 9.81 * std::cos(a) / (2 * kn));
+  world.add_body(dyad_shape, D, pose);
+  world.set_time_step(2e-6);
+  return world;
+}
+
+TEST(Integrate, DyadSlidesDownARoughSlopeAtTheCoulombAcceleration) {
+  World world = dyad_on_slope(30, 15);
+  const double expected =
+      9.81 * (std::sin(radians(30)) - std::cos(radians(30)) * std::tan(radians(15)));
+  for (int i = 0; i < 25000; ++i) world.step();  // 0.05 s: the start-up transient
+  const double v1 = world.state().bodies.velocity[0].x(), t1 = world.state().time;
+  for (int i = 0; i < 50000; ++i) world.step();
+  const double v2 = world.state().bodies.velocity[0].x(), t2 = world.state().time;
+  EXPECT_NEAR((v2 - v1) / (t2 - t1), expected, 0.01 * expected);
+  // it slid without tumbling: still lying on the base with its axis along x.
+  const Vec3 axis = world.state().bodies.orientation[0] * Vec3::UnitZ();
+  EXPECT_NEAR(std::abs(axis.x()), 1.0, 1e-3);
+}
+
+TEST(Integrate, DyadStaysAtRestBelowItsFrictionAngle) {
+  World world = dyad_on_slope(10, 15);
+  const Vec3 start = world.state().bodies.position[0];
+  for (int i = 0; i < 100000; ++i) world.step();  // 0.2 s
+  EXPECT_LT((world.state().bodies.position[0] - start).norm(), 1e-5);
+  EXPECT_LT(world.state().bodies.velocity[0].norm(), 1e-4);
+}
+
+TEST(Integrate, FreeSymmetricTopPrecessesAtTheAnalyticRateAndKeepsItsEnergy) {
+  World world(test_model());
+  BodyPose pose;
+  // spin mostly about the symmetry axis (body z), tilted: omega in the x-z plane.
+  pose.angular_velocity = Vec3(3.0, 0.0, 20.0);
+  world.add_body(dyad_shape, 0.015, pose);
+  const auto& b = world.state().bodies;
+  const Vec3 L = b.angular_momentum[0];
+  const double I1 = b.inertia[0].x();
+  const double rate = L.norm() / I1;  // rad/s of the symmetry axis about L
+  const double energy0 = kinetic_energy(world.state()).rotational;
+  const Vec3 e_L = L.normalized();
+  const Vec3 ref = (Vec3::UnitZ() - e_L * e_L.z()).normalized();
+  const Vec3 ref2 = e_L.cross(ref);
+  const double dt = 1e-5;
+  world.set_time_step(dt);
+  double unwrapped = 0, previous = 0;
+  const int steps = static_cast<int>(2 * 2 * std::numbers::pi / rate / dt);  // two turns
+  for (int i = 0; i < steps; ++i) {
+    world.step();
+    const Vec3 axis = b.orientation[0] * Vec3::UnitZ();
+    const double angle = std::atan2(axis.dot(ref2), axis.dot(ref));
+    double delta = angle - previous;
+    if (delta > std::numbers::pi) delta -= 2 * std::numbers::pi;
+    if (delta < -std::numbers::pi) delta += 2 * std::numbers::pi;
+    unwrapped += delta;
+    previous = angle;
+    // the cone angle about L is constant.
+    ASSERT_NEAR(axis.dot(e_L), (Vec3::UnitZ()).dot(e_L), 1e-9);
+  }
+  EXPECT_NEAR(unwrapped / (steps * dt), rate, 1e-4 * rate);
+  EXPECT_NEAR(kinetic_energy(world.state()).rotational, energy0, 1e-9 * energy0);
+}
+
+}  // namespace
+}  // namespace talus

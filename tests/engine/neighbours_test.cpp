@@ -1,0 +1,92 @@
+#include "engine/neighbours.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "scene.h"
+
+namespace talus {
+namespace {
+
+using testing::dyad_shape;
+using testing::floor_wall;
+using testing::sphere_shape;
+using testing::test_model;
+
+TEST(Neighbours, VerletListEqualsBruteForceAndSkipsMembersOfOneClump) {
+  World world(test_model());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 0.2);
+  for (int i = 0; i < 400; ++i) {
+    BodyPose pose;
+    pose.position = Vec3(u(rng), u(rng), u(rng));
+    pose.orientation = Quat(u(rng) - 0.1, u(rng) - 0.1, u(rng) - 0.1, u(rng) - 0.1).normalized();
+    world.add_body(i % 3 == 0 ? sphere_shape : dyad_shape, 0.01 + 0.05 * u(rng), pose);
+  }
+  State& state = world.state();
+  const double skin = 0.002;
+  refresh_neighbours(state, skin);
+  const SphereArrays& s = state.spheres;
+  std::vector<std::pair<Index, Index>> brute;
+  for (Index a = 0; a < s.size(); ++a) {
+    for (Index b = a + 1; b < s.size(); ++b) {
+      const double reach = s.radius[a] + s.radius[b] + skin;
+      if (s.body[a] != s.body[b] && (s.position[b] - s.position[a]).squaredNorm() < reach * reach)
+        brute.emplace_back(a, b);
+    }
+  }
+  ASSERT_EQ(state.pairs.size(), brute.size());
+  for (size_t k = 0; k < brute.size(); ++k) {
+    EXPECT_EQ(state.pairs.a[k], brute[k].first);
+    EXPECT_EQ(state.pairs.b[k], brute[k].second);
+  }
+  EXPECT_GT(brute.size(), 100u);  // the scene is dense enough to mean something
+}
+
+// a heap of dyads on a rough floor under gravity; rebuilding the lists every step or rarely
+// must give the same bytes: springs survive rebuilds and non-touching pairs add nothing.
+std::vector<Vec3> heap_positions(double skin) {
+  Model model = test_model(0.3);
+  model.gravity = Vec3(3.0, 0, -9.0);
+  model.skin = skin;
+  World world(model);
+  world.set_walls({floor_wall(0.5, 25)});
+  for (int i = 0; i < 40; ++i) {
+    BodyPose pose;
+    pose.position = Vec3(0.02 * (i % 5), 0.02 * ((i / 5) % 2), 0.011 + 0.02 * (i / 10));
+    pose.orientation = Quat(Eigen::AngleAxisd(0.3 * i, Vec3(1, 0.5, 0.2).normalized()));
+    world.add_body(dyad_shape, 0.015, pose);
+  }
+  world.set_time_step(4e-6);
+  for (int i = 0; i < 20000; ++i) world.step();
+  EXPECT_GT(world.state().neighbour_builds, skin < 1e-4 ? 1000 : 0);
+  return world.state().bodies.position;
+}
+
+TEST(Neighbours, TangentialHistorySurvivesRebuilds) {
+  const auto often = heap_positions(1e-6);
+  const auto rarely = heap_positions(0.004);
+  ASSERT_EQ(often.size(), rarely.size());
+  for (size_t i = 0; i < often.size(); ++i) {
+    EXPECT_EQ(often[i].x(), rarely[i].x()) << i;
+    EXPECT_EQ(often[i].z(), rarely[i].z()) << i;
+  }
+}
+
+TEST(Neighbours, SpinningClumpTriggersARebuildWithoutMovingItsCentre) {
+  World world(test_model());
+  BodyPose pose;
+  pose.angular_velocity = Vec3(50, 0, 0);
+  world.add_body(dyad_shape, 0.015, pose);
+  world.set_time_step(1e-5);
+  world.step();
+  const long long builds = world.state().neighbour_builds;
+  // members 3.2 mm from the centre at 50 rad/s turn 0.5 rad in 10 ms: they move 1.6 mm.
+  for (int i = 0; i < 1000; ++i) world.step();
+  EXPECT_GT(world.state().neighbour_builds, builds);
+  EXPECT_LT(world.state().bodies.position[0].norm(), 1e-15);
+}
+
+}  // namespace
+}  // namespace talus

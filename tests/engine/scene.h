@@ -1,0 +1,34 @@
+#pragma once
+// tiny inline scenes for the engine tests.
+#include <cmath>
+#include <numbers>
+
+#include "engine/world.h"
+
+namespace talus::testing {
+
+inline Model test_model(double restitution = 0.3, DampingMass damping = DampingMass::body) {
+  Model m;
+  m.gravity = Vec3::Zero();
+  m.contact.restitution = restitution;
+  m.contact.damping_mass = damping;
+  m.shapes = {sphere_template(), dyad_template()};
+  return m;
+}
+constexpr Index sphere_shape = 0, dyad_shape = 1;
+
+// a floor z = 0 spanning [-half, half]^2.
+inline Wall floor_wall(double half = 1.0, double friction_deg = 21, double modulus = 1e9) {
+  Wall w;
+  w.name = "floor";
+  w.origin = Vec3(-half, -half, 0);
+  w.edge_u = Vec3(2 * half, 0, 0);
+  w.edge_v = Vec3(0, 2 * half, 0);
+  w.material = {modulus, friction_deg};
+  return w;
+}
+
+inline double degrees(double radians) { return radians * 180 / std::numbers::pi; }
+inline double radians(double degrees) { return degrees * std::numbers::pi / 180; }
+
+}  // namespace talus::testing
