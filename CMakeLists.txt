@@ -33,6 +33,26 @@ add_library(talus_engine
 target_include_directories(talus_engine PUBLIC src)
 target_link_libraries(talus_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
+# scenario: toml file -> validated spec -> sample and flume geometry.
+add_library(talus_scenario
+  src/scenario/keys.cpp
+  src/scenario/scenario_file.cpp
+  src/scenario/test_name.cpp
+  src/scenario/sample.cpp
+  src/scenario/flume.cpp)
+target_link_libraries(talus_scenario PUBLIC talus_engine PkgConfig::TOMLPP fmt::fmt nlohmann_json::nlohmann_json)
+
+# runner: the phases of a flume test and the files they write.
+add_library(talus_runner
+  src/runner/flume_run.cpp
+  src/runner/output_files.cpp
+  src/runner/progress.cpp)
+target_compile_definitions(talus_runner PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(talus_runner PUBLIC talus_scenario nlohmann_json::nlohmann_json fmt::fmt)
+
+add_executable(talus app/main.cpp)
+target_link_libraries(talus PRIVATE talus_runner CLI11::CLI11)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -1,0 +1,43 @@
+#pragma once
+// a flume test from a validated scenario: build the sample, settle it against the closed gate,
+// remove the gate at t = 0, let it flow, and write the results folder:
+//   wall_forces.csv, energy.csv, run.json (reproducible), timing.json (this machine's clock).
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "scenario/spec.h"
+
+namespace talus::runner {
+
+struct RunOptions {
+  std::filesystem::path out;
+  bool force = false;           // replace a previous talus run in `out`
+  int threads = 0;              // 0: openmp's default
+  std::ostream* log = nullptr;  // counts and progress lines; null: silent
+};
+
+// the grains' x-momentum account over the flow (gate removal to the end), for checks:
+// momentum_end - momentum_start = gravity_impulse + sum of wall_impulse.
+struct MomentumAccount {
+  double momentum_start = 0;           // kg m/s, sum m v_x at gate removal
+  double momentum_end = 0;             // kg m/s
+  double gravity_impulse = 0;          // N s, sum m g_x times the flow time
+  std::vector<double> wall_impulse;    // N s, x-impulse of each flow wall on the grains
+  std::vector<std::string> wall_names;
+};
+
+struct RunResult {
+  std::string test_name;
+  long grains = 0, spheres = 0;
+  double sample_mass = 0;  // kg
+  double dt = 0;           // s
+  double peak_total = 0;   // N/m, largest raw F_total row
+  double final_total = 0;  // N/m, last row
+  MomentumAccount momentum;
+};
+
+RunResult run_flume(const scenario::ScenarioSpec& spec, const RunOptions& options);
+
+}  // namespace talus::runner

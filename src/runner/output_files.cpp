@@ -1,0 +1,65 @@
+#include "runner/output_files.h"
+
+#include <fmt/format.h>
+
+namespace talus::runner {
+
+namespace fs = std::filesystem;
+
+void prepare_output_folder(const fs::path& folder, bool force) {
+  std::error_code ec;
+  if (fs::exists(folder, ec)) {
+    if (!fs::is_directory(folder, ec))
+      throw OutputError(fmt::format("--out {}: exists and is not a folder", folder.string()));
+    const bool empty = fs::is_empty(folder, ec);
+    if (!empty) {
+      if (!fs::exists(folder / run_marker, ec))
+        throw OutputError(fmt::format(
+            "--out {}: the folder holds files that are not a talus run; choose another folder",
+            folder.string()));
+      if (!force)
+        throw OutputError(fmt::format(
+            "--out {}: holds a previous talus run; give --force to replace it", folder.string()));
+      fs::remove_all(folder, ec);
+      if (ec)
+        throw OutputError(fmt::format("--out {}: cannot remove the previous run: {}",
+                                      folder.string(), ec.message()));
+    }
+  }
+  fs::create_directories(folder, ec);
+  if (ec)
+    throw OutputError(fmt::format("--out {}: cannot create the folder: {}", folder.string(), ec.message()));
+  std::ofstream marker(folder / run_marker);
+  marker << "talus run folder\n";
+  if (!marker)
+    throw OutputError(fmt::format("--out {}: the folder cannot be written", folder.string()));
+}
+
+PartFile::PartFile(fs::path final_path)
+    : final_path_(std::move(final_path)), part_path_(final_path_.string() + ".part") {
+  out_.open(part_path_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw OutputError(fmt::format("{}: cannot be written", part_path_.string()));
+}
+
+PartFile::~PartFile() {
+  if (!done_ && out_.is_open()) out_.flush();
+}
+
+void PartFile::finish() {
+  out_.flush();
+  const bool good = static_cast<bool>(out_);
+  out_.close();
+  if (!good) throw OutputError(fmt::format("{}: write failed", part_path_.string()));
+  std::error_code ec;
+  fs::rename(part_path_, final_path_, ec);
+  if (ec) throw OutputError(fmt::format("{}: cannot be renamed: {}", part_path_.string(), ec.message()));
+  done_ = true;
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  PartFile file(path);
+  file.stream() << text;
+  file.finish();
+}
+
+}  // namespace talus::runner

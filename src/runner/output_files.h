@@ -1,0 +1,39 @@
+#pragma once
+// the run's folder and its files. a file grows as NAME.part and takes its final name only when
+// complete, so a killed run never leaves a half-written file under a final name.
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+namespace talus::runner {
+
+// bad output folder, or a file that cannot be written.
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// the file whose presence marks a folder as a talus run's.
+inline constexpr const char* run_marker = ".talus-run";
+
+// makes `folder` ready for a new run: creates it; refuses one that holds anything but a
+// talus run; replaces a talus run only with `force`.
+void prepare_output_folder(const std::filesystem::path& folder, bool force);
+
+class PartFile {
+ public:
+  explicit PartFile(std::filesystem::path final_path);
+  ~PartFile();  // an unfinished file stays .part
+  std::ofstream& stream() { return out_; }
+  void finish();  // flush, close, rename into place
+
+ private:
+  std::filesystem::path final_path_, part_path_;
+  std::ofstream out_;
+  bool done_ = false;
+};
+
+// the whole file at once, through a .part and a rename.
+void write_file(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace talus::runner

@@ -1,0 +1,343 @@
+#include "scenario/keys.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace talus::scenario {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+template <class F>
+Key number(std::string name, std::string meaning, double min, double max, bool min_open,
+           bool max_open, F field) {
+  return {std::move(name), KeyKind::number, std::move(meaning), min, max, min_open, max_open, {},
+          [field](ScenarioSpec& s) -> void* { return &field(s); }};
+}
+// a length, time or modulus: > 0.
+template <class F>
+Key positive(std::string name, std::string meaning, F field) {
+  return number(std::move(name), std::move(meaning), 0, inf, true, false, field);
+}
+template <class F>
+Key angle(std::string name, std::string meaning, F field) {
+  return number(std::move(name), std::move(meaning), 0, 90, false, true, field);
+}
+template <class F>
+Key optional_positive(std::string name, std::string meaning, F field) {
+  return {std::move(name), KeyKind::optional_number, std::move(meaning), 0, inf, true, false, {},
+          [field](ScenarioSpec& s) -> void* { return &field(s); }};
+}
+template <class F>
+Key text(std::string name, std::string meaning, std::vector<std::string> choices, F field) {
+  return {std::move(name), KeyKind::text, std::move(meaning), -inf, inf, false, false,
+          std::move(choices), [field](ScenarioSpec& s) -> void* { return &field(s); }};
+}
+template <class F>
+Key integer(std::string name, std::string meaning, double min, double max, F field) {
+  return {std::move(name), KeyKind::integer, std::move(meaning), min, max, false, false, {},
+          [field](ScenarioSpec& s) -> void* { return &field(s); }};
+}
+template <class F>
+Key number_list(std::string name, std::string meaning, double min, double max, F field) {
+  return {std::move(name), KeyKind::number_list, std::move(meaning), min, max, false, false, {},
+          [field](ScenarioSpec& s) -> void* { return &field(s); }};
+}
+
+std::vector<Key> surface_keys(const std::string& surface, SurfaceSpec WallsSpec::*member) {
+  return {angle("walls." + surface + ".friction_deg", "degree, grain-" + surface + " friction angle",
+                [member](ScenarioSpec& s) -> double& { return (s.walls.*member).friction_deg; }),
+          optional_positive("walls." + surface + ".young_modulus",
+                            "Pa, stiffness E of this surface (unset: walls.young_modulus)",
+                            [member](ScenarioSpec& s) -> std::optional<double>& {
+                              return (s.walls.*member).young_modulus;
+                            })};
+}
+
+std::vector<Key> build_keys() {
+  using S = ScenarioSpec;
+  std::vector<Key> k = {
+      positive("flume.length", "m, base 0 <= x <= length; the end wall stands at x = length",
+               [](S& s) -> double& { return s.flume.length; }),
+      positive("flume.width", "m, between the side walls", [](S& s) -> double& { return s.flume.width; }),
+      positive("flume.height", "m, of the side, back and end walls",
+               [](S& s) -> double& { return s.flume.height; }),
+      angle("flume.slope_deg", "degree, inclination: g = 9.81 (sin a, 0, -cos a) m/s^2",
+            [](S& s) -> double& { return s.flume.slope_deg; }),
+      integer("flume.segment_count", "force-measuring segments of the end wall, 1 = bottom", 1, 1000,
+              [](S& s) -> int& { return s.flume.segment_count; }),
+      positive("flume.segment_height", "m, height of each segment",
+               [](S& s) -> double& { return s.flume.segment_height; }),
+      optional_positive("walls.young_modulus", "Pa, wall stiffness E_wall (unset: 10 x grain.young_modulus)",
+                        [](S& s) -> std::optional<double>& { return s.walls.young_modulus; }),
+      positive("sample.length", "m, L: length of the sample box behind the gate",
+               [](S& s) -> double& { return s.sample.length; }),
+      positive("sample.height", "m, H: height of the sample box",
+               [](S& s) -> double& { return s.sample.height; }),
+      positive("sample.unit_weight", "N/m^3, gamma_t: the sample's specific weight (eq. 6)",
+               [](S& s) -> double& { return s.sample.unit_weight; }),
+      optional_positive("sample.gate_position", "m, x of the gate (unset: sample.length)",
+                        [](S& s) -> std::optional<double>& { return s.sample.gate_position; }),
+      text("grain.shape", "\"dyad\": two-sphere clump of aspect 3/2; \"sphere\"", {"dyad", "sphere"},
+           [](S& s) -> std::string& { return s.grain.shape; }),
+      optional_positive("grain.d50", "m, D50 of eq. 6 and the flow measures (unset: 0.015 m, or the psd table's D50 by mass)",
+                        [](S& s) -> std::optional<double>& { return s.grain.d50; }),
+      positive("grain.d_min", "m, smallest diameter (uniform in number when no table)",
+               [](S& s) -> double& { return s.grain.d_min; }),
+      positive("grain.d_max", "m, largest diameter", [](S& s) -> double& { return s.grain.d_max; }),
+      text("grain.psd.basis", "\"number\" or \"mass\": what the table's passing percent counts",
+           {"number", "mass"}, [](S& s) -> std::string& { return s.grain.psd.basis; }),
+      number_list("grain.psd.diameters", "m, ascending sieve sizes of the grading table", 0, inf,
+                  [](S& s) -> std::vector<double>& { return s.grain.psd.diameters; }),
+      number_list("grain.psd.passing_percent", "%, passing at each diameter, 0 first and 100 last",
+                  0, 100, [](S& s) -> std::vector<double>& { return s.grain.psd.passing_percent; }),
+      positive("grain.unit_weight", "N/m^3, gamma_s; grain density = gamma_s / 9.81",
+               [](S& s) -> double& { return s.grain.unit_weight; }),
+      positive("grain.young_modulus", "Pa, E: sphere stiffness k_i = E d_i",
+               [](S& s) -> double& { return s.grain.young_modulus; }),
+      angle("grain.friction_deg", "degree, grain-grain friction angle (the paper is silent)",
+            [](S& s) -> double& { return s.grain.friction_deg; }),
+      number("contact.restitution", "normal restitution of the clamped head-on collision", 0, 1,
+             true, false, [](S& s) -> double& { return s.contact.restitution; }),
+      number("contact.kt_over_kn", "tangential / normal stiffness", 0, inf, true, false,
+             [](S& s) -> double& { return s.contact.kt_over_kn; }),
+      text("contact.damping_mass",
+           "\"body\": m_eff of the bodies (rebounds at epsilon); \"member\": of the member spheres as yade",
+           {"body", "member"}, [](S& s) -> std::string& { return s.contact.damping_mass; }),
+      number("settling.damping", "numerical damping while settling (yade's NewtonIntegrator)", 0, 1,
+             false, true, [](S& s) -> double& { return s.settling.damping; }),
+      positive("settling.speed_threshold", "m/s, settling ends when the fastest grain is slower",
+               [](S& s) -> double& { return s.settling.speed_threshold; }),
+      positive("settling.max_time", "s, settling ends at the latest after this",
+               [](S& s) -> double& { return s.settling.max_time; }),
+      positive("run.flow_time", "s, simulated after the gate is removed",
+               [](S& s) -> double& { return s.run.flow_time; }),
+      positive("run.sampling_interval", "s, wall forces are means over it; one output row each",
+               [](S& s) -> double& { return s.run.sampling_interval; }),
+      number("run.dt_factor", "C_dt: dt = C_dt min sqrt(m_eff / k_n)", 0, 1, true, false,
+             [](S& s) -> double& { return s.run.dt_factor; }),
+      integer("run.seed", "seed of the sample's sizes, positions and orientations", 0, 9.007e15,
+              [](S& s) -> std::int64_t& { return s.run.seed; }),
+      positive("run.skin", "m, verlet skin: lists are rebuilt when a sphere moved skin/2",
+               [](S& s) -> double& { return s.run.skin; }),
+  };
+  for (auto [name, member] : {std::pair{"base", &WallsSpec::base}, {"sides", &WallsSpec::sides},
+                              {"back", &WallsSpec::back}, {"end", &WallsSpec::end},
+                              {"gate", &WallsSpec::gate}}) {
+    for (Key& key : surface_keys(name, member)) k.push_back(std::move(key));
+  }
+  return k;
+}
+
+std::string range_text(const Key& key) {
+  if (key.kind == KeyKind::text) {
+    std::string out;
+    for (const auto& c : key.choices) out += (out.empty() ? "" : " or ") + ("\"" + c + "\"");
+    return out;
+  }
+  auto bound = [](double v) { return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : fmt::format("{:g}", v); };
+  const std::string what = key.kind == KeyKind::integer ? "an integer" : "a number";
+  return fmt::format("{} in {}{}, {}{}", what, key.min_open ? "(" : "[", bound(key.min),
+                     bound(key.max), key.max_open ? ")" : "]");
+}
+
+bool in_range(const Key& key, double v) {
+  if (!std::isfinite(v)) return false;
+  if (key.min_open ? !(v > key.min) : !(v >= key.min)) return false;
+  if (key.max_open ? !(v < key.max) : !(v <= key.max)) return false;
+  return true;
+}
+
+std::optional<double> as_number(const toml::node& value) {
+  if (auto v = value.as_floating_point()) return v->get();
+  if (auto v = value.as_integer()) return static_cast<double>(v->get());
+  return std::nullopt;
+}
+
+[[noreturn]] void fail(const Key& key, const std::string& where, const std::string& got) {
+  throw ScenarioError(fmt::format("{}: {} = {}: expected {} ({})", where, key.name, got,
+                                  range_text(key), key.meaning),
+                      key.name);
+}
+
+std::string show(const toml::node& value) {
+  std::ostringstream out;
+  value.visit([&](auto&& v) { out << v; });
+  std::string s = out.str();
+  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+const std::vector<Key>& scenario_keys() {
+  static const std::vector<Key> keys = build_keys();
+  return keys;
+}
+
+const Key* find_key(std::string_view name) {
+  for (const Key& k : scenario_keys())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+std::string nearest_key(std::string_view name) {
+  const Key* best = nullptr;
+  size_t best_distance = ~size_t{0};
+  for (const Key& k : scenario_keys()) {
+    // compare against the whole name and its last part, so "slope" finds flume.slope_deg.
+    const std::string_view leaf = std::string_view(k.name).substr(k.name.rfind('.') + 1);
+    const size_t d = std::min(edit_distance(name, k.name), edit_distance(name, leaf) + 1);
+    if (d < best_distance) best_distance = d, best = &k;
+  }
+  return best ? best->name : std::string();
+}
+
+void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where) {
+  void* field = key.field(spec);
+  switch (key.kind) {
+    case KeyKind::number:
+    case KeyKind::optional_number: {
+      const auto v = as_number(value);
+      if (!v || !in_range(key, *v)) fail(key, where, show(value));
+      if (key.kind == KeyKind::number) *static_cast<double*>(field) = *v;
+      else *static_cast<std::optional<double>*>(field) = *v;
+      break;
+    }
+    case KeyKind::integer: {
+      const auto v = value.as_integer();
+      if (!v || !in_range(key, static_cast<double>(v->get()))) fail(key, where, show(value));
+      if (key.name == "run.seed") *static_cast<std::int64_t*>(field) = v->get();
+      else *static_cast<int*>(field) = static_cast<int>(v->get());
+      break;
+    }
+    case KeyKind::text: {
+      const auto v = value.as_string();
+      if (!v || std::find(key.choices.begin(), key.choices.end(), v->get()) == key.choices.end())
+        fail(key, where, show(value));
+      *static_cast<std::string*>(field) = v->get();
+      break;
+    }
+    case KeyKind::number_list: {
+      const auto list = value.as_array();
+      if (!list || list->empty()) fail(key, where, show(value));
+      std::vector<double> out;
+      for (const toml::node& item : *list) {
+        const auto v = as_number(item);
+        if (!v || !in_range(key, *v)) fail(key, where, show(value));
+        out.push_back(*v);
+      }
+      *static_cast<std::vector<double>*>(field) = std::move(out);
+      break;
+    }
+  }
+}
+
+nlohmann::json resolved_json(const ScenarioSpec& spec_in) {
+  ScenarioSpec spec = spec_in;  // the accessors hand out mutable references
+  nlohmann::json out = nlohmann::json::object();
+  for (const Key& key : scenario_keys()) {
+    void* field = key.field(spec);
+    nlohmann::json value;
+    switch (key.kind) {
+      case KeyKind::number: value = *static_cast<double*>(field); break;
+      case KeyKind::optional_number: {
+        const auto& v = *static_cast<std::optional<double>*>(field);
+        value = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+        break;
+      }
+      case KeyKind::integer:
+        value = key.name == "run.seed" ? nlohmann::json(*static_cast<std::int64_t*>(field))
+                                       : nlohmann::json(*static_cast<int*>(field));
+        break;
+      case KeyKind::text: value = *static_cast<std::string*>(field); break;
+      case KeyKind::number_list: value = *static_cast<std::vector<double>*>(field); break;
+    }
+    out[nlohmann::json::json_pointer("/" + [&] {
+      std::string p = key.name;
+      std::replace(p.begin(), p.end(), '.', '/');
+      return p;
+    }())] = value;
+  }
+  return out;
+}
+
+std::string defaults_toml() {
+  ScenarioSpec spec;
+  const nlohmann::json values = resolved_json(spec);
+  std::string out = "# every talus scenario key with its default (talus keys)\n";
+  std::string section;
+  for (const Key& key : scenario_keys()) {
+    const std::string table = key.name.substr(0, key.name.rfind('.'));
+    const std::string leaf = key.name.substr(key.name.rfind('.') + 1);
+    if (table != section) {
+      out += "\n[" + table + "]\n";
+      section = table;
+    }
+    std::string p = key.name;
+    std::replace(p.begin(), p.end(), '.', '/');
+    const nlohmann::json& v = values.at(nlohmann::json::json_pointer("/" + p));
+    const std::string shown = v.is_null() ? "" : v.dump();
+    out += fmt::format("{}{} = {}  # {}; {}\n", v.is_null() ? "# " : "", leaf,
+                       v.is_null() ? "(unset)" : shown, key.meaning, range_text(key));
+  }
+  return out;
+}
+
+void validate(const ScenarioSpec& s, const std::string& where) {
+  auto fail_with = [&](const std::string& key, const std::string& what) {
+    throw ScenarioError(fmt::format("{}: {}: {}", where, key, what), key);
+  };
+  if (s.grain.d_min > s.grain.d_max)
+    fail_with("grain.d_min", fmt::format("d_min = {:g} m is larger than grain.d_max = {:g} m",
+                                         s.grain.d_min, s.grain.d_max));
+  const double gate = s.sample.gate_position.value_or(s.sample.length);
+  if (gate >= s.flume.length)
+    fail_with(s.sample.gate_position ? "sample.gate_position" : "sample.length",
+              fmt::format("the gate at x = {:g} m is not inside the flume (length {:g} m)", gate,
+                          s.flume.length));
+  if (s.sample.height > s.flume.height)
+    fail_with("sample.height", fmt::format("the sample height {:g} m exceeds the flume height {:g} m",
+                                           s.sample.height, s.flume.height));
+  if (s.flume.segment_count * s.flume.segment_height > s.flume.height + 1e-12)
+    fail_with("flume.segment_count",
+              fmt::format("{} segments of {:g} m exceed the end wall's height {:g} m",
+                          s.flume.segment_count, s.flume.segment_height, s.flume.height));
+  const double smallest_box = std::min({gate, s.flume.width});
+  if (s.grain.d_max >= smallest_box)
+    fail_with("grain.d_max", fmt::format("grains of {:g} m do not fit behind the gate ({:g} m)",
+                                         s.grain.d_max, smallest_box));
+  const PsdSpec& psd = s.grain.psd;
+  if (!psd.diameters.empty() || !psd.passing_percent.empty()) {
+    if (psd.diameters.size() != psd.passing_percent.size() || psd.diameters.size() < 2)
+      fail_with("grain.psd.diameters",
+                fmt::format("{} diameters for {} passing percentages: give two or more of each",
+                            psd.diameters.size(), psd.passing_percent.size()));
+    for (size_t i = 1; i < psd.diameters.size(); ++i) {
+      if (!(psd.diameters[i] > psd.diameters[i - 1]))
+        fail_with("grain.psd.diameters", "diameters must increase strictly");
+      if (psd.passing_percent[i] < psd.passing_percent[i - 1])
+        fail_with("grain.psd.passing_percent", "passing percentages must not decrease");
+    }
+    if (psd.passing_percent.front() != 0 || psd.passing_percent.back() != 100)
+      fail_with("grain.psd.passing_percent", "the table must run from 0 % to 100 %");
+  }
+}
+
+}  // namespace talus::scenario

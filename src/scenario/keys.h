@@ -1,0 +1,54 @@
+#pragma once
+// the table of scenario keys: dotted name, type, unit, accepted range, and where in the spec
+// it lands. the file parser and --set both go through it, so both give the same errors.
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "scenario/spec.h"
+
+namespace talus::scenario {
+
+// bad input: the message names the file or flag, the key and the accepted range.
+struct ScenarioError : std::runtime_error {
+  ScenarioError(const std::string& message, std::string key_name)
+      : std::runtime_error(message), key(std::move(key_name)) {}
+  std::string key;
+};
+
+enum class KeyKind { number, optional_number, integer, text, number_list };
+
+struct Key {
+  std::string name;
+  KeyKind kind;
+  std::string meaning;  // with its unit
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false, max_open = false;  // an open bound excludes its value
+  std::vector<std::string> choices;         // for text keys
+  std::function<void*(ScenarioSpec&)> field;
+};
+
+const std::vector<Key>& scenario_keys();
+const Key* find_key(std::string_view name);
+std::string nearest_key(std::string_view name);
+
+// sets one key from a toml value; `where` names the source ("file.toml:12:5", "--set").
+void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where);
+
+// the whole resolved scenario as nested json, every key with its value (unset optionals: null).
+nlohmann::json resolved_json(const ScenarioSpec& spec);
+
+// every key with its default, unit and range, as a commented toml file.
+std::string defaults_toml();
+
+// checks that span several keys (d_min < d_max, gate inside the flume, table sorted, ...).
+void validate(const ScenarioSpec& spec, const std::string& where);
+
+}  // namespace talus::scenario

@@ -1,0 +1,172 @@
+#include "scenario/sample.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+
+#include "scenario/keys.h"
+
+namespace talus::scenario {
+namespace {
+
+// cumulative mass fraction at each table diameter for a number-based table (number density
+// uniform in D within each bin, so the mass in a bin goes as the integral of D^3).
+std::vector<double> mass_passing_from_number(const PsdSpec& psd) {
+  std::vector<double> mass(psd.diameters.size(), 0.0);
+  for (size_t k = 1; k < psd.diameters.size(); ++k) {
+    const double a = psd.diameters[k - 1], b = psd.diameters[k];
+    const double number = psd.passing_percent[k] - psd.passing_percent[k - 1];
+    mass[k] = mass[k - 1] + number * (std::pow(b, 4) - std::pow(a, 4)) / (4 * (b - a));
+  }
+  for (double& m : mass) m /= mass.back();
+  return mass;
+}
+
+}  // namespace
+
+Quat Rng::orientation() {
+  const double u1 = uniform(), u2 = uniform(), u3 = uniform();
+  const double two_pi = 2 * std::numbers::pi;
+  return Quat(std::sqrt(u1) * std::cos(two_pi * u3), std::sqrt(1 - u1) * std::sin(two_pi * u2),
+              std::sqrt(1 - u1) * std::cos(two_pi * u2), std::sqrt(u1) * std::sin(two_pi * u3))
+      .normalized();
+}
+
+double resolved_d50(const ScenarioSpec& spec) {
+  if (spec.grain.d50) return *spec.grain.d50;
+  const PsdSpec& psd = spec.grain.psd;
+  if (psd.diameters.empty()) return default_d50;
+  std::vector<double> mass;
+  if (psd.basis == "mass") {
+    for (double p : psd.passing_percent) mass.push_back(p / 100);
+  } else {
+    mass = mass_passing_from_number(psd);
+  }
+  for (size_t k = 1; k < mass.size(); ++k) {
+    if (mass[k] >= 0.5) {
+      const double a = psd.diameters[k - 1], b = psd.diameters[k];
+      if (psd.basis == "mass") return a + (b - a) * (0.5 - mass[k - 1]) / (mass[k] - mass[k - 1]);
+      // number basis: the mass inside the bin grows as D^4; bisect for the 50 % point.
+      double lo = a, hi = b;
+      const double a4 = std::pow(a, 4), span = std::pow(b, 4) - a4;
+      for (int i = 0; i < 100; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        const double at = mass[k - 1] + (mass[k] - mass[k - 1]) * (std::pow(mid, 4) - a4) / span;
+        (at < 0.5 ? lo : hi) = mid;
+      }
+      return 0.5 * (lo + hi);
+    }
+  }
+  return psd.diameters.back();
+}
+
+long eq6_grain_count(const ScenarioSpec& s) {
+  const double d50 = resolved_d50(s);
+  const double sample_volume = s.sample.length * s.sample.height * s.flume.width;
+  const double grain_volume = std::numbers::pi * d50 * d50 * d50 / 6;
+  return std::lround(sample_volume * s.sample.unit_weight / (grain_volume * s.grain.unit_weight));
+}
+
+std::pair<double, double> diameter_range(const ScenarioSpec& s) {
+  if (s.grain.psd.diameters.empty()) return {s.grain.d_min, s.grain.d_max};
+  return {s.grain.psd.diameters.front(), s.grain.psd.diameters.back()};
+}
+
+std::vector<double> draw_diameters(const ScenarioSpec& s, Rng& rng, long count) {
+  std::vector<double> out;
+  out.reserve(count);
+  const PsdSpec& psd = s.grain.psd;
+  if (psd.diameters.empty()) {
+    for (long i = 0; i < count; ++i)
+      out.push_back(s.grain.d_min + (s.grain.d_max - s.grain.d_min) * rng.uniform());
+    return out;
+  }
+  // number weight of each bin: as given, or from the mass in it (number density ~ D^-3 when
+  // the mass is spread evenly over the bin's diameters).
+  const size_t bins = psd.diameters.size() - 1;
+  std::vector<double> cumulative(bins + 1, 0.0);
+  for (size_t k = 0; k < bins; ++k) {
+    const double a = psd.diameters[k], b = psd.diameters[k + 1];
+    const double share = psd.passing_percent[k + 1] - psd.passing_percent[k];
+    const double weight =
+        psd.basis == "number" ? share : share * (1 / (a * a) - 1 / (b * b)) / (2 * (b - a));
+    cumulative[k + 1] = cumulative[k] + weight;
+  }
+  for (long i = 0; i < count; ++i) {
+    const double pick = rng.uniform() * cumulative.back();
+    size_t k = 0;
+    while (k + 1 < bins && cumulative[k + 1] <= pick) ++k;
+    const double a = psd.diameters[k], b = psd.diameters[k + 1];
+    const double u = rng.uniform();
+    if (psd.basis == "number") {
+      out.push_back(a + (b - a) * u);
+    } else {
+      const double ia = 1 / (a * a), ib = 1 / (b * b);
+      out.push_back(1 / std::sqrt(ia - u * (ia - ib)));
+    }
+  }
+  return out;
+}
+
+Sample build_sample(const ScenarioSpec& s, double bounding_per_d) {
+  Rng rng(static_cast<std::uint64_t>(s.run.seed));
+  const long count = eq6_grain_count(s);
+  std::vector<double> diameters = draw_diameters(s, rng, count);
+  // largest first: random sequential addition jams later with small grains filling gaps.
+  std::sort(diameters.begin(), diameters.end(), std::greater<>());
+  const double gate = s.sample.gate_position.value_or(s.sample.length);
+  const double width = s.flume.width;
+  double bounding_volume = 0;
+  for (double d : diameters) bounding_volume += 4.0 / 3.0 * std::numbers::pi * std::pow(bounding_per_d * d, 3);
+  // start at a bounding-sphere fraction of 0.25 (random addition jams near 0.38) and raise the
+  // roof whenever a grain finds no room.
+  double top = bounding_volume / (0.25 * gate * width);
+  const double biggest = bounding_per_d * diameters.front();
+  const double cell = 2 * biggest;
+  std::unordered_map<long long, std::vector<int>> grid;
+  auto key = [&](long long ix, long long iy, long long iz) { return (iz * 4096 + iy) * 4096 + ix; };
+  Sample sample;
+  sample.cloud_top = 0;
+  for (double d : diameters) {
+    const double b = bounding_per_d * d;
+    if (gate - 2 * b <= 0 || width - 2 * b <= 0)
+      throw ScenarioError(fmt::format("grains of {:g} m cannot be placed behind the gate at {:g} m",
+                                      d, gate), "sample.gate_position");
+    Vec3 x;
+    for (int attempt = 0;; ++attempt) {
+      if (attempt > 0 && attempt % 400 == 0) top *= 1.05;
+      if (attempt > 200000)
+        throw ScenarioError("the sample cannot be placed (no room found)", "sample.length");
+      x = Vec3(b + (gate - 2 * b) * rng.uniform(), b + (width - 2 * b) * rng.uniform(),
+               b + std::max(0.0, top - 2 * b) * rng.uniform());
+      const long long ix = std::floor(x.x() / cell), iy = std::floor(x.y() / cell), iz = std::floor(x.z() / cell);
+      bool free = true;
+      for (long long z = iz - 1; z <= iz + 1 && free; ++z)
+        for (long long y = iy - 1; y <= iy + 1 && free; ++y)
+          for (long long xx = ix - 1; xx <= ix + 1 && free; ++xx) {
+            auto it = grid.find(key(xx, y, z));
+            if (it == grid.end()) continue;
+            for (int other : it->second) {
+              const Grain& g = sample.grains[other];
+              const double reach = b + bounding_per_d * g.diameter;
+              if ((g.position - x).squaredNorm() < reach * reach) {
+                free = false;
+                break;
+              }
+            }
+          }
+      if (free) {
+        grid[key(ix, iy, iz)].push_back(static_cast<int>(sample.grains.size()));
+        break;
+      }
+    }
+    sample.grains.push_back({d, x, rng.orientation()});
+    sample.cloud_top = std::max(sample.cloud_top, x.z() + b);
+  }
+  return sample;
+}
+
+}  // namespace talus::scenario

@@ -1,0 +1,50 @@
+#pragma once
+// the sample of DESIGN 2: eq. 6 grain count, diameters from the grading, random
+// non-overlapping placement (by bounding sphere) behind the gate, random orientations.
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "engine/vec.h"
+#include "scenario/spec.h"
+
+namespace talus::scenario {
+
+// the scenario's random numbers, stable across platforms and standard libraries.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
+  Quat orientation();  // uniform over rotations (shoemake)
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+// D50 (m): grain.d50, else the table's 50 % passing by mass, else 0.015 m.
+double resolved_d50(const ScenarioSpec& spec);
+
+// eq. 6: round(V_t gamma_t / (V_s gamma_s)), V_s the D50 sphere.
+long eq6_grain_count(const ScenarioSpec& spec);
+
+// smallest and largest diameter the grading can give, m.
+std::pair<double, double> diameter_range(const ScenarioSpec& spec);
+
+std::vector<double> draw_diameters(const ScenarioSpec& spec, Rng& rng, long count);
+
+struct Grain {
+  double diameter;  // m
+  Vec3 position;    // m
+  Quat orientation;
+};
+
+struct Sample {
+  std::vector<Grain> grains;
+  double cloud_top;  // m, highest bounding-sphere top
+};
+
+// places the grains behind the gate, as tall as it needs (a placement cloud of bounding
+// spheres, solid fraction ~0.15); throws ScenarioError when they cannot be placed.
+Sample build_sample(const ScenarioSpec& spec, double bounding_radius_per_diameter);
+
+}  // namespace talus::scenario

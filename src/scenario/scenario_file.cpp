@@ -1,0 +1,84 @@
+#include "scenario/scenario_file.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace talus::scenario {
+namespace {
+
+std::string position(const std::string& name, const toml::source_region& where) {
+  return fmt::format("{}:{}:{}", name, where.begin.line, where.begin.column);
+}
+
+void unknown(const std::string& where, const std::string& key) {
+  throw ScenarioError(fmt::format("{}: unknown key '{}' (did you mean '{}'? `talus keys` lists them all)",
+                                  where, key, nearest_key(key)),
+                      key);
+}
+
+void apply_table(ScenarioSpec& spec, const toml::table& table, const std::string& prefix,
+                 const std::string& name) {
+  for (const auto& [leaf, node] : table) {
+    const std::string key = prefix.empty() ? std::string(leaf.str()) : prefix + "." + std::string(leaf.str());
+    const Key* known = find_key(key);
+    if (const toml::table* sub = node.as_table(); sub && !known) {
+      // a table is a section only if some key lives under it.
+      bool section = false;
+      for (const Key& k : scenario_keys()) section = section || k.name.rfind(key + ".", 0) == 0;
+      if (!section) unknown(position(name, node.source()), key);
+      apply_table(spec, *sub, key, name);
+      continue;
+    }
+    if (!known) unknown(position(name, node.source()), key);
+    set_key(spec, *known, node, position(name, node.source()));
+  }
+}
+
+}  // namespace
+
+void apply_override(ScenarioSpec& spec, const std::string& assignment) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ScenarioError(fmt::format("--set {}: expected key=value", assignment), assignment);
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  const Key* known = find_key(key);
+  const std::string where = "--set " + assignment;
+  if (!known) unknown(where, key);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + value);
+  } catch (const toml::parse_error&) {
+    // a bare word such as member: the value as a string.
+    parsed = toml::table{{"value", value}};
+  }
+  set_key(spec, *known, *parsed.get("value"), where);
+}
+
+ScenarioSpec parse_scenario(std::string_view text, const std::string& name,
+                            const std::vector<std::string>& overrides) {
+  toml::table table;
+  try {
+    table = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(fmt::format("{}: {}", position(name, e.source()), e.description()), "");
+  }
+  ScenarioSpec spec;
+  apply_table(spec, table, "", name);
+  for (const std::string& o : overrides) apply_override(spec, o);
+  validate(spec, overrides.empty() ? name : name + " with --set");
+  return spec;
+}
+
+ScenarioSpec load_scenario(const std::filesystem::path& file,
+                           const std::vector<std::string>& overrides) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError(fmt::format("{}: cannot read the scenario file", file.string()), "");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), file.string(), overrides);
+}
+
+}  // namespace talus::scenario

@@ -1,0 +1,12 @@
+#pragma once
+// a test's name from its resolved L, H and slope, in the ASCII form of DESIGN 2: "L44-H15-a40"
+// (L and H in whole cm, the slope in whole degrees).
+#include <string>
+
+#include "scenario/spec.h"
+
+namespace talus::scenario {
+
+std::string test_name(const ScenarioSpec& spec);
+
+}  // namespace talus::scenario
