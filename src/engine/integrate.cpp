@@ -15,29 +15,20 @@ Vec3 damped(const Vec3& force, const Vec3& velocity, double damping) {
   return out;
 }
 
-// exact flow of the free rotor about one principal axis for time tau: the body turns by
-// theta = tau pi_k / I_k about axis k and its body-frame momentum turns by -theta.
-void rotate_about_axis(Quat& q, Vec3& body_momentum, const Vec3& inertia, int axis, double tau) {
-  const double theta = tau * body_momentum[axis] / inertia[axis];
-  if (theta == 0) return;
-  const double c = std::cos(0.5 * theta), s = std::sin(0.5 * theta);
-  Vec3 imaginary = Vec3::Zero();
-  imaginary[axis] = s;
-  q = q * Quat(c, imaginary.x(), imaginary.y(), imaginary.z());
-  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-  const double ct = std::cos(theta), st = std::sin(theta);
-  const double pi_i = body_momentum[i], pi_j = body_momentum[j];
-  body_momentum[i] = ct * pi_i + st * pi_j;
-  body_momentum[j] = -st * pi_i + ct * pi_j;
+Quat axis_angle(const Vec3& unit_axis, double angle) {
+  const double s = std::sin(0.5 * angle);
+  return Quat(std::cos(0.5 * angle), s * unit_axis.x(), s * unit_axis.y(), s * unit_axis.z());
 }
 
 void free_rotor(Quat& q, const Vec3& momentum, const Vec3& inertia, double dt) {
-  Vec3 body = q.conjugate() * momentum;
-  rotate_about_axis(q, body, inertia, 2, 0.5 * dt);
-  rotate_about_axis(q, body, inertia, 1, 0.5 * dt);
-  rotate_about_axis(q, body, inertia, 0, dt);
-  rotate_about_axis(q, body, inertia, 1, 0.5 * dt);
-  rotate_about_axis(q, body, inertia, 2, 0.5 * dt);
+  const double size = momentum.norm();
+  if (size == 0) return;
+  // every template is a symmetric top about body z (members on one axis): the exact flow is a
+  // turn about L at |L| / I1 composed with a turn about the body axis at pi_3 (1/I3 - 1/I1).
+  const double axial = momentum.dot(q * Vec3::UnitZ());
+  const double spin = axial * (1 / inertia.z() - 1 / inertia.x()) * dt;
+  q = axis_angle(momentum / size, size / inertia.x() * dt) * q;
+  if (spin != 0) q = q * axis_angle(Vec3::UnitZ(), spin);
   q.normalize();
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // stages "integrate (first half)" and "integrate (second half)": velocity verlet for the
-// centre of mass; for the rotation, angular momentum kicks and a symplectic free-rotor drift of
-// the quaternion (NO_SQUISH splitting about the principal axes: 3, 2, 1, 2, 3). the contact law
+// centre of mass; for the rotation, angular momentum kicks and a free-rotor drift of the
+// quaternion, exact for the symmetric tops that all templates are (members on one axis; a
+// general template would need a splitting such as NO_SQUISH). the contact law
 // thus sees half-step velocities (an error first order in dt in the rebound, DESIGN 1).
 // numerical damping (settling only) scales each force component by 1 - d sign(f v), as yade's
 // NewtonIntegrator does.
