@@ -50,6 +50,11 @@ add_library(talus_runner
 target_compile_definitions(talus_runner PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(talus_runner PUBLIC talus_scenario nlohmann_json::nlohmann_json fmt::fmt)
 
+# analysis: the paper's data treatment of the recorded curves.
+add_library(talus_analysis
+  src/analysis/smoothing_spline.cpp)
+target_include_directories(talus_analysis PUBLIC src)
+
 add_executable(talus app/main.cpp)
 target_link_libraries(talus PRIVATE talus_runner CLI11::CLI11)
 

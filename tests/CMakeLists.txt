@@ -7,6 +7,13 @@ function(talus_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# suites that share one expensive run (a reduced flume) stay in one process.
+function(talus_suite name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ${TALUS_TEST_LIBS} GTest::gtest_main)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
 set(TALUS_TEST_LIBS talus_engine)
 talus_test(engine_tests
   engine/restitution_test.cpp
@@ -15,3 +22,15 @@ talus_test(engine_tests
   engine/integrate_test.cpp
   engine/neighbours_test.cpp
   engine/sensors_test.cpp)
+
+set(TALUS_TEST_LIBS talus_scenario)
+talus_test(scenario_tests
+  scenario/scenario_file_test.cpp
+  scenario/sample_test.cpp)
+target_compile_definitions(scenario_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+set(TALUS_TEST_LIBS talus_runner)
+talus_suite(runner_tests runner/flume_run_test.cpp)
+
+set(TALUS_TEST_LIBS talus_analysis)
+talus_test(analysis_tests analysis/smoothing_spline_test.cpp)

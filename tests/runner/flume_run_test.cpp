@@ -1,0 +1,144 @@
+// a reduced flume run end to end: the files it writes, and the wall impulse recorded in
+// wall_forces.csv against the grains' x-momentum balance, which catches sampling, binning and
+// time-stamp errors.
+#include "runner/flume_run.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "runner/output_files.h"
+#include "scenario/scenario_file.h"
+
+namespace talus::runner {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 10 x 4 cm of gravel (346 dyads), 0.4 m of flume, 0.5 s of flow.
+scenario::ScenarioSpec reduced_flume() {
+  return scenario::parse_scenario(R"(
+[flume]
+length = 0.4
+slope_deg = 40
+[sample]
+length = 0.10
+height = 0.04
+[settling]
+max_time = 0.3
+[run]
+flow_time = 0.5
+)", "reduced.toml");
+}
+
+std::vector<std::vector<double>> read_csv(const fs::path& file, std::string& header) {
+  std::ifstream in(file);
+  std::getline(in, header);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class ReducedFlume : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    out_ = fs::temp_directory_path() / "talus-reduced-flume";
+    fs::remove_all(out_);
+    RunOptions options;
+    options.out = out_;
+    result_ = new RunResult(run_flume(reduced_flume(), options));
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    fs::remove_all(out_);
+  }
+  static fs::path out_;
+  static RunResult* result_;
+};
+fs::path ReducedFlume::out_;
+RunResult* ReducedFlume::result_ = nullptr;
+
+TEST_F(ReducedFlume, WritesTheResultFiles) {
+  for (const char* name : {"wall_forces.csv", "energy.csv", "run.json", "timing.json"}) {
+    EXPECT_TRUE(fs::exists(out_ / name)) << name;
+    EXPECT_FALSE(fs::exists(out_ / (std::string(name) + ".part"))) << name;
+  }
+  std::string header;
+  const auto rows = read_csv(out_ / "wall_forces.csv", header);
+  EXPECT_EQ(header, "t,F1,F2,F3,F4,F5,F6,F_total,M");
+  ASSERT_EQ(rows.size(), 500u);
+  EXPECT_DOUBLE_EQ(rows.front()[0], 0.001);  // the end of the first interval
+  EXPECT_DOUBLE_EQ(rows.back()[0], 0.5);
+  std::ifstream run_file(out_ / "run.json");
+  const nlohmann::json run = nlohmann::json::parse(run_file);
+  EXPECT_EQ(run["test"], "L10-H4-a40");
+  EXPECT_EQ(run["grains"], 346);
+  EXPECT_EQ(run["spheres"], 692);
+  EXPECT_GT(run["settled_surface"]["max_m"].get<double>(), 0.02);
+}
+
+TEST_F(ReducedFlume, RecordedSegmentImpulseMatchesTheMomentumBalance) {
+  std::string header;
+  const auto rows = read_csv(out_ / "wall_forces.csv", header);
+  const double width = 0.30, interval = 0.001;
+  double segment_impulse = 0;  // N s: W * integral of sum F_i dt
+  for (const auto& r : rows) {
+    double sum = 0;
+    for (int i = 1; i <= 6; ++i) sum += r[i];
+    EXPECT_NEAR(sum, r[7], 1e-6 * std::max(1.0, std::abs(r[7])));  // F_total = sum F_i
+    segment_impulse += width * sum * interval;
+  }
+  // the end wall's push on the grains is minus what the segments record; everything else:
+  // d(sum m v_x) = gravity + base + sides + back + end.
+  const MomentumAccount& m = result_->momentum;
+  double others = m.gravity_impulse;
+  for (size_t w = 0; w < m.wall_impulse.size(); ++w)
+    if (m.wall_names[w] != "end") others += m.wall_impulse[w];
+  const double balance = others - (m.momentum_end - m.momentum_start);
+  EXPECT_GT(segment_impulse, 0.5);  // the flow did reach the wall: a real load
+  std::printf("segment impulse %.6f N s, momentum balance %.6f N s (%+.3f %%)\n", segment_impulse,
+              balance, 100 * (balance / segment_impulse - 1));
+  EXPECT_NEAR(segment_impulse, balance, 0.01 * segment_impulse);
+}
+
+TEST_F(ReducedFlume, BottomSegmentIsLoadedFirst) {
+  std::string header;
+  const auto rows = read_csv(out_ / "wall_forces.csv", header);
+  auto first_load = [&](int segment) {
+    for (const auto& r : rows)
+      if (r[segment] > 1.0) return r[0];
+    return 1e9;
+  };
+  EXPECT_LT(first_load(1), 1e9);
+  EXPECT_LT(first_load(1), first_load(2));
+}
+
+TEST(OutputFolder, RefusesForeignFoldersAndOldRunsWithoutForce) {
+  const fs::path dir = fs::temp_directory_path() / "talus-folder-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "notes.txt") << "mine";
+  EXPECT_THROW(prepare_output_folder(dir, true), OutputError);
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // nothing of the user's is touched
+  fs::remove_all(dir);
+  prepare_output_folder(dir, false);
+  std::ofstream(dir / "wall_forces.csv") << "old";
+  EXPECT_THROW(prepare_output_folder(dir, false), OutputError);
+  prepare_output_folder(dir, true);
+  EXPECT_FALSE(fs::exists(dir / "wall_forces.csv"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace talus::runner

@@ -1,0 +1,88 @@
+#include "scenario/scenario_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenario/test_name.h"
+
+namespace talus::scenario {
+namespace {
+
+std::string error_key(std::string_view text, const std::vector<std::string>& overrides = {}) {
+  try {
+    parse_scenario(text, "case.toml", overrides);
+  } catch (const ScenarioError& e) {
+    return e.key;
+  }
+  return "(no error)";
+}
+
+std::string error_message(std::string_view text, const std::vector<std::string>& overrides = {}) {
+  try {
+    parse_scenario(text, "case.toml", overrides);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ScenarioFile, PaperTestsResolveToTheirNames) {
+  const std::string dir = TALUS_SCENARIO_DIR;
+  EXPECT_EQ(test_name(load_scenario(dir + "/L34-H15-a45.toml")), "L34-H15-a45");
+  EXPECT_EQ(test_name(load_scenario(dir + "/L44-H15-a40.toml")), "L44-H15-a40");
+  EXPECT_EQ(test_name(load_scenario(dir + "/L44-H20-a40.toml")), "L44-H20-a40");
+  const ScenarioSpec s = load_scenario(dir + "/L44-H20-a40.toml");
+  EXPECT_DOUBLE_EQ(s.sample.height, 0.20);
+  EXPECT_DOUBLE_EQ(s.flume.length, 2.19);        // a default
+  EXPECT_DOUBLE_EQ(s.walls.end.friction_deg, 21);  // the paper's end wall
+}
+
+TEST(ScenarioFile, OverridesApplyInOrderAndNameTheTest) {
+  const ScenarioSpec s = parse_scenario("[sample]\nlength = 0.44\n", "case.toml",
+                                        {"sample.length=0.14", "flume.slope_deg=45",
+                                         "contact.damping_mass=member", "run.seed=7"});
+  EXPECT_EQ(test_name(s), "L14-H15-a45");
+  EXPECT_EQ(s.contact.damping_mass, "member");
+  EXPECT_EQ(s.run.seed, 7);
+}
+
+TEST(ScenarioFile, UnknownKeysAreErrorsWithTheNearestKey) {
+  EXPECT_EQ(error_key("[flume]\nslope = 40\n"), "flume.slope");
+  EXPECT_NE(error_message("[flume]\nslope = 40\n").find("flume.slope_deg"), std::string::npos);
+  EXPECT_NE(error_message("[flume]\nslope = 40\n").find("case.toml:2:"), std::string::npos);
+  EXPECT_EQ(error_key("", {"sample.lenght=0.3"}), "sample.lenght");
+  EXPECT_EQ(error_key("[nonsense]\nx = 1\n"), "nonsense");
+}
+
+TEST(ScenarioFile, WrongTypesAndRangesNameTheKey) {
+  EXPECT_EQ(error_key("[flume]\nslope_deg = \"steep\"\n"), "flume.slope_deg");
+  EXPECT_EQ(error_key("[flume]\nslope_deg = 90\n"), "flume.slope_deg");
+  EXPECT_EQ(error_key("[contact]\nrestitution = 0\n"), "contact.restitution");
+  EXPECT_EQ(error_key("[contact]\nrestitution = 1.5\n"), "contact.restitution");
+  EXPECT_EQ(error_key("[contact]\ndamping_mass = \"wall\"\n"), "contact.damping_mass");
+  EXPECT_EQ(error_key("[sample]\nlength = -0.1\n"), "sample.length");
+  EXPECT_EQ(error_key("[grain]\nd_min = 0.03\n"), "grain.d_min");
+  EXPECT_EQ(error_key("[sample]\ngate_position = 3.0\n"), "sample.gate_position");
+  EXPECT_EQ(error_key("", {"run.seed=1.5"}), "run.seed");
+  EXPECT_NE(error_message("[flume]\nslope_deg = 90\n").find("[0, 90)"), std::string::npos);
+}
+
+TEST(ScenarioFile, SyntaxErrorsAndDuplicatesGiveLineAndColumn) {
+  EXPECT_NE(error_message("[flume]\nslope_deg = = 4\n").find("case.toml:2:"), std::string::npos);
+  EXPECT_NE(error_message("[flume]\nslope_deg = 40\nslope_deg = 41\n").find("case.toml:3:"),
+            std::string::npos);
+}
+
+TEST(ScenarioFile, GradingTableMustBeAValidCurve) {
+  EXPECT_EQ(error_key("[grain.psd]\ndiameters = [0.01, 0.02]\npassing_percent = [0, 50, 100]\n"),
+            "grain.psd.diameters");
+  EXPECT_EQ(error_key("[grain.psd]\ndiameters = [0.01, 0.02]\npassing_percent = [10, 100]\n"),
+            "grain.psd.passing_percent");
+  const ScenarioSpec s = parse_scenario(
+      "[grain.psd]\nbasis = \"mass\"\ndiameters = [0.01, 0.02]\npassing_percent = [0, 100]\n", "x");
+  EXPECT_EQ(s.grain.psd.basis, "mass");
+}
+
+}  // namespace
+}  // namespace talus::scenario

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# the tests with all their set-up: install what is missing, build, run every test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/build.sh
+# one test at a time: each uses all cores through openmp, and two at once would fight.
+ctest --test-dir build --output-on-failure
