@@ -31,6 +31,13 @@ target_compile_definitions(scenario_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_
 
 set(TALUS_TEST_LIBS talus_runner)
 talus_suite(runner_tests runner/flume_run_test.cpp)
+talus_suite(determinism_tests runner/determinism_test.cpp)
 
 set(TALUS_TEST_LIBS talus_analysis)
 talus_test(analysis_tests analysis/smoothing_spline_test.cpp)
+
+# the command line, through the real binary.
+set(TALUS_TEST_LIBS "")
+talus_test(app_tests app/bad_input_test.cpp)
+target_compile_definitions(app_tests PRIVATE TALUS_BINARY="$<TARGET_FILE:talus>")
+add_dependencies(app_tests talus)

@@ -55,6 +55,10 @@ nlohmann::json surface_profile(const State& s, double gate) {
           {"max_m", *std::max_element(top.begin(), top.end())}};
 }
 
+// the flow-thickness window of the paper: grains 0.40-0.50 m upstream of the wall, every 5 ms.
+constexpr double window_upstream_far = 0.50, window_upstream_near = 0.40;  // m
+constexpr double window_interval = 0.005;                                  // s
+
 std::string row(double t, const std::vector<double>& values) {
   std::string out = fmt::format("{:.9g}", t);
   for (double v : values) out += fmt::format(",{:.9g}", v);
@@ -66,7 +70,6 @@ std::string row(double t, const std::vector<double>& values) {
 RunResult run_flume(const ScenarioSpec& spec, const RunOptions& options) {
   const auto run_start = Clock::now();
   std::ostream* log = options.log;
-  prepare_output_folder(options.out, options.force);
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const int threads = omp_get_max_threads();
 
@@ -106,6 +109,8 @@ RunResult run_flume(const ScenarioSpec& spec, const RunOptions& options) {
         result.sample_mass / eq6_mass, step.dt, step.steps_per_interval,
         spec.run.sampling_interval, step.margin(), threads);
   }
+  // only now, with the sample built, is the folder touched: bad input leaves nothing behind.
+  prepare_output_folder(options.out, options.force);
   const double setup_seconds = seconds_since(run_start);
 
   // settling: against the closed gate, walls raised to hold the cloud, numerical damping.
@@ -149,6 +154,11 @@ RunResult run_flume(const ScenarioSpec& spec, const RunOptions& options) {
 
   PartFile forces(options.out / "wall_forces.csv");
   PartFile energy(options.out / "energy.csv");
+  PartFile window(options.out / "flow_window.csv");
+  window.stream() << "t,grain,z,v_x\n";
+  const long long window_every = std::max(1LL, std::llround(window_interval / spec.run.sampling_interval));
+  const double window_far = spec.flume.length - window_upstream_far;
+  const double window_near = spec.flume.length - window_upstream_near;
   std::string header = "t";
   for (int i = 1; i <= segments; ++i) header += fmt::format(",F{}", i);
   forces.stream() << header << ",F_total,M\n";
@@ -174,6 +184,14 @@ RunResult run_flume(const ScenarioSpec& spec, const RunOptions& options) {
     sums.reset(state.walls);
     const KineticEnergy e = kinetic_energy(state);
     energy.stream() << row(t, {e.translational, e.rotational});
+    if (k % window_every == 0) {
+      for (size_t i = 0; i < state.bodies.size(); ++i) {
+        const Vec3& x = state.bodies.position[i];
+        if (x.x() >= window_far && x.x() <= window_near)
+          window.stream() << fmt::format("{:.9g},{},{:.6g},{:.6g}\n", t, i, x.z(),
+                                         state.bodies.velocity[i].x());
+      }
+    }
     result.peak_total = std::max(result.peak_total, total);
     result.final_total = total;
     flow.update(t, state.step - settle_steps);
@@ -189,6 +207,7 @@ RunResult run_flume(const ScenarioSpec& spec, const RunOptions& options) {
   const auto output_start = Clock::now();
   forces.finish();
   energy.finish();
+  window.finish();
   nlohmann::json run = {
       {"talus_version", TALUS_VERSION},
       {"test", result.test_name},

@@ -1,7 +1,8 @@
 #pragma once
 // a flume test from a validated scenario: build the sample, settle it against the closed gate,
 // remove the gate at t = 0, let it flow, and write the results folder:
-//   wall_forces.csv, energy.csv, run.json (reproducible), timing.json (this machine's clock).
+//   wall_forces.csv, energy.csv, flow_window.csv (grains 0.40-0.50 m upstream of the wall every
+//   5 ms: t, grain, z, v_x), run.json (reproducible), timing.json (this machine's clock).
 #include <filesystem>
 #include <ostream>
 #include <string>

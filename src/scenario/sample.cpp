@@ -133,13 +133,17 @@ Sample build_sample(const ScenarioSpec& s, double bounding_per_d) {
   for (double d : diameters) {
     const double b = bounding_per_d * d;
     if (gate - 2 * b <= 0 || width - 2 * b <= 0)
-      throw ScenarioError(fmt::format("grains of {:g} m cannot be placed behind the gate at {:g} m",
-                                      d, gate), "sample.gate_position");
+      throw ScenarioError(
+          fmt::format("sample.gate_position: grains of {:g} m (bounding diameter {:g} m) cannot be "
+                      "placed between the back wall and the gate at x = {:g} m",
+                      d, 2 * b, gate),
+          "sample.gate_position");
     Vec3 x;
     for (int attempt = 0;; ++attempt) {
       if (attempt > 0 && attempt % 400 == 0) top *= 1.05;
       if (attempt > 200000)
-        throw ScenarioError("the sample cannot be placed (no room found)", "sample.length");
+        throw ScenarioError("sample.length: the sample cannot be placed (no room found)",
+                            "sample.length");
       x = Vec3(b + (gate - 2 * b) * rng.uniform(), b + (width - 2 * b) * rng.uniform(),
                b + std::max(0.0, top - 2 * b) * rng.uniform());
       const long long ix = std::floor(x.x() / cell), iy = std::floor(x.y() / cell), iz = std::floor(x.z() / cell);

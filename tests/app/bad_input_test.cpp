@@ -1,0 +1,147 @@
+// bad scenarios and command lines through the real binary: exit code 2, a message naming the
+// key (or flag, or folder), and nothing written.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code;
+  std::string output;
+};
+
+Outcome talus(const std::string& arguments) {
+  const std::string command = std::string(TALUS_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), output};
+}
+
+const fs::path work = fs::temp_directory_path() / "talus-bad-input";
+
+struct BadScenario {
+  const char* text;
+  const char* named;  // what the message must name
+};
+
+// each: a scenario file that must be refused before anything is written.
+const BadScenario bad_scenarios[] = {
+    {"[flume\nslope_deg = 40\n", "case.toml:1:"},                 // syntax
+    {"[flume]\nslope_deg = 40\nslope_deg = 41\n", "case.toml:3:"},  // duplicate key
+    {"[flume]\nslope = 40\n", "flume.slope_deg"},                 // unknown, nearest suggested
+    {"[flume]\nslope = 40\n", "case.toml:2:"},
+    {"[nonsense]\nx = 1\n", "nonsense"},
+    {"[flume]\nslope_deg = \"steep\"\n", "flume.slope_deg"},      // wrong type
+    {"[flume]\nslope_deg = 90\n", "flume.slope_deg"},             // out of [0, 90)
+    {"[flume]\nslope_deg = -5\n", "flume.slope_deg"},
+    {"[contact]\nrestitution = 0\n", "contact.restitution"},      // out of (0, 1]
+    {"[contact]\nrestitution = 1.2\n", "contact.restitution"},
+    {"[contact]\ndamping_mass = \"wall\"\n", "contact.damping_mass"},
+    {"[contact]\nkt_over_kn = 0\n", "contact.kt_over_kn"},
+    {"[grain]\nshape = \"cube\"\n", "grain.shape"},
+    {"[grain]\nfriction_deg = 95\n", "grain.friction_deg"},
+    {"[grain]\nyoung_modulus = 0\n", "grain.young_modulus"},
+    {"[grain]\nd_min = 0.03\n", "grain.d_min"},                   // d_min > d_max
+    {"[grain]\nd_max = 0.31\n", "grain.d_max"},                   // cannot fit
+    {"[grain.psd]\ndiameters = [0.01, 0.02]\npassing_percent = [0, 50, 100]\n", "grain.psd.diameters"},
+    {"[grain.psd]\ndiameters = [0.01, 0.02]\npassing_percent = [0, 90]\n", "grain.psd.passing_percent"},
+    {"[walls.base]\nfriction_deg = 90\n", "walls.base.friction_deg"},
+    {"[walls]\nyoung_modulus = -1e9\n", "walls.young_modulus"},
+    {"[sample]\nlength = 0\n", "sample.length"},
+    {"[sample]\nheight = -0.1\n", "sample.height"},
+    {"[sample]\nheight = 0.5\n", "sample.height"},                // taller than the flume
+    {"[sample]\nlength = 2.5\n", "sample.length"},                // gate outside the flume
+    {"[sample]\ngate_position = 2.5\n", "sample.gate_position"},
+    {"[sample]\ngate_position = 0.021\n", "sample.gate_position"},  // cannot be placed
+    {"[flume]\nsegment_count = 0\n", "flume.segment_count"},
+    {"[flume]\nsegment_count = 10\n", "flume.segment_count"},     // taller than the end wall
+    {"[run]\nflow_time = 0\n", "run.flow_time"},
+    {"[run]\nsampling_interval = -0.001\n", "run.sampling_interval"},
+    {"[run]\ndt_factor = 0\n", "run.dt_factor"},
+    {"[run]\nseed = -1\n", "run.seed"},
+    {"[settling]\ndamping = 1\n", "settling.damping"},
+    {"[settling]\nmax_time = 0\n", "settling.max_time"},
+};
+
+class BadScenarioFile : public ::testing::TestWithParam<BadScenario> {};
+
+TEST_P(BadScenarioFile, IsRefusedNamingTheKeyAndWritesNothing) {
+  fs::create_directories(work);
+  const fs::path file = work / "case.toml";
+  std::ofstream(file) << GetParam().text;
+  const fs::path out = work / "out";
+  fs::remove_all(out);
+  const Outcome r = talus("run " + file.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(GetParam().named), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadScenarioFile, ::testing::ValuesIn(bad_scenarios));
+
+struct BadCommand {
+  const char* arguments;  // after "run <good scenario> --out <out>"
+  const char* named;
+};
+
+const BadCommand bad_commands[] = {
+    {"--set flume.slope=40", "flume.slope_deg"},
+    {"--set flume.slope_deg=steep", "flume.slope_deg"},
+    {"--set flume.slope_deg", "flume.slope_deg"},  // no value
+    {"--set run.seed=1.5", "run.seed"},
+    {"--set contact.damping_mass=heavy", "contact.damping_mass"},
+    {"--threads 0", "--threads"},
+};
+
+class BadCommandLine : public ::testing::TestWithParam<BadCommand> {};
+
+TEST_P(BadCommandLine, IsRefusedNamingTheFlagOrKey) {
+  fs::create_directories(work);
+  const fs::path file = work / "good.toml";
+  std::ofstream(file) << "[sample]\nlength = 0.1\n";
+  const fs::path out = work / "out";
+  fs::remove_all(out);
+  const Outcome r =
+      talus("run " + file.string() + " --out " + out.string() + " " + GetParam().arguments);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(GetParam().named), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadCommandLine, ::testing::ValuesIn(bad_commands));
+
+TEST(BadOutputFolder, ForeignFolderIsRefusedEvenWithForce) {
+  const fs::path out = work / "foreign";
+  fs::create_directories(out);
+  std::ofstream(out / "thesis.tex") << "mine";
+  std::ofstream(work / "good.toml") << "[sample]\nlength = 0.1\n";
+  const Outcome r = talus("run " + (work / "good.toml").string() + " --out " + out.string() + " --force");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out / "thesis.tex"));
+}
+
+TEST(BadOutputFolder, UnwritableFolderIsRefused) {
+  std::ofstream(work / "good.toml") << "[sample]\nlength = 0.1\n";
+  const Outcome r = talus("run " + (work / "good.toml").string() + " --out /proc/talus-out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/proc/talus-out"), std::string::npos) << r.output;
+}
+
+TEST(BadOutputFolder, MissingScenarioFileIsNamed) {
+  const Outcome r = talus("run " + (work / "absent.toml").string() + " --out " + (work / "o").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("absent.toml"), std::string::npos) << r.output;
+}
+
+}  // namespace
