@@ -58,6 +58,8 @@ target_include_directories(talus_analysis PUBLIC src)
 add_executable(talus app/main.cpp)
 target_link_libraries(talus PRIVATE talus_runner CLI11::CLI11)
 
+add_subdirectory(bench)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -20,10 +20,4 @@ void integrate_second_half(State& state, double dt, double numerical_damping);
 // member positions and velocities from the body pose (after a pose is set by hand).
 void place_members(State& state);
 
-// the flume-frame angular velocity of a body from its momentum: R I^-1 R^T L.
-inline Vec3 angular_velocity_of(const Quat& q, const Vec3& inertia, const Vec3& momentum) {
-  const Vec3 body = q.conjugate() * momentum;
-  return q * Vec3(body.x() / inertia.x(), body.y() / inertia.y(), body.z() / inertia.z());
-}
-
 }  // namespace talus

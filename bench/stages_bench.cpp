@@ -1,0 +1,95 @@
+// micro-benchmarks of each stage of the step on a heap of dyads in a box, in the state a flume
+// sample reaches after settling: run `build/bench/stages_bench`.
+#include <benchmark/benchmark.h>
+
+#include "engine/gather.h"
+#include "engine/integrate.h"
+#include "engine/neighbours.h"
+#include "engine/world.h"
+#include "scenario/flume.h"
+#include "scenario/sample.h"
+
+namespace {
+
+using namespace talus;
+
+// a 0.20 x 0.10 sample (1,730 dyads) settled for 0.4 s behind the gate: a dense heap.
+World& settled_heap() {
+  static World* world = [] {
+    scenario::ScenarioSpec spec;
+    spec.sample.length = 0.20;
+    spec.sample.height = 0.10;
+    auto* w = new World(scenario::flume_model(spec));
+    const auto sample = scenario::build_sample(spec, w->model().shapes[0].bounding_radius);
+    for (const auto& g : sample.grains) {
+      BodyPose pose;
+      pose.position = g.position;
+      pose.orientation = g.orientation;
+      w->add_body(0, g.diameter, pose);
+    }
+    w->set_walls(scenario::settling_walls(spec, sample.cloud_top + 0.05));
+    w->set_time_step(4e-6);
+    w->set_numerical_damping(0.3);
+    for (int i = 0; i < 100000; ++i) w->step();
+    return w;
+  }();
+  return *world;
+}
+
+void per_sphere(benchmark::State& state, const World& world) {
+  state.counters["ns_per_sphere"] = benchmark::Counter(
+      static_cast<double>(world.state().spheres.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_step(benchmark::State& state) {
+  World& world = settled_heap();
+  for (auto _ : state) world.step();
+  per_sphere(state, world);
+}
+void BM_integrate_first_half(benchmark::State& state) {
+  World& world = settled_heap();
+  // a real dt so the rotor does its work; the heap drifts by < 3 cm over the iterations.
+  for (auto _ : state) integrate_first_half(world.state(), world.time_step(), 0.0);
+  per_sphere(state, world);
+}
+void BM_integrate_second_half(benchmark::State& state) {
+  World& world = settled_heap();
+  for (auto _ : state) integrate_second_half(world.state(), world.time_step(), 0.0);
+  per_sphere(state, world);
+}
+void BM_neighbour_rebuild(benchmark::State& state) {
+  World& world = settled_heap();
+  for (auto _ : state) refresh_neighbours(world.state(), world.model().skin);
+  per_sphere(state, world);
+}
+void BM_sphere_sphere(benchmark::State& state) {
+  World& world = settled_heap();
+  for (auto _ : state) sphere_sphere_forces(world.state(), world.law(), 0.0);
+  per_sphere(state, world);
+}
+void BM_sphere_wall(benchmark::State& state) {
+  World& world = settled_heap();
+  for (auto _ : state) sphere_wall_forces(world.state(), world.law(), 0.0);
+  per_sphere(state, world);
+}
+void BM_gather(benchmark::State& state) {
+  World& world = settled_heap();
+  for (auto _ : state) {
+    gather_sphere_forces(world.state());
+    gather_body_forces(world.state(), world.model().gravity);
+  }
+  per_sphere(state, world);
+}
+
+BENCHMARK(BM_step);
+BENCHMARK(BM_integrate_first_half);
+BENCHMARK(BM_integrate_second_half);
+BENCHMARK(BM_neighbour_rebuild);
+BENCHMARK(BM_sphere_sphere);
+BENCHMARK(BM_sphere_wall);
+BENCHMARK(BM_gather);
+
+}  // namespace
+
+BENCHMARK_MAIN();
