@@ -25,6 +25,7 @@ add_library(talus_engine
   src/engine/restitution.cpp
   src/engine/neighbours.cpp
   src/engine/contacts.cpp
+  src/engine/divergence.cpp
   src/engine/gather.cpp
   src/engine/integrate.cpp
   src/engine/sensors.cpp

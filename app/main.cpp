@@ -11,8 +11,10 @@
 
 namespace {
 
-// exit codes: 0 done, 1 failure inside the run, 2 bad input (scenario, flags, output folder).
+// exit codes: 0 done, 1 failure inside the run, 2 bad input (scenario, flags, output folder),
+// 3 stopped by the divergence guard.
 constexpr int bad_input = 2;
+constexpr int diverged = 3;
 
 int run_command(const std::string& scenario_file, const std::vector<std::string>& overrides,
                 const talus::runner::RunOptions& options) {
@@ -25,6 +27,9 @@ int run_command(const std::string& scenario_file, const std::vector<std::string>
   }
   try {
     talus::runner::run_flume(spec, options);
+  } catch (const talus::runner::DivergenceError& e) {
+    std::cerr << "talus: " << e.what() << "\n";
+    return diverged;
   } catch (const talus::runner::OutputError& e) {
     std::cerr << "talus: " << e.what() << "\n";
     return bad_input;

@@ -21,7 +21,8 @@ talus_test(engine_tests
   engine/contacts_test.cpp
   engine/integrate_test.cpp
   engine/neighbours_test.cpp
-  engine/sensors_test.cpp)
+  engine/sensors_test.cpp
+  engine/divergence_test.cpp)
 
 set(TALUS_TEST_LIBS talus_scenario)
 talus_test(scenario_tests

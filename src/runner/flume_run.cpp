@@ -8,6 +8,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "engine/divergence.h"
 #include "engine/time_step.h"
 #include "engine/world.h"
 #include "runner/output_files.h"
@@ -58,6 +59,19 @@ nlohmann::json surface_profile(const State& s, double gate) {
 // the flow-thickness window of the paper: grains 0.40-0.50 m upstream of the wall, every 5 ms.
 constexpr double window_upstream_far = 0.50, window_upstream_near = 0.40;  // m
 constexpr double window_interval = 0.005;                                  // s
+
+// overlaps beyond this share of the smaller radius stop the run: impacts at 4 m/s reach ~3 %.
+constexpr double overlap_limit = 0.2;
+
+// when: "t = 0.1234 s" in the flow, "0.1234 s into settling" before it.
+void guard(const State& state, const std::string& when, const scenario::ScenarioSpec& spec) {
+  const Divergence d = check_divergence(state, overlap_limit);
+  if (!d.found) return;
+  throw DivergenceError(fmt::format(
+      "diverged at {}: {}; rerun with a smaller time step (e.g. --set run.dt_factor={:g}) or "
+      "check the stiffness keys", when,
+      d.what, spec.run.dt_factor / 4));
+}
 
 std::string row(double t, const std::vector<double>& values) {
   std::string out = fmt::format("{:.9g}", t);
@@ -128,6 +142,7 @@ RunResult run_flume(const ScenarioSpec& spec, const RunOptions& options) {
   while (settle_intervals < max_settle_intervals) {
     for (long s = 0; s < step.steps_per_interval; ++s) world.step();
     ++settle_intervals;
+    guard(state, fmt::format("{:.4f} s into settling", settle_intervals * spec.run.sampling_interval), spec);
     settle_speed = fastest_speed(state);
     settling.update(settle_intervals * spec.run.sampling_interval, state.step);
     if (settle_intervals * spec.run.sampling_interval > fall_time &&
@@ -170,6 +185,7 @@ RunResult run_flume(const ScenarioSpec& spec, const RunOptions& options) {
     for (long s = 0; s < step.steps_per_interval; ++s) world.step();
     SensorSums& sums = world.sensors();
     const double t = k * spec.run.sampling_interval;
+    guard(state, fmt::format("t = {:.4f} s", t), spec);
     double total = 0, moment = 0;
     for (int i = 0; i < segments; ++i) {
       values[i] = sums.bin_load[scenario::end_wall][i] / (sums.steps * spec.flume.width);

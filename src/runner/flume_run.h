@@ -5,6 +5,7 @@
 //   5 ms: t, grain, z, v_x), run.json (reproducible), timing.json (this machine's clock).
 #include <filesystem>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,12 @@ struct RunResult {
   double peak_total = 0;   // N/m, largest raw F_total row
   double final_total = 0;  // N/m, last row
   MomentumAccount momentum;
+};
+
+// the run stopped by the divergence guard (exit code 3): the message names the body, the
+// time and a safe time-step factor; the outputs stay as .part files.
+struct DivergenceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 RunResult run_flume(const scenario::ScenarioSpec& spec, const RunOptions& options);

@@ -145,3 +145,23 @@ TEST(BadOutputFolder, MissingScenarioFileIsNamed) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DivergenceGuard, StopsWithExitCode3NamingTheBodyAndASafeStep) {
+  // grains a million times softer: overlaps grow far beyond a fifth of a radius while settling.
+  fs::create_directories(work);
+  std::ofstream(work / "soft.toml") << "[sample]\nlength = 0.1\nheight = 0.04\n[grain]\nyoung_modulus = 100\n"
+                                       "[walls]\nyoung_modulus = 1e9\n";
+  const fs::path out = work / "soft-out";
+  fs::remove_all(out);
+  const Outcome r = talus("run " + (work / "soft.toml").string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("diverged at"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("body "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("run.dt_factor="), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "wall_forces.csv"));  // nothing under a final name
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -1,0 +1,21 @@
+#pragma once
+// the divergence guard: a non-finite pose or velocity, or an overlap beyond a fraction of the
+// smaller radius, means the step is too large for the contacts (or the input is wrong).
+// cost: one pass over bodies and pairs; the runner calls it once per sampling interval.
+#include <string>
+
+#include "engine/state.h"
+
+namespace talus {
+
+struct Divergence {
+  bool found = false;
+  Index body = 0;           // the body at fault (its stable id)
+  double overlap_ratio = 0; // overlap / smaller radius, when an overlap is the cause
+  std::string what;         // a sentence naming the body and the cause
+};
+
+// overlap_limit: the largest accepted overlap / smaller radius (e.g. 0.2).
+Divergence check_divergence(const State& state, double overlap_limit);
+
+}  // namespace talus
