@@ -45,6 +45,7 @@ target_link_libraries(talus_scenario PUBLIC talus_engine PkgConfig::TOMLPP fmt::
 
 # runner: the phases of a flume test and the files they write.
 add_library(talus_runner
+  src/runner/checkpoint.cpp
   src/runner/flume_run.cpp
   src/runner/output_files.cpp
   src/runner/progress.cpp)
@@ -53,11 +54,20 @@ target_link_libraries(talus_runner PUBLIC talus_scenario nlohmann_json::nlohmann
 
 # analysis: the paper's data treatment of the recorded curves.
 add_library(talus_analysis
-  src/analysis/smoothing_spline.cpp)
+  src/analysis/smoothing_spline.cpp
+  src/analysis/csv_table.cpp
+  src/analysis/impact_metrics.cpp
+  src/analysis/flow_state.cpp
+  src/analysis/paper_comparison.cpp
+  src/analysis/python.cpp
+  src/analysis/report.cpp)
 target_include_directories(talus_analysis PUBLIC src)
+target_link_libraries(talus_analysis PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
+# where tools/plot_report.py and data/paper-values.json live (TALUS_SHARE_DIR overrides).
+target_compile_definitions(talus_analysis PUBLIC TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(talus app/main.cpp)
-target_link_libraries(talus PRIVATE talus_runner CLI11::CLI11)
+target_link_libraries(talus PRIVATE talus_runner talus_analysis CLI11::CLI11)
 
 add_subdirectory(bench)
 

@@ -2,8 +2,13 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 
+#include "analysis/csv_table.h"
+#include "analysis/python.h"
+#include "analysis/report.h"
+#include "runner/checkpoint.h"
 #include "runner/flume_run.h"
 #include "runner/output_files.h"
 #include "scenario/keys.h"
@@ -11,10 +16,61 @@
 
 namespace {
 
-// exit codes: 0 done, 1 failure inside the run, 2 bad input (scenario, flags, output folder),
-// 3 stopped by the divergence guard.
+// exit codes: 0 done, 1 failure inside the run, 2 bad input (scenario, flags, output folder,
+// checkpoint), 3 stopped by the divergence guard, 128 + signal after SIGINT / SIGTERM.
 constexpr int bad_input = 2;
 constexpr int diverged = 3;
+
+// runs `work` and turns the run's failures into messages and exit codes.
+template <class Work>
+int guarded(const std::string& source, Work work) {
+  try {
+    work();
+  } catch (const talus::runner::Interrupted& e) {
+    std::cerr << "talus: stopped by signal " << e.signal << "; a checkpoint was written: "
+              << "`talus resume` continues\n";
+    return 128 + e.signal;
+  } catch (const talus::runner::CheckpointError& e) {
+    std::cerr << "talus: " << e.what() << "\n";
+    return bad_input;
+  } catch (const talus::runner::DivergenceError& e) {
+    std::cerr << "talus: " << e.what() << "\n";
+    return diverged;
+  } catch (const talus::runner::OutputError& e) {
+    std::cerr << "talus: " << e.what() << "\n";
+    return bad_input;
+  } catch (const talus::scenario::ScenarioError& e) {
+    std::cerr << "talus: " << source << ": " << e.what() << "\n";
+    return bad_input;
+  }
+  return 0;
+}
+
+// the analysis of a finished run: a missing plotting interpreter leaves the numbers and says
+// how to draw the figures later.
+void report_after_run(const std::filesystem::path& dir) {
+  try {
+    talus::analysis::write_report(dir);
+    std::cout << "  report: " << (dir / "report.html").string() << "\n";
+  } catch (const talus::analysis::PythonError& e) {
+    std::cerr << "talus: figures not drawn: " << e.what() << "; then run `talus report "
+              << dir.string() << "`\n";
+  }
+}
+
+int report_command(const std::string& dir, const talus::analysis::ReportOptions& options) {
+  try {
+    talus::analysis::write_report(dir, options);
+    std::cout << "report: " << (std::filesystem::path(dir) / "report.html").string() << "\n";
+  } catch (const talus::analysis::InputError& e) {
+    std::cerr << "talus: " << e.what() << "\n";
+    return bad_input;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "talus: " << e.what() << "\n";
+    return bad_input;
+  }
+  return 0;
+}
 
 int run_command(const std::string& scenario_file, const std::vector<std::string>& overrides,
                 const talus::runner::RunOptions& options) {
@@ -25,19 +81,10 @@ int run_command(const std::string& scenario_file, const std::vector<std::string>
     std::cerr << "talus: " << e.what() << "\n";
     return bad_input;
   }
-  try {
+  return guarded(scenario_file, [&] {
     talus::runner::run_flume(spec, options);
-  } catch (const talus::runner::DivergenceError& e) {
-    std::cerr << "talus: " << e.what() << "\n";
-    return diverged;
-  } catch (const talus::runner::OutputError& e) {
-    std::cerr << "talus: " << e.what() << "\n";
-    return bad_input;
-  } catch (const talus::scenario::ScenarioError& e) {
-    std::cerr << "talus: " << scenario_file << ": " << e.what() << "\n";
-    return bad_input;
-  }
-  return 0;
+    report_after_run(options.out);
+  });
 }
 
 }  // namespace
@@ -58,6 +105,33 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides, "override a scenario key: --set flume.slope_deg=45")
       ->take_all();
   run->add_flag("--force", options.force, "replace a previous talus run in --out");
+  run->add_option("--checkpoint-every", options.checkpoint_every,
+                  "write DIR/checkpoint.bin every T simulated seconds")
+      ->check(CLI::PositiveNumber);
+
+  std::string resume_dir;
+  auto* resume = app.add_subcommand("resume", "continue an interrupted run from its checkpoint");
+  resume->add_option("dir", resume_dir, "results folder of the interrupted run")->required();
+  resume->add_option("--threads", options.threads, "threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  resume->add_option("--checkpoint-every", options.checkpoint_every,
+                     "write DIR/checkpoint.bin every T simulated seconds")
+      ->check(CLI::PositiveNumber);
+
+  std::string report_dir, compare_dir;
+  talus::analysis::ReportOptions report;
+  auto* report_app =
+      app.add_subcommand("report", "analyse a results folder: summary.json, figures, report.html");
+  report_app->add_option("dir", report_dir, "results folder")->required();
+  report_app->add_option("--compare", compare_dir, "a second results folder to overlay");
+  report_app->add_option("--lambda", report.lambda_s3, "smoothing parameter (s^3) for every curve")
+      ->check(CLI::NonNegativeNumber);
+  report_app->add_option("--df", report.degrees_of_freedom, "effective degrees of freedom instead");
+  report_app->add_option("--residual-window", report.residual_window_s,
+                         "s at the end over which the residual is averaged")
+      ->check(CLI::PositiveNumber);
+  report_app->add_option("--flow-time", report.flow_state_time_s,
+                         "s: flow state at this time instead of the total-force peak");
 
   app.add_subcommand("keys", "print every scenario key with its default, unit and range");
 
@@ -70,9 +144,21 @@ int main(int argc, char** argv) {
     std::cout << talus::scenario::defaults_toml();
     return 0;
   }
-  options.out = out;
   options.log = &std::cout;
+  talus::runner::install_signal_handlers();
   try {
+    if (app.got_subcommand("resume")) {
+      options.out = resume_dir;
+      return guarded(resume_dir, [&] {
+        talus::runner::resume_flume(options);
+        report_after_run(options.out);
+      });
+    }
+    if (app.got_subcommand("report")) {
+      if (!compare_dir.empty()) report.compare_dir = compare_dir;
+      return report_command(report_dir, report);
+    }
+    options.out = out;
     return run_command(scenario_file, overrides, options);
   } catch (const std::exception& e) {
     std::cerr << "talus: " << e.what() << "\n";

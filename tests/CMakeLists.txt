@@ -35,10 +35,19 @@ talus_suite(runner_tests runner/flume_run_test.cpp)
 talus_suite(determinism_tests runner/determinism_test.cpp)
 
 set(TALUS_TEST_LIBS talus_analysis)
-talus_test(analysis_tests analysis/smoothing_spline_test.cpp)
+talus_test(analysis_tests
+  analysis/smoothing_spline_test.cpp
+  analysis/impact_metrics_test.cpp
+  analysis/flow_state_test.cpp
+  analysis/paper_comparison_test.cpp
+  analysis/report_test.cpp)
 
 # the command line, through the real binary.
 set(TALUS_TEST_LIBS "")
 talus_test(app_tests app/bad_input_test.cpp)
 target_compile_definitions(app_tests PRIVATE TALUS_BINARY="$<TARGET_FILE:talus>")
 add_dependencies(app_tests talus)
+set(TALUS_TEST_LIBS nlohmann_json::nlohmann_json)
+talus_suite(restart_tests app/restart_test.cpp)
+target_compile_definitions(restart_tests PRIVATE TALUS_BINARY="$<TARGET_FILE:talus>")
+add_dependencies(restart_tests talus)

@@ -5,4 +5,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
+# plotting needs matplotlib: debian's interpreter has it (the default python3 here may not).
+export TALUS_PYTHON="${TALUS_PYTHON:-/usr/bin/python3}"
 exec build/talus run scenarios/L44-H15-a40.toml --out results/L44-H15-a40 --force "$@"

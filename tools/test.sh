@@ -3,5 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
+# plotting needs matplotlib: debian's interpreter has it (the default python3 here may not).
+export TALUS_PYTHON="${TALUS_PYTHON:-/usr/bin/python3}"
 # one test at a time: each uses all cores through openmp, and two at once would fight.
 ctest --test-dir build --output-on-failure

@@ -35,8 +35,9 @@ struct CurveMetrics {
   double degrees_of_freedom = 0;
 };
 
-// throws std::invalid_argument for a residual window that is not > 0, or a fraction outside
-// (0, 1); smooth_spline's own checks (sizes, increasing t, n >= 3) apply.
+// throws std::invalid_argument for a residual window that is not > 0, a fraction outside (0, 1),
+// a lambda < 0 or a df <= 2; smooth_spline's own checks (sizes, increasing t, n >= 3, df <= n)
+// apply.
 CurveMetrics curve_metrics(std::string name, std::span<const double> t_s,
                            std::span<const double> values, const ImpactOptions& options);
 
@@ -52,8 +53,10 @@ struct ImpactMetrics {
   const CurveMetrics& curve(std::string_view name) const;  // throws std::out_of_range
 };
 
-// wall_forces.csv: t, F1..Fn, F_total, M (any segment count). throws InputError when t or
-// F_total is missing.
+// wall_forces.csv: t, F1..Fn, F_total, M (any segment count). F_total is smoothed on its own,
+// so with gcv its smoothed curve need not equal the sum of the smoothed segments. throws
+// InputError (naming the file) when t or F_total is missing, there are fewer than 3 rows or the
+// times do not increase; std::invalid_argument for bad options.
 ImpactMetrics impact_metrics(const CsvTable& wall_forces, const ImpactOptions& options);
 
 // the unit of a wall_forces.csv column: "N*m/m" for M, "N/m" for the forces.

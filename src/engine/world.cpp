@@ -94,6 +94,14 @@ void World::set_walls(std::vector<Wall> walls) {
   sensors_.reset(state_.walls);
 }
 
+void World::restore_state(State saved) {
+  saved.walls = state_.walls;
+  state_ = std::move(saved);
+  state_.neighbours_stale = true;
+  forces_current_ = true;  // the saved body forces are those of the saved poses
+  sensors_.reset(state_.walls);
+}
+
 void World::compute_forces() {
   {
     StageTimer timer(stage_seconds_, Stage::neighbours);

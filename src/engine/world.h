@@ -36,6 +36,11 @@ class World {
 
   void step();
 
+  // continues from a saved state (a checkpoint's): poses, momenta, the last forces and the
+  // springs; the walls stay those set for the phase, and the neighbour lists are rebuilt
+  // (results do not depend on when lists are built).
+  void restore_state(State saved);
+
   const Model& model() const { return model_; }
   const State& state() const { return state_; }
   State& state() { return state_; }

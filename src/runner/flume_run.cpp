@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <nlohmann/json.hpp>
+#include <memory>
 
 #include "engine/divergence.h"
 #include "engine/time_step.h"
 #include "engine/world.h"
+#include "runner/checkpoint.h"
 #include "runner/output_files.h"
 #include "runner/progress.h"
 #include "scenario/flume.h"
@@ -23,6 +26,17 @@ namespace {
 
 using scenario::ScenarioSpec;
 using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+volatile std::sig_atomic_t pending_signal = 0;
+extern "C" void remember_signal(int signal_number) { pending_signal = signal_number; }
+
+// the flow-thickness window of the paper: grains 0.40-0.50 m upstream of the wall, every 5 ms.
+constexpr double window_upstream_far = 0.50, window_upstream_near = 0.40;  // m
+constexpr double window_interval = 0.005;                                  // s
+// overlaps beyond this share of the smaller radius stop the run: impacts at 4 m/s reach ~3 %.
+constexpr double overlap_limit = 0.2;
+const char* const part_names[] = {"wall_forces.csv", "energy.csv", "flow_window.csv"};
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -56,217 +70,354 @@ nlohmann::json surface_profile(const State& s, double gate) {
           {"max_m", *std::max_element(top.begin(), top.end())}};
 }
 
-// the flow-thickness window of the paper: grains 0.40-0.50 m upstream of the wall, every 5 ms.
-constexpr double window_upstream_far = 0.50, window_upstream_near = 0.40;  // m
-constexpr double window_interval = 0.005;                                  // s
-
-// overlaps beyond this share of the smaller radius stop the run: impacts at 4 m/s reach ~3 %.
-constexpr double overlap_limit = 0.2;
-
-// when: "t = 0.1234 s" in the flow, "0.1234 s into settling" before it.
-void guard(const State& state, const std::string& when, const scenario::ScenarioSpec& spec) {
-  const Divergence d = check_divergence(state, overlap_limit);
-  if (!d.found) return;
-  throw DivergenceError(fmt::format(
-      "diverged at {}: {}; rerun with a smaller time step (e.g. --set run.dt_factor={:g}) or "
-      "check the stiffness keys", when,
-      d.what, spec.run.dt_factor / 4));
-}
-
 std::string row(double t, const std::vector<double>& values) {
   std::string out = fmt::format("{:.9g}", t);
   for (double v : values) out += fmt::format(",{:.9g}", v);
   return out + "\n";
 }
 
-}  // namespace
-
-RunResult run_flume(const ScenarioSpec& spec, const RunOptions& options) {
-  const auto run_start = Clock::now();
-  std::ostream* log = options.log;
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-  const int threads = omp_get_max_threads();
-
-  RunResult result;
-  result.test_name = scenario::test_name(spec);
-  World world(scenario::flume_model(spec));
-  const ClumpTemplate& shape = world.model().shapes[0];
-  const scenario::Sample sample = scenario::build_sample(spec, shape.bounding_radius);
-  for (const scenario::Grain& g : sample.grains) {
-    BodyPose pose;  // at rest
-    pose.position = g.position;
-    pose.orientation = g.orientation;
-    world.add_body(0, g.diameter, pose);
-  }
-  const State& state = world.state();
-  result.grains = static_cast<long>(state.bodies.size());
-  result.spheres = static_cast<long>(state.spheres.size());
-  for (double m : state.bodies.mass) result.sample_mass += m;
-  const double eq6_mass = spec.sample.length * spec.sample.height * spec.flume.width *
-                          spec.sample.unit_weight / scenario::standard_gravity;
-
-  // the time step from the smallest grain actually drawn, against every wall material.
-  double smallest = sample.grains.front().diameter;
-  for (const auto& g : sample.grains) smallest = std::min(smallest, g.diameter);
-  std::vector<WallMaterial> materials;
-  for (const Wall& w : scenario::flow_walls(spec)) materials.push_back(w.material);
-  const TimeStep step = choose_time_step(
-      contact_time_scale(world.model(), shape, smallest, materials), spec.run.dt_factor,
-      spec.run.sampling_interval);
-  world.set_time_step(step.dt);
-  result.dt = step.dt;
-  if (log) {
-    *log << fmt::format(
-        "talus {}: {} grains ({}), {} spheres; sample mass {:.3f} kg = {:.3f} x V_t gamma_t / g\n"
-        "  dt = {:.4g} s ({} steps per {:g} s sample), {:.1f}x below the stability limit; {} threads\n",
-        result.test_name, result.grains, spec.grain.shape, result.spheres, result.sample_mass,
-        result.sample_mass / eq6_mass, step.dt, step.steps_per_interval,
-        spec.run.sampling_interval, step.margin(), threads);
-  }
-  // only now, with the sample built, is the folder touched: bad input leaves nothing behind.
-  prepare_output_folder(options.out, options.force);
-  const double setup_seconds = seconds_since(run_start);
-
-  // settling: against the closed gate, walls raised to hold the cloud, numerical damping.
-  const auto settle_start = Clock::now();
-  world.set_walls(scenario::settling_walls(spec, sample.cloud_top + 0.05));
-  world.set_numerical_damping(spec.settling.damping);
-  const long long max_settle_intervals =
-      std::llround(std::ceil(spec.settling.max_time / spec.run.sampling_interval));
+// the counters a resumed run continues from; all of it goes into the checkpoint.
+struct Counters {
+  std::string phase = "settling";  // settling, flow
+  double holding_height = 0;       // m, of the settling walls
+  double fall_time = 0;            // s, before the settling speed test counts
   long long settle_intervals = 0;
-  Progress settling(log, "settling", 0, spec.settling.max_time);
-  double settle_speed = fastest_speed(state);
-  // the grains start at rest: the speed test counts only once the cloud's top could have
-  // fallen onto the base, sqrt(2 top / g_z).
-  const double fall_time = std::sqrt(2 * sample.cloud_top / std::abs(world.model().gravity.z()));
-  while (settle_intervals < max_settle_intervals) {
-    for (long s = 0; s < step.steps_per_interval; ++s) world.step();
-    ++settle_intervals;
-    guard(state, fmt::format("{:.4f} s into settling", settle_intervals * spec.run.sampling_interval), spec);
-    settle_speed = fastest_speed(state);
-    settling.update(settle_intervals * spec.run.sampling_interval, state.step);
-    if (settle_intervals * spec.run.sampling_interval > fall_time &&
-        settle_speed < spec.settling.speed_threshold)
-      break;
+  double settle_speed = 0;
+  long long settle_steps = 0;
+  nlohmann::json profile;
+  long long flow_intervals = 0;
+  MomentumAccount account;
+  double peak_total = 0, final_total = 0;
+  nlohmann::json basics;  // counts, mass, dt: what run.json reports of the set-up
+
+  nlohmann::json to_json() const {
+    return {{"phase", phase}, {"holding_height", holding_height}, {"fall_time", fall_time},
+            {"settle_intervals", settle_intervals}, {"settle_speed", settle_speed},
+            {"settle_steps", settle_steps}, {"profile", profile},
+            {"flow_intervals", flow_intervals}, {"momentum_start", account.momentum_start},
+            {"wall_impulse", account.wall_impulse}, {"wall_names", account.wall_names},
+            {"peak_total", peak_total}, {"final_total", final_total}, {"basics", basics}};
   }
-  const double settle_time = settle_intervals * spec.run.sampling_interval;
-  settling.finish(settle_time, state.step);
-  const double gate = spec.sample.gate_position.value_or(spec.sample.length);
-  const nlohmann::json profile = surface_profile(state, gate);
-  const double settle_seconds = seconds_since(settle_start);
-  const long long settle_steps = state.step;
+  static Counters from_json(const nlohmann::json& j) {
+    Counters c;
+    c.phase = j.at("phase");
+    c.holding_height = j.at("holding_height");
+    c.fall_time = j.at("fall_time");
+    c.settle_intervals = j.at("settle_intervals");
+    c.settle_speed = j.at("settle_speed");
+    c.settle_steps = j.at("settle_steps");
+    c.profile = j.at("profile");
+    c.flow_intervals = j.at("flow_intervals");
+    c.account.momentum_start = j.at("momentum_start");
+    c.account.wall_impulse = j.at("wall_impulse").get<std::vector<double>>();
+    c.account.wall_names = j.at("wall_names").get<std::vector<std::string>>();
+    c.peak_total = j.at("peak_total");
+    c.final_total = j.at("final_total");
+    c.basics = j.at("basics");
+    return c;
+  }
+};
 
-  // gate removal at t = 0: the flume's own walls, no numerical damping.
-  const auto flow_start = Clock::now();
-  world.set_walls(scenario::flow_walls(spec));
-  world.set_numerical_damping(0);
-  MomentumAccount& account = result.momentum;
-  account.momentum_start = momentum_x(state);
-  account.wall_impulse.assign(state.walls.size(), 0.0);
-  for (const Wall& w : state.walls) account.wall_names.push_back(w.name);
-  const std::vector<double> heights = scenario::segment_heights(spec);
-  const int segments = spec.flume.segment_count;
+class FlumeRun {
+ public:
+  FlumeRun(ScenarioSpec spec, RunOptions options)
+      : spec_(std::move(spec)), options_(std::move(options)), world_(scenario::flume_model(spec_)) {
+    if (options_.threads > 0) omp_set_num_threads(options_.threads);
+  }
 
-  PartFile forces(options.out / "wall_forces.csv");
-  PartFile energy(options.out / "energy.csv");
-  PartFile window(options.out / "flow_window.csv");
-  window.stream() << "t,grain,z,v_x\n";
-  const long long window_every = std::max(1LL, std::llround(window_interval / spec.run.sampling_interval));
-  const double window_far = spec.flume.length - window_upstream_far;
-  const double window_near = spec.flume.length - window_upstream_near;
-  std::string header = "t";
-  for (int i = 1; i <= segments; ++i) header += fmt::format(",F{}", i);
-  forces.stream() << header << ",F_total,M\n";
-  energy.stream() << "t,E_translational,E_rotational\n";
-  const long long intervals = std::llround(spec.run.flow_time / spec.run.sampling_interval);
-  Progress flow(log, "flow", 0, spec.run.flow_time);
-  std::vector<double> values(segments + 2);
-  for (long long k = 1; k <= intervals; ++k) {
-    for (long s = 0; s < step.steps_per_interval; ++s) world.step();
-    SensorSums& sums = world.sensors();
-    const double t = k * spec.run.sampling_interval;
-    guard(state, fmt::format("t = {:.4f} s", t), spec);
-    double total = 0, moment = 0;
-    for (int i = 0; i < segments; ++i) {
-      values[i] = sums.bin_load[scenario::end_wall][i] / (sums.steps * spec.flume.width);
-      total += values[i];
-      moment += values[i] * heights[i];
+  // a new run: sample, time step, then (and only then) the output folder.
+  void start() {
+    const ClumpTemplate& shape = world_.model().shapes[0];
+    const scenario::Sample sample = scenario::build_sample(spec_, shape.bounding_radius);
+    double smallest = sample.grains.front().diameter, mass = 0;
+    for (const scenario::Grain& g : sample.grains) {
+      BodyPose pose;  // at rest
+      pose.position = g.position;
+      pose.orientation = g.orientation;
+      world_.add_body(0, g.diameter, pose);
+      smallest = std::min(smallest, g.diameter);
     }
-    values[segments] = total;
-    values[segments + 1] = moment;
-    forces.stream() << row(t, values);
-    for (size_t w = 0; w < sums.wall_force.size(); ++w)
-      account.wall_impulse[w] -= sums.wall_force[w].x() * step.dt;  // the wall's push on grains
-    sums.reset(state.walls);
-    const KineticEnergy e = kinetic_energy(state);
-    energy.stream() << row(t, {e.translational, e.rotational});
-    if (k % window_every == 0) {
-      for (size_t i = 0; i < state.bodies.size(); ++i) {
-        const Vec3& x = state.bodies.position[i];
-        if (x.x() >= window_far && x.x() <= window_near)
-          window.stream() << fmt::format("{:.9g},{},{:.6g},{:.6g}\n", t, i, x.z(),
-                                         state.bodies.velocity[i].x());
+    for (double m : world_.state().bodies.mass) mass += m;
+    // the time step from the smallest grain actually drawn, against every wall material.
+    std::vector<WallMaterial> materials;
+    for (const Wall& w : scenario::flow_walls(spec_)) materials.push_back(w.material);
+    const TimeStep step = choose_time_step(
+        contact_time_scale(world_.model(), shape, smallest, materials), spec_.run.dt_factor,
+        spec_.run.sampling_interval);
+    const double eq6_mass = spec_.sample.length * spec_.sample.height * spec_.flume.width *
+                            spec_.sample.unit_weight / scenario::standard_gravity;
+    c_.basics = {{"grains", world_.state().bodies.size()},
+                 {"spheres", world_.state().spheres.size()},
+                 {"sample_mass_kg", mass},
+                 {"sample_mass_over_eq6", mass / eq6_mass},
+                 {"dt_s", step.dt},
+                 {"dt_margin", step.margin()},
+                 {"steps_per_interval", step.steps_per_interval}};
+    c_.holding_height = sample.cloud_top + 0.05;
+    c_.fall_time = std::sqrt(2 * sample.cloud_top / std::abs(world_.model().gravity.z()));
+    if (options_.log) {
+      *options_.log << fmt::format(
+          "talus {}: {} grains ({}), {} spheres; sample mass {:.3f} kg = {:.3f} x V_t gamma_t / g\n"
+          "  dt = {:.4g} s ({} steps per {:g} s sample), {:.1f}x below the stability limit; {} "
+          "threads\n",
+          scenario::test_name(spec_), world_.state().bodies.size(), spec_.grain.shape,
+          world_.state().spheres.size(), mass, mass / eq6_mass, step.dt, step.steps_per_interval,
+          spec_.run.sampling_interval, step.margin(), omp_get_max_threads());
+    }
+    prepare_output_folder(options_.out, options_.force);  // bad input has left nothing behind
+    configure_phase();
+    open_parts({});
+  }
+
+  // a resumed run: state and counters from the checkpoint, parts cut back to its lengths.
+  void resume(Checkpoint checkpoint) {
+    c_ = Counters::from_json(nlohmann::json::parse(checkpoint.progress_json));
+    configure_phase();
+    world_.restore_state(std::move(checkpoint.state));
+    resumed_at_ = interval() * spec_.run.sampling_interval;
+    open_parts(checkpoint.part_lengths);
+    if (options_.log)
+      *options_.log << fmt::format("talus {}: resumed {} at {:.4f} s of simulated time\n",
+                                   scenario::test_name(spec_), c_.phase, resumed_at_);
+  }
+
+  RunResult run() {
+    const auto began = Clock::now();
+    steps_at_start_ = world_.state().step;
+    if (c_.phase == "settling") settle();
+    const double settle_seconds = seconds_since(began);
+    const auto flow_began = Clock::now();
+    flow();
+    return finish(settle_seconds, seconds_since(flow_began), seconds_since(began));
+  }
+
+ private:
+  ScenarioSpec spec_;
+  RunOptions options_;
+  World world_;
+  Counters c_;
+  std::vector<std::unique_ptr<PartFile>> parts_;
+  double resumed_at_ = 0;
+  long long steps_at_start_ = 0;
+
+  long steps_per_interval() const { return c_.basics.at("steps_per_interval"); }
+  long long interval() const { return c_.settle_intervals + c_.flow_intervals; }
+
+  void configure_phase() {
+    world_.set_time_step(c_.basics.at("dt_s").get<double>());
+    if (c_.phase == "settling") {
+      // against the closed gate, walls raised to hold the cloud, numerical damping.
+      world_.set_walls(scenario::settling_walls(spec_, c_.holding_height));
+      world_.set_numerical_damping(spec_.settling.damping);
+    } else {
+      // gate removal at t = 0: the flume's own walls, no numerical damping.
+      world_.set_walls(scenario::flow_walls(spec_));
+      world_.set_numerical_damping(0);
+    }
+  }
+
+  void open_parts(const std::vector<std::uint64_t>& lengths) {
+    parts_.clear();
+    for (size_t i = 0; i < std::size(part_names); ++i) {
+      const fs::path path = options_.out / part_names[i];
+      if (lengths.empty()) {
+        parts_.push_back(std::make_unique<PartFile>(path));
+      } else {
+        parts_.push_back(std::make_unique<PartFile>(path, lengths.at(i)));
       }
     }
-    result.peak_total = std::max(result.peak_total, total);
-    result.final_total = total;
-    flow.update(t, state.step - settle_steps);
+    if (lengths.empty()) {
+      std::string header = "t";
+      for (int i = 1; i <= spec_.flume.segment_count; ++i) header += fmt::format(",F{}", i);
+      parts_[0]->stream() << header << ",F_total,M\n";
+      parts_[1]->stream() << "t,E_translational,E_rotational\n";
+      parts_[2]->stream() << "t,grain,z,v_x\n";
+    }
   }
-  flow.finish(intervals * spec.run.sampling_interval, state.step - settle_steps);
-  account.momentum_end = momentum_x(state);
-  account.gravity_impulse = result.sample_mass * world.model().gravity.x() *
-                            (intervals * step.steps_per_interval) * step.dt;
-  const double flow_seconds = seconds_since(flow_start);
-  const long long flow_steps = state.step - settle_steps;
 
-  // outputs: everything in run.json is reproducible; the clock goes to timing.json.
-  const auto output_start = Clock::now();
-  forces.finish();
-  energy.finish();
-  window.finish();
-  nlohmann::json run = {
-      {"talus_version", TALUS_VERSION},
-      {"test", result.test_name},
-      {"seed", spec.run.seed},
-      {"grains", result.grains},
-      {"spheres", result.spheres},
-      {"sample_mass_kg", result.sample_mass},
-      {"sample_mass_over_eq6", result.sample_mass / eq6_mass},
-      {"d50_m", scenario::resolved_d50(spec)},
-      {"dt_s", step.dt},
-      {"dt_margin", step.margin()},
-      {"steps_per_interval", step.steps_per_interval},
-      {"settling", {{"time_s", settle_time}, {"fastest_grain_mps", settle_speed}, {"steps", settle_steps}}},
-      {"settled_surface", profile},
-      {"flow", {{"time_s", intervals * spec.run.sampling_interval}, {"steps", flow_steps}}},
-      {"scenario", scenario::resolved_json(spec)},
-  };
-  write_file(options.out / "run.json", run.dump(2) + "\n");
-  const double total_seconds = seconds_since(run_start);
-  nlohmann::json stages = nlohmann::json::object();
-  for (size_t s = 0; s < stage_names.size(); ++s)
-    stages[std::string(stage_names[s])] = world.stage_seconds()[s];
-  const double sphere_steps = static_cast<double>(state.step) * result.spheres;
-  nlohmann::json timing = {
-      {"threads", threads},
-      {"wall_seconds",
-       {{"setup", setup_seconds}, {"settling", settle_seconds}, {"flow", flow_seconds},
-        {"output", seconds_since(output_start)}, {"total", total_seconds}}},
-      {"engine_stage_seconds", stages},
-      {"steps", state.step},
-      {"steps_per_second", state.step / (settle_seconds + flow_seconds)},
-      {"ns_per_sphere_step", 1e9 * (settle_seconds + flow_seconds) / sphere_steps},
-      {"neighbour_builds", state.neighbour_builds},
-  };
-  write_file(options.out / "timing.json", timing.dump(2) + "\n");
-  if (log) {
-    *log << fmt::format(
-        "  F_total peak {:.1f} N/m, final {:.1f} N/m; wall time {:.1f} s ({:.1f} ns per sphere-step)\n"
-        "  results in {}\n",
-        result.peak_total, result.final_total, total_seconds, 1e9 * (settle_seconds + flow_seconds) / sphere_steps,
-        options.out.string());
+  // once per interval: the divergence guard, then a checkpoint when due or asked for.
+  void after_interval(const std::string& when) {
+    const Divergence d = check_divergence(world_.state(), overlap_limit);
+    if (d.found) {
+      throw DivergenceError(fmt::format(
+          "diverged at {}: {}; rerun with a smaller time step (e.g. --set run.dt_factor={:g}) or "
+          "check the stiffness keys",
+          when, d.what, spec_.run.dt_factor / 4));
+    }
+    const double every = options_.checkpoint_every;
+    const long long every_intervals =
+        every > 0 ? std::max(1LL, std::llround(every / spec_.run.sampling_interval)) : 0;
+    const int signal_number = pending_signal;
+    if (signal_number != 0 || (every_intervals > 0 && interval() % every_intervals == 0)) {
+      save_checkpoint();
+    }
+    if (signal_number != 0) throw Interrupted(signal_number);
   }
-  return result;
+
+  void save_checkpoint() {
+    Checkpoint c;
+    c.scenario_json = scenario::resolved_json(spec_).dump();
+    c.progress_json = c_.to_json().dump();
+    for (auto& part : parts_) c.part_lengths.push_back(part->length());
+    c.state = world_.state();
+    write_checkpoint(options_.out / "checkpoint.bin", c);
+  }
+
+  void settle() {
+    const State& state = world_.state();
+    const double dt_sample = spec_.run.sampling_interval;
+    const long long max_intervals = std::llround(std::ceil(spec_.settling.max_time / dt_sample));
+    Progress progress(options_.log, "settling", 0, spec_.settling.max_time);
+    while (c_.settle_intervals < max_intervals) {
+      for (long s = 0; s < steps_per_interval(); ++s) world_.step();
+      ++c_.settle_intervals;
+      c_.settle_speed = fastest_speed(state);
+      const double elapsed = c_.settle_intervals * dt_sample;
+      progress.update(elapsed, state.step);
+      // the grains start at rest: the speed test counts once the cloud could have fallen.
+      const bool settled = elapsed > c_.fall_time && c_.settle_speed < spec_.settling.speed_threshold;
+      if (settled) break;
+      after_interval(fmt::format("{:.4f} s into settling", elapsed));
+    }
+    progress.finish(c_.settle_intervals * dt_sample, state.step);
+    const double gate = spec_.sample.gate_position.value_or(spec_.sample.length);
+    c_.profile = surface_profile(state, gate);
+    c_.settle_steps = state.step;
+    c_.phase = "flow";
+    configure_phase();
+    c_.account.momentum_start = momentum_x(state);
+    c_.account.wall_impulse.assign(state.walls.size(), 0.0);
+    for (const Wall& w : state.walls) c_.account.wall_names.push_back(w.name);
+  }
+
+  void flow() {
+    const State& state = world_.state();
+    const std::vector<double> heights = scenario::segment_heights(spec_);
+    const int segments = spec_.flume.segment_count;
+    const double width = spec_.flume.width, dt = world_.time_step();
+    const double window_far = spec_.flume.length - window_upstream_far;
+    const double window_near = spec_.flume.length - window_upstream_near;
+    const long long window_every =
+        std::max(1LL, std::llround(window_interval / spec_.run.sampling_interval));
+    const long long intervals = std::llround(spec_.run.flow_time / spec_.run.sampling_interval);
+    Progress progress(options_.log, "flow", 0, spec_.run.flow_time);
+    std::vector<double> values(segments + 2);
+    while (c_.flow_intervals < intervals) {
+      for (long s = 0; s < steps_per_interval(); ++s) world_.step();
+      const long long k = ++c_.flow_intervals;
+      const double t = k * spec_.run.sampling_interval;
+      SensorSums& sums = world_.sensors();
+      double total = 0, moment = 0;
+      for (int i = 0; i < segments; ++i) {
+        values[i] = sums.bin_load[scenario::end_wall][i] / (sums.steps * width);
+        total += values[i];
+        moment += values[i] * heights[i];
+      }
+      values[segments] = total;
+      values[segments + 1] = moment;
+      parts_[0]->stream() << row(t, values);
+      for (size_t w = 0; w < sums.wall_force.size(); ++w)
+        c_.account.wall_impulse[w] -= sums.wall_force[w].x() * dt;  // the wall's push on grains
+      sums.reset(state.walls);
+      const KineticEnergy e = kinetic_energy(state);
+      parts_[1]->stream() << row(t, {e.translational, e.rotational});
+      if (k % window_every == 0) {
+        for (size_t i = 0; i < state.bodies.size(); ++i) {
+          const Vec3& x = state.bodies.position[i];
+          if (x.x() >= window_far && x.x() <= window_near)
+            parts_[2]->stream() << fmt::format("{:.9g},{},{:.6g},{:.6g}\n", t, i, x.z(),
+                                               state.bodies.velocity[i].x());
+        }
+      }
+      c_.peak_total = std::max(c_.peak_total, total);
+      c_.final_total = total;
+      progress.update(t, state.step - c_.settle_steps);
+      after_interval(fmt::format("t = {:.4f} s", t));
+    }
+    progress.finish(intervals * spec_.run.sampling_interval, state.step - c_.settle_steps);
+  }
+
+  RunResult finish(double settle_seconds, double flow_seconds, double total_seconds) {
+    const State& state = world_.state();
+    RunResult result;
+    result.test_name = scenario::test_name(spec_);
+    result.grains = c_.basics.at("grains");
+    result.spheres = c_.basics.at("spheres");
+    result.sample_mass = c_.basics.at("sample_mass_kg");
+    result.dt = c_.basics.at("dt_s");
+    result.peak_total = c_.peak_total;
+    result.final_total = c_.final_total;
+    result.resumed_at = resumed_at_;
+    result.momentum = c_.account;
+    result.momentum.momentum_end = momentum_x(state);
+    const long long flow_steps = c_.flow_intervals * steps_per_interval();
+    result.momentum.gravity_impulse =
+        result.sample_mass * world_.model().gravity.x() * flow_steps * result.dt;
+
+    // everything in run.json is reproducible; the clock goes to timing.json.
+    for (auto& part : parts_) part->finish();
+    nlohmann::json run = c_.basics;
+    run["talus_version"] = TALUS_VERSION;
+    run["test"] = result.test_name;
+    run["seed"] = spec_.run.seed;
+    run["d50_m"] = scenario::resolved_d50(spec_);
+    run["settling"] = {{"time_s", c_.settle_intervals * spec_.run.sampling_interval},
+                       {"fastest_grain_mps", c_.settle_speed},
+                       {"steps", c_.settle_steps}};
+    run["settled_surface"] = c_.profile;
+    run["flow"] = {{"time_s", c_.flow_intervals * spec_.run.sampling_interval},
+                   {"steps", flow_steps}};
+    run["scenario"] = scenario::resolved_json(spec_);
+    write_file(options_.out / "run.json", run.dump(2) + "\n");
+    nlohmann::json stages = nlohmann::json::object();
+    for (size_t s = 0; s < stage_names.size(); ++s)
+      stages[std::string(stage_names[s])] = world_.stage_seconds()[s];
+    const double stepped = settle_seconds + flow_seconds;
+    const double sphere_steps =
+        static_cast<double>(state.step - steps_at_start_) * result.spheres;
+    nlohmann::json timing = {
+        {"threads", omp_get_max_threads()},
+        {"resumed_at_s", resumed_at_},
+        {"wall_seconds",
+         {{"settling", settle_seconds}, {"flow", flow_seconds}, {"total", total_seconds}}},
+        {"engine_stage_seconds", stages},
+        {"steps", state.step},
+        {"ns_per_sphere_step", stepped > 0 ? 1e9 * stepped / sphere_steps : 0.0},
+        {"neighbour_builds", state.neighbour_builds},
+    };
+    write_file(options_.out / "timing.json", timing.dump(2) + "\n");
+    std::error_code ignore;
+    fs::remove(options_.out / "checkpoint.bin", ignore);  // the run is whole: nothing to resume
+    if (options_.log) {
+      *options_.log << fmt::format(
+          "  F_total peak {:.1f} N/m, final {:.1f} N/m; wall time {:.1f} s\n  results in {}\n",
+          result.peak_total, result.final_total, total_seconds, options_.out.string());
+    }
+    return result;
+  }
+};
+
+}  // namespace
+
+void install_signal_handlers() {
+  std::signal(SIGINT, remember_signal);
+  std::signal(SIGTERM, remember_signal);
+}
+
+RunResult run_flume(const ScenarioSpec& spec, const RunOptions& options) {
+  pending_signal = 0;
+  FlumeRun run(spec, options);
+  run.start();
+  return run.run();
+}
+
+RunResult resume_flume(const RunOptions& options) {
+  pending_signal = 0;
+  Checkpoint checkpoint = read_checkpoint(options.out / "checkpoint.bin");
+  const ScenarioSpec spec = scenario::spec_from_json(nlohmann::json::parse(checkpoint.scenario_json));
+  FlumeRun run(spec, options);
+  run.resume(std::move(checkpoint));
+  return run.run();
 }
 
 }  // namespace talus::runner

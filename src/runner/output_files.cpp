@@ -41,6 +41,24 @@ PartFile::PartFile(fs::path final_path)
   if (!out_) throw OutputError(fmt::format("{}: cannot be written", part_path_.string()));
 }
 
+PartFile::PartFile(fs::path final_path, std::uint64_t resume_length)
+    : final_path_(std::move(final_path)), part_path_(final_path_.string() + ".part") {
+  std::error_code ec;
+  const auto size = fs::file_size(part_path_, ec);
+  if (ec || size < resume_length)
+    throw OutputError(fmt::format("{}: missing or shorter ({} bytes) than the checkpoint records ({})",
+                                  part_path_.string(), ec ? 0 : size, resume_length));
+  fs::resize_file(part_path_, resume_length, ec);
+  if (ec) throw OutputError(fmt::format("{}: cannot be cut back: {}", part_path_.string(), ec.message()));
+  out_.open(part_path_, std::ios::binary | std::ios::app);
+  if (!out_) throw OutputError(fmt::format("{}: cannot be written", part_path_.string()));
+}
+
+std::uint64_t PartFile::length() {
+  out_.flush();
+  return static_cast<std::uint64_t>(fs::file_size(part_path_));
+}
+
 PartFile::~PartFile() {
   if (!done_ && out_.is_open()) out_.flush();
 }

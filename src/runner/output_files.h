@@ -1,6 +1,7 @@
 #pragma once
 // the run's folder and its files. a file grows as NAME.part and takes its final name only when
 // complete, so a killed run never leaves a half-written file under a final name.
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -23,8 +24,11 @@ void prepare_output_folder(const std::filesystem::path& folder, bool force);
 class PartFile {
  public:
   explicit PartFile(std::filesystem::path final_path);
+  // a resumed run: the .part cut back to the length a checkpoint recorded, then appended to.
+  PartFile(std::filesystem::path final_path, std::uint64_t resume_length);
   ~PartFile();  // an unfinished file stays .part
   std::ofstream& stream() { return out_; }
+  std::uint64_t length();  // bytes written so far (flushes)
   void finish();  // flush, close, rename into place
 
  private:

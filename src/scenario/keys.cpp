@@ -278,6 +278,31 @@ nlohmann::json resolved_json(const ScenarioSpec& spec_in) {
   return out;
 }
 
+ScenarioSpec spec_from_json(const nlohmann::json& resolved) {
+  ScenarioSpec spec;
+  for (const Key& key : scenario_keys()) {
+    std::string p = key.name;
+    std::replace(p.begin(), p.end(), '.', '/');
+    const nlohmann::json::json_pointer pointer("/" + p);
+    if (!resolved.contains(pointer) || resolved.at(pointer).is_null()) continue;
+    if (resolved.at(pointer).is_array() && resolved.at(pointer).empty()) continue;
+    const nlohmann::json& v = resolved.at(pointer);
+    const std::string where = "checkpoint scenario";
+    if (v.is_number_integer()) {
+      set_key(spec, key, toml::value<std::int64_t>(v.get<std::int64_t>()), where);
+    } else if (v.is_number()) {
+      set_key(spec, key, toml::value<double>(v.get<double>()), where);
+    } else if (v.is_string()) {
+      set_key(spec, key, toml::value<std::string>(v.get<std::string>()), where);
+    } else if (v.is_array()) {
+      toml::array list;
+      for (const auto& x : v) list.push_back(x.get<double>());
+      set_key(spec, key, list, where);
+    }
+  }
+  return spec;
+}
+
 std::string defaults_toml() {
   ScenarioSpec spec;
   const nlohmann::json values = resolved_json(spec);

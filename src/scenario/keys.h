@@ -45,6 +45,9 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const 
 // the whole resolved scenario as nested json, every key with its value (unset optionals: null).
 nlohmann::json resolved_json(const ScenarioSpec& spec);
 
+// the inverse of resolved_json (a checkpoint's scenario); throws ScenarioError as set_key does.
+ScenarioSpec spec_from_json(const nlohmann::json& resolved);
+
 // every key with its default, unit and range, as a commented toml file.
 std::string defaults_toml();
 

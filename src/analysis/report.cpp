@@ -1,0 +1,583 @@
+#include "analysis/report.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+#include <system_error>
+
+#include "analysis/python.h"
+
+namespace talus::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using nlohmann::ordered_json;  // keys stay in the order written: F1..F10, not F1, F10, F2
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// ---- files ----
+
+// NAME.part, then a rename: a reader never sees half a file under its final name.
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path part = path.string() + ".part";
+  {
+    std::ofstream out(part, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(fmt::format("{}: cannot be written", part.string()));
+  }
+  std::error_code ec;
+  fs::rename(part, path, ec);
+  if (ec)
+    throw std::runtime_error(
+        fmt::format("{}: cannot be renamed to {}: {}", part.string(), path.string(), ec.message()));
+}
+
+json read_run_json(const fs::path& dir) {
+  const fs::path file = dir / "run.json";
+  std::ifstream in(file);
+  if (!in) throw InputError(fmt::format("{}: cannot be opened (is {} a talus results folder?)",
+                                        file.string(), dir.string()));
+  json run = json::parse(in, nullptr, false);
+  if (run.is_discarded() || !run.is_object())
+    throw InputError(fmt::format("{}: not a json object", file.string()));
+  return run;
+}
+
+const json& required(const json& run, const fs::path& dir, const std::string& pointer) {
+  const json::json_pointer p(pointer);
+  if (!run.contains(p) || run.at(p).is_null())
+    throw InputError(fmt::format("{}: no {}", (dir / "run.json").string(), pointer));
+  return run.at(p);
+}
+
+template <typename T>
+T required_as(const json& run, const fs::path& dir, const std::string& pointer) {
+  const json& value = required(run, dir, pointer);
+  try {
+    return value.get<T>();
+  } catch (const json::exception&) {
+    throw InputError(fmt::format("{}: {} has the wrong type ({})", (dir / "run.json").string(),
+                                 pointer, value.dump()));
+  }
+}
+
+std::string folder_name(const fs::path& dir) {
+  fs::path p = dir.lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();  // "runs/a/" names "a"
+  return p.filename().string();
+}
+
+// ---- numbers as reported ----
+
+// 6 significant digits: what summary.json and report.html both carry.
+ordered_json reported(double value) {
+  if (!std::isfinite(value)) return nullptr;
+  const std::string text = fmt::format("{:.6g}", value);
+  double rounded = 0;
+  std::from_chars(text.data(), text.data() + text.size(), rounded);
+  return rounded;
+}
+
+ordered_json reported(const std::optional<double>& value) {
+  return value ? reported(*value) : ordered_json(nullptr);
+}
+
+ordered_json reported_percent(const std::optional<double>& fraction) {
+  if (!fraction || !std::isfinite(*fraction)) return nullptr;
+  return std::round(*fraction * 1000) / 10 + 0.0;  // 0.1 %; + 0.0 turns -0 into 0
+}
+
+// the text of a reported number: the shortest that reads back as the same double.
+std::string number_text(double value) { return fmt::format("{}", value); }
+
+// ---- the analysis of one run ----
+
+ImpactOptions impact_options(const ReportOptions& options) {
+  ImpactOptions o;
+  o.smoothing.lambda = options.lambda_s3;
+  o.smoothing.degrees_of_freedom = options.degrees_of_freedom;
+  o.residual_window_s = options.residual_window_s;
+  return o;
+}
+
+ordered_json flow_state_json(const FlowState& s, bool requested) {
+  ordered_json profile = ordered_json::array();
+  for (const auto& b : s.profile)
+    profile.push_back({{"z_low_m", reported(b.z_low_m)},
+                       {"z_high_m", reported(b.z_high_m)},
+                       {"grains", b.grains},
+                       {"mean_v_x_mps", reported(b.mean_v_x_mps)}});
+  return {{"time_source", requested ? "requested" : "smoothed F_total peak"},
+          {"requested_time_s", reported(s.requested_time_s)},
+          {"record_time_s", reported(s.record_time_s)},
+          {"grains", s.grains},
+          {"quantile", reported(s.quantile)},
+          {"height_at_quantile_m", reported(s.height_at_quantile_m)},
+          {"thickness_m", reported(s.thickness_m)},
+          {"velocity_mps", reported(s.velocity_mps)},
+          {"velocity_grains", s.velocity_grains},
+          {"froude", reported(s.froude)},
+          {"profile", profile}};
+}
+
+ordered_json curves_json(const ImpactMetrics& impact) {
+  ordered_json curves = ordered_json::object();
+  for (const auto& c : impact.curves)
+    curves[c.name] = {{"unit", curve_unit(c.name)},
+                      {"peak", reported(c.peak)},
+                      {"peak_time_s", reported(c.peak_time_s)},
+                      {"first_load_time_s", reported(c.first_load_time_s)},
+                      {"residual", reported(c.residual)},
+                      {"residual_rows", c.residual_rows},
+                      {"lambda_s3", reported(c.lambda_s3)},
+                      {"degrees_of_freedom", reported(c.degrees_of_freedom)}};
+  return curves;
+}
+
+ordered_json difference_json(const std::optional<Difference>& d) {
+  if (!d) return nullptr;
+  return {{"difference", reported(d->absolute)}, {"relative_pct", reported_percent(d->relative)}};
+}
+
+ordered_json comparison_json(const PaperComparison& c, const std::vector<const RunAnalysis*>& runs) {
+  ordered_json labels = ordered_json::array();
+  for (const auto* r : runs) labels.push_back(r->label);
+  ordered_json rows = ordered_json::array();
+  for (const auto& row : c.rows) {
+    ordered_json cells = ordered_json::array();
+    for (const auto& cell : row.runs)
+      cells.push_back({{"talus", reported(cell.talus)},
+                       {"vs_model", difference_json(cell.vs_model)},
+                       {"vs_experiment", difference_json(cell.vs_experiment)}});
+    rows.push_back({{"key", row.key},
+                    {"label", row.label},
+                    {"unit", row.unit},
+                    {"kind", row.kind == QuantityKind::lag ? "lag" : "value"},
+                    {"model", reported(row.model)},
+                    {"experiment", reported(row.experiment)},
+                    {"runs", cells}});
+  }
+  return {{"test", c.test},
+          {"in_paper", c.in_paper},
+          {"lag_reference", c.lag_reference},
+          {"runs", labels},
+          {"notes", c.notes},
+          {"rows", rows}};
+}
+
+std::string grain_shape(const RunAnalysis& a) {
+  const json::json_pointer p("/scenario/grain/shape");
+  return a.run.contains(p) && a.run.at(p).is_string() ? a.run.at(p).get<std::string>() : "";
+}
+
+// the headline of the compared run, for summary.json's "compare" block.
+ordered_json compare_json(const RunAnalysis& b) {
+  ordered_json curves = ordered_json::object();
+  for (const auto& c : b.impact.curves)
+    curves[c.name] = {{"unit", curve_unit(c.name)},
+                      {"peak", reported(c.peak)},
+                      {"peak_time_s", reported(c.peak_time_s)},
+                      {"first_load_time_s", reported(c.first_load_time_s)},
+                      {"residual", reported(c.residual)}};
+  ordered_json flow = nullptr;
+  if (b.flow)
+    flow = {{"thickness_m", reported(b.flow->thickness_m)},
+            {"velocity_mps", reported(b.flow->velocity_mps)},
+            {"froude", reported(b.flow->froude)}};
+  return {{"label", b.label},
+          {"dir", b.dir.string()},
+          {"test", b.test},
+          {"grains", b.run.value("grains", json(nullptr))},
+          {"sample_mass_kg", reported(b.run.value("sample_mass_kg", nan))},
+          {"grain_shape", grain_shape(b)},
+          {"curves", curves},
+          {"impulse_N_s_per_m", reported(b.impact.total_impulse_N_s_per_m)},
+          {"flow_state", flow},
+          {"energy_rotational_fraction_mean", reported(b.energy.mean)}};
+}
+
+ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const PaperComparison& paper,
+                          const ReportOptions& options) {
+  std::vector<const RunAnalysis*> runs{&a};
+  if (b) runs.push_back(b);
+  const std::string method = options.lambda_s3            ? "given lambda"
+                             : options.degrees_of_freedom ? "given degrees of freedom"
+                                                          : "gcv per curve";
+  ordered_json s = {
+      {"test", a.test},
+      {"label", a.label},
+      {"grains", a.run.at("grains")},
+      {"sample_mass_kg", reported(a.run.at("sample_mass_kg").get<double>())},
+      {"d50_m", reported(a.run.value("d50_m", nan))},
+      {"grain_shape", grain_shape(a)},
+      {"units",
+       {{"force", "N/m"}, {"moment", "N*m/m"}, {"time", "s"}, {"lag", "ms"}, {"impulse", "N*s/m"},
+        {"lambda", "s^3"}, {"energy", "J"}}},
+      {"smoothing",
+       {{"method", method},
+        {"lambda_s3", reported(options.lambda_s3)},
+        {"degrees_of_freedom", options.lambda_s3 ? ordered_json(nullptr)
+                                                 : reported(options.degrees_of_freedom)}}},
+      {"residual_window_s", reported(options.residual_window_s)},
+      {"first_load_fraction", reported(ImpactOptions{}.first_load_fraction)},
+      {"curves", curves_json(a.impact)},
+      {"impulse_N_s_per_m", reported(a.impact.total_impulse_N_s_per_m)},
+  };
+  if (a.flow) {
+    s["flow_state"] = flow_state_json(*a.flow, options.flow_state_time_s.has_value());
+  } else {
+    s["flow_state"] = nullptr;
+    s["flow_state_note"] = "no flow window record";
+  }
+  s["energy"] = {{"rotational_fraction_mean", reported(a.energy.mean)},
+                 {"rows_used", a.energy.rows_used}};
+  s["paper_comparison"] = comparison_json(paper, runs);
+  if (b) s["compare"] = compare_json(*b);
+  return s;
+}
+
+// ---- smoothed.csv and the plot data ----
+
+std::string smoothed_csv(const RunAnalysis& a) {
+  std::string out;
+  for (std::size_t c = 0; c < a.wall_forces.names().size(); ++c)
+    out += (c ? "," : "") + a.wall_forces.names()[c];
+  out += "\n";
+  const auto& t = a.impact.t_s;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    out += fmt::format("{}", t[i]);
+    for (const auto& curve : a.impact.curves) out += fmt::format(",{:.9g}", curve.smoothed[i]);
+    out += "\n";
+  }
+  return out;
+}
+
+ordered_json plot_run_json(const RunAnalysis& a) {
+  ordered_json curves = ordered_json::array();
+  ordered_json segments = ordered_json::array();
+  for (const auto& c : a.impact.curves) {
+    if (c.name != "F_total" && c.name != "M") segments.push_back(c.name);
+    curves.push_back({{"name", c.name},
+                      {"unit", curve_unit(c.name)},
+                      {"raw", a.wall_forces.column(c.name)},
+                      {"smoothed", c.smoothed},
+                      {"peak", c.peak},
+                      {"peak_time_s", c.peak_time_s}});
+  }
+  ordered_json flow = nullptr;
+  if (a.flow) {
+    ordered_json profile = ordered_json::array();
+    for (const auto& b : a.flow->profile)
+      profile.push_back({{"z_mid_m", 0.5 * (b.z_low_m + b.z_high_m)},
+                         {"grains", b.grains},
+                         {"mean_v_x_mps", b.mean_v_x_mps}});
+    flow = {{"record_time_s", a.flow->record_time_s},
+            {"heights_sorted_m", a.flow->heights_sorted_m},
+            {"cumulative_frequency", a.flow->cumulative_frequency},
+            {"quantile", a.flow->quantile},
+            {"height_at_quantile_m", a.flow->height_at_quantile_m},
+            {"thickness_m", a.flow->thickness_m},
+            {"velocity_mps", a.flow->velocity_mps},
+            {"profile", profile}};
+  }
+  return {{"label", a.label},
+          {"t_s", a.impact.t_s},
+          {"segments", segments},
+          {"curves", curves},
+          {"energy",
+           {{"t_s", a.energy.t_s},
+            {"rotational_fraction", a.energy.rotational_fraction},  // NaN -> null
+            {"mean", std::isfinite(a.energy.mean) ? json(a.energy.mean) : json(nullptr)}}},
+          {"flow_state", flow}};
+}
+
+// ---- report.html ----
+
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// a number of summary.json by its json pointer: the text carries the pointer as data-key.
+class Cells {
+ public:
+  explicit Cells(const ordered_json& summary) : summary_(summary) {}
+
+  bool has(const std::string& pointer) const {
+    const ordered_json::json_pointer p(pointer);
+    return summary_.contains(p) && summary_.at(p).is_number();
+  }
+  std::string number(const std::string& pointer, const std::string& suffix = "") const {
+    if (!has(pointer)) return "<span class=\"none\">&mdash;</span>";
+    const double v = summary_.at(ordered_json::json_pointer(pointer)).get<double>();
+    return fmt::format("<span data-key=\"{}\">{}</span>{}", escaped(pointer), number_text(v), suffix);
+  }
+  std::string td(const std::string& pointer, const std::string& suffix = "") const {
+    return "<td>" + number(pointer, suffix) + "</td>";
+  }
+
+ private:
+  const ordered_json& summary_;
+};
+
+std::string metrics_table(const Cells& cells, const ordered_json& curves, const std::string& base,
+                          bool with_smoothing) {
+  std::string html =
+      "<table>\n<tr><th>curve</th><th>unit</th><th>peak</th><th>peak time (s)</th>"
+      "<th>first load (s)</th><th>residual</th>";
+  if (with_smoothing) html += "<th>&lambda; (s&sup3;)</th><th>df</th>";
+  html += "</tr>\n";
+  for (const auto& [name, c] : curves.items()) {
+    const std::string p = base + "/" + name;
+    html += fmt::format("<tr><td>{}</td><td>{}</td>", escaped(name),
+                        escaped(c.at("unit").get<std::string>()));
+    html += cells.td(p + "/peak") + cells.td(p + "/peak_time_s") +
+            cells.td(p + "/first_load_time_s") + cells.td(p + "/residual");
+    if (with_smoothing) html += cells.td(p + "/lambda_s3") + cells.td(p + "/degrees_of_freedom");
+    html += "</tr>\n";
+  }
+  return html + "</table>\n";
+}
+
+std::string difference_td(const Cells& cells, const std::string& pointer, bool lag) {
+  if (!cells.has(pointer + "/difference")) return "<td><span class=\"none\">&mdash;</span></td>";
+  if (lag)
+    return "<td>" + cells.number(pointer + "/difference", " ms") + " (" +
+           cells.number(pointer + "/relative_pct", " %") + ")</td>";
+  return cells.td(pointer + "/relative_pct", " %");
+}
+
+std::string comparison_table(const Cells& cells, const ordered_json& comparison) {
+  const bool in_paper = comparison.at("in_paper").get<bool>();
+  const auto& labels = comparison.at("runs");
+  const std::size_t n = labels.size();
+  std::string html = "<table>\n<tr><th>quantity</th><th>unit</th>";
+  for (const auto& l : labels) html += "<th>talus: " + escaped(l.get<std::string>()) + "</th>";
+  if (in_paper) {
+    html += "<th>paper model</th>";
+    for (const auto& l : labels) html += "<th>&Delta; model: " + escaped(l.get<std::string>()) + "</th>";
+    html += "<th>experiment</th>";
+    for (const auto& l : labels) html += "<th>&Delta; experiment: " + escaped(l.get<std::string>()) + "</th>";
+  }
+  html += "</tr>\n";
+  const auto& rows = comparison.at("rows");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    const std::string p = fmt::format("/paper_comparison/rows/{}", i);
+    const bool lag = row.at("kind") == "lag";
+    html += fmt::format("<tr data-row=\"{}\"><td>{}</td><td>{}</td>", escaped(row.at("key").get<std::string>()),
+                        escaped(row.at("label").get<std::string>()), escaped(row.at("unit").get<std::string>()));
+    for (std::size_t r = 0; r < n; ++r) html += cells.td(fmt::format("{}/runs/{}/talus", p, r));
+    if (in_paper) {
+      html += cells.td(p + "/model");
+      for (std::size_t r = 0; r < n; ++r)
+        html += difference_td(cells, fmt::format("{}/runs/{}/vs_model", p, r), lag);
+      html += cells.td(p + "/experiment");
+      for (std::size_t r = 0; r < n; ++r)
+        html += difference_td(cells, fmt::format("{}/runs/{}/vs_experiment", p, r), lag);
+    }
+    html += "</tr>\n";
+  }
+  return html + "</table>\n";
+}
+
+std::string report_html(const ordered_json& s) {
+  const Cells cells(s);
+  const std::string test = s.at("test").get<std::string>();
+  std::string html = fmt::format(
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<title>talus report: {0}</title>\n<style>\n"
+      "body {{ font-family: sans-serif; margin: 2em; max-width: 80em; }}\n"
+      "table {{ border-collapse: collapse; margin: 1em 0; }}\n"
+      "td, th {{ border: 1px solid #bbb; padding: 0.2em 0.6em; text-align: right; }}\n"
+      "td:first-child, th:first-child {{ text-align: left; }}\n"
+      ".none {{ color: #999; }}\nimg {{ max-width: 100%; }}\n</style>\n</head>\n<body>\n"
+      "<h1>talus report: {0}</h1>\n",
+      escaped(test));
+
+  html += "<h2>Run</h2>\n<table>\n";
+  html += "<tr><td>results folder</td><td>" + escaped(s.at("label").get<std::string>()) + "</td></tr>\n";
+  html += "<tr><td>grains</td>" + cells.td("/grains") + "</tr>\n";
+  html += "<tr><td>sample mass (kg)</td>" + cells.td("/sample_mass_kg") + "</tr>\n";
+  html += "<tr><td>D50 (m)</td>" + cells.td("/d50_m") + "</tr>\n";
+  html += "<tr><td>smoothing</td><td>" + escaped(s.at("/smoothing/method"_json_pointer).get<std::string>()) +
+          "</td></tr>\n";
+  html += "<tr><td>residual window (s)</td>" + cells.td("/residual_window_s") + "</tr>\n";
+  html += "<tr><td>impulse of F_total (N&middot;s/m)</td>" + cells.td("/impulse_N_s_per_m") + "</tr>\n";
+  html += "<tr><td>mean rotational / total kinetic energy</td>" +
+          cells.td("/energy/rotational_fraction_mean") + "</tr>\n";
+  html += "</table>\n";
+
+  html += "<h2>Impact metrics</h2>\n<p>From the smoothed curves (first load: first above " +
+          cells.number("/first_load_fraction") + " of the peak; residual: mean over the last " +
+          cells.number("/residual_window_s") + " s).</p>\n";
+  html += metrics_table(cells, s.at("curves"), "/curves", true);
+  if (s.contains("compare")) {
+    html += "<h3>Compared run: " + escaped(s.at("/compare/label"_json_pointer).get<std::string>()) + "</h3>\n";
+    if (s.at("/compare/test"_json_pointer) != s.at("test"))
+      html += "<p>Its test, " + escaped(s.at("/compare/test"_json_pointer).get<std::string>()) +
+              ", differs from this run's.</p>\n";
+    html += metrics_table(cells, s.at("/compare/curves"_json_pointer), "/compare/curves", false);
+    html += "<table>\n<tr><td>impulse of F_total (N&middot;s/m)</td>" +
+            cells.td("/compare/impulse_N_s_per_m") + "</tr>\n<tr><td>mean rotational / total kinetic energy</td>" +
+            cells.td("/compare/energy_rotational_fraction_mean") + "</tr>\n</table>\n";
+  }
+
+  html += "<h2>Flow state</h2>\n";
+  if (s.at("flow_state").is_null()) {
+    html += "<p>no flow window record</p>\n";
+  } else {
+    const std::string f = "/flow_state";
+    html += "<table>\n";
+    html += "<tr><td>record time (s)</td>" + cells.td(f + "/record_time_s") + "</tr>\n";
+    html += "<tr><td>asked for (s, " + escaped(s.at("/flow_state/time_source"_json_pointer).get<std::string>()) +
+            ")</td>" + cells.td(f + "/requested_time_s") + "</tr>\n";
+    html += "<tr><td>grains in the window</td>" + cells.td(f + "/grains") + "</tr>\n";
+    html += "<tr><td>height at the quantile (m)</td>" + cells.td(f + "/height_at_quantile_m") + "</tr>\n";
+    html += "<tr><td>flow thickness (m)</td>" + cells.td(f + "/thickness_m") + "</tr>\n";
+    html += "<tr><td>flow velocity (m/s)</td>" + cells.td(f + "/velocity_mps") + "</tr>\n";
+    html += "<tr><td>Froude number</td>" + cells.td(f + "/froude") + "</tr>\n";
+    html += "</table>\n";
+  }
+
+  html += "<h2>Against the paper</h2>\n";
+  for (const auto& note : s.at("/paper_comparison/notes"_json_pointer))
+    html += "<p>" + escaped(note.get<std::string>()) + "</p>\n";
+  html += comparison_table(cells, s.at("paper_comparison"));
+
+  html += "<h2>Figures</h2>\n";
+  const std::pair<const char*, const char*> figures[] = {
+      {"segment_forces.png", "segment forces, raw (faint) and smoothed (the paper's figure 4)"},
+      {"total_force_moment.png", "total force and moment (figure 5)"},
+      {"flow_state.png", "cumulative frequency of centre heights and velocity profile (figure 3)"},
+      {"energy_ratio.png", "rotational / total kinetic energy (figure 2a)"}};
+  for (const auto& [file, caption] : figures)
+    html += fmt::format("<figure><img src=\"figures/{0}\" alt=\"{1}\"><figcaption>{1}</figcaption></figure>\n",
+                        file, caption);
+  return html + "</body>\n</html>\n";
+}
+
+}  // namespace
+
+EnergyRatio energy_ratio(const CsvTable& energy) {
+  EnergyRatio out;
+  out.t_s = energy.column("t");
+  const auto& translational = energy.column("E_translational");
+  const auto& rotational = energy.column("E_rotational");
+  double sum = 0;
+  out.rotational_fraction.reserve(out.t_s.size());
+  for (std::size_t i = 0; i < out.t_s.size(); ++i) {
+    const double total = translational[i] + rotational[i];
+    if (!(total > 0)) {
+      out.rotational_fraction.push_back(nan);  // at rest the ratio is undefined
+      continue;
+    }
+    out.rotational_fraction.push_back(rotational[i] / total);
+    sum += out.rotational_fraction.back();
+    ++out.rows_used;
+  }
+  out.mean = out.rows_used ? sum / static_cast<double>(out.rows_used) : nan;
+  return out;
+}
+
+TalusHeadline RunAnalysis::headline() const {
+  TalusHeadline h;
+  for (const auto& c : impact.curves) h.curves.push_back({c.name, c.peak, c.peak_time_s, c.residual});
+  if (flow) {
+    h.flow_thickness_m = flow->thickness_m;
+    h.flow_velocity_mps = flow->velocity_mps;
+  }
+  return h;
+}
+
+RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
+  json run = read_run_json(dir);
+  const auto test = required_as<std::string>(run, dir, "/test");
+  required_as<long long>(run, dir, "/grains");
+  required_as<double>(run, dir, "/sample_mass_kg");
+  CsvTable wall_forces = read_csv(dir / "wall_forces.csv");
+  ImpactMetrics impact = impact_metrics(wall_forces, impact_options(options));
+
+  std::optional<FlowState> flow;
+  if (fs::exists(dir / "flow_window.csv")) {
+    const auto records = window_records(read_csv(dir / "flow_window.csv"));
+    if (!records.empty()) {
+      FlowStateOptions o;
+      o.d50_m = required_as<double>(run, dir, "/d50_m");
+      o.slope_deg = required_as<double>(run, dir, "/scenario/flume/slope_deg");
+      const double wanted = options.flow_state_time_s.value_or(impact.curve("F_total").peak_time_s);
+      try {
+        flow = flow_state(nearest_record(records, wanted), wanted, o);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(fmt::format("{}: {}", (dir / "flow_window.csv").string(), e.what()));
+      }
+    }
+  }
+  EnergyRatio energy = energy_ratio(read_csv(dir / "energy.csv"));
+
+  RunAnalysis a{dir, folder_name(dir), std::move(run), test, std::move(wall_forces),
+                std::move(impact), std::move(flow), std::move(energy)};
+  const std::string shape = grain_shape(a);
+  if (!shape.empty()) a.label += " (" + shape + ")";
+  return a;
+}
+
+void write_report(const fs::path& dir, const ReportOptions& options) {
+  RunAnalysis a = analyse_run(dir, options);
+  std::optional<RunAnalysis> b;
+  if (options.compare_dir) {
+    const fs::path& other = *options.compare_dir;
+    if (!fs::is_directory(other))
+      throw InputError(fmt::format("--compare {}: no such folder", other.string()));
+    if (fs::equivalent(other, dir))
+      throw std::invalid_argument(
+          fmt::format("--compare {}: the same folder as the report's", other.string()));
+    b = analyse_run(other, options);  // its flow state at its own peak, unless a time is given
+    if (b->label == a.label) {  // e.g. a/L44-H15-a40 and b/L44-H15-a40: legends need the paths
+      a.label = a.dir.lexically_normal().string() + " (" + grain_shape(a) + ")";
+      b->label = b->dir.lexically_normal().string() + " (" + grain_shape(*b) + ")";
+    }
+  }
+
+  const fs::path paper_file = options.paper_values.value_or(share_dir() / "data" / "paper-values.json");
+  std::vector<TalusHeadline> headlines{a.headline()};
+  if (b) headlines.push_back(b->headline());
+  const PaperComparison paper = compare_with_paper(load_paper_values(paper_file), a.test, headlines);
+  const ordered_json summary = summary_json(a, b ? &*b : nullptr, paper, options);
+
+  write_atomically(dir / "smoothed.csv", smoothed_csv(a));
+  write_atomically(dir / "summary.json", summary.dump(2) + "\n");
+
+  const fs::path figures = dir / "figures";
+  fs::create_directories(figures);
+  ordered_json plot = {{"test", a.test}, {"runs", ordered_json::array({plot_run_json(a)})}};
+  if (b) plot["runs"].push_back(plot_run_json(*b));
+  write_atomically(figures / "plot_data.json", plot.dump() + "\n");
+
+  const fs::path script = share_dir() / "tools" / "plot_report.py";
+  if (!fs::exists(script))
+    throw PythonError(fmt::format("{}: the plotting script is missing; set TALUS_SHARE_DIR to the "
+                                  "talus source folder",
+                                  script.string()));
+  const std::string python = find_python();
+  run_python(python, script, {(figures / "plot_data.json").string(), figures.string()});
+
+  write_atomically(dir / "report.html", report_html(summary));
+}
+
+}  // namespace talus::analysis

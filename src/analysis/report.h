@@ -1,0 +1,71 @@
+#pragma once
+// the report of a results folder: the paper's data treatment of its records, written back into
+// the folder as summary.json, smoothed.csv, figures/*.png and report.html (issue 3).
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/csv_table.h"
+#include "analysis/flow_state.h"
+#include "analysis/impact_metrics.h"
+#include "analysis/paper_comparison.h"
+
+namespace talus::analysis {
+
+struct ReportOptions {
+  std::optional<double> lambda_s3;           // one smoothing for every curve; wins over df
+  std::optional<double> degrees_of_freedom;  // neither given: gcv per curve
+  double residual_window_s = 0.5;
+  std::optional<double> flow_state_time_s;  // unset: the smoothed F_total peak
+  std::optional<std::filesystem::path> compare_dir;   // a second run overlaid (e.g. spheres)
+  std::optional<std::filesystem::path> paper_values;  // unset: share_dir()/data/paper-values.json
+};
+
+// rotational / total kinetic energy over time (the paper's figure 2a).
+struct EnergyRatio {
+  std::vector<double> t_s;
+  std::vector<double> rotational_fraction;  // NaN where the total is 0
+  double mean = 0;             // over the rows with total > 0; NaN when there are none
+  std::size_t rows_used = 0;
+};
+
+// energy.csv: t, E_translational, E_rotational (J). throws InputError on a missing column.
+EnergyRatio energy_ratio(const CsvTable& energy);
+
+// one results folder, read and measured.
+struct RunAnalysis {
+  std::filesystem::path dir;
+  std::string label;        // the folder's name and grain shape, for legends and tables
+  nlohmann::json run;       // run.json as written
+  std::string test;         // run.json "test"
+  CsvTable wall_forces;     // the raw record
+  ImpactMetrics impact;
+  std::optional<FlowState> flow;  // none without a (non-empty) flow_window.csv
+  EnergyRatio energy;
+
+  TalusHeadline headline() const;
+};
+
+// throws InputError when a file or a run.json key the analysis needs is missing or malformed.
+RunAnalysis analyse_run(const std::filesystem::path& dir, const ReportOptions& options);
+
+// the one entry point: analyses `dir` (and options.compare_dir) and writes into `dir`
+//   summary.json   every metric with its unit, the smoothing used, the flow state, the energy
+//                  ratio, the comparison with the paper and, in compare mode, a "compare" block
+//   smoothed.csv   the smoothed curves, with wall_forces.csv's header
+//   figures/       plot_data.json and segment_forces.png, total_force_moment.png,
+//                  flow_state.png, energy_ratio.png (drawn by tools/plot_report.py)
+//   report.html    the figures and tables; every number in it carries data-key, the json
+//                  pointer of the same number in summary.json
+// each file is written as NAME.part and renamed into place. reported numbers are rounded to 6
+// significant digits (relative differences to 0.1 %), in summary.json and report.html alike.
+// summary.json and smoothed.csv are written before the figures, so a missing python
+// (PythonError) still leaves them. throws InputError for bad input folders,
+// std::invalid_argument for bad options.
+void write_report(const std::filesystem::path& dir, const ReportOptions& options = {});
+
+}  // namespace talus::analysis

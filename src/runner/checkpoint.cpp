@@ -1,0 +1,169 @@
+#include "runner/checkpoint.h"
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <fstream>
+#include <type_traits>
+
+namespace talus::runner {
+namespace {
+
+constexpr char magic[8] = {'T', 'A', 'L', 'U', 'S', 'C', 'K', 'P'};
+constexpr std::uint32_t version = 1;
+
+// fnv-1a, 64 bit: enough to catch truncation and flipped bytes.
+std::uint64_t checksum(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+class Writer {
+ public:
+  template <class T>
+  void pod(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  void text(const std::string& s) {
+    pod<std::uint64_t>(s.size());
+    out += s;
+  }
+  template <class T>
+  void list(const std::vector<T>& v) {
+    pod<std::uint64_t>(v.size());
+    for (const T& x : v) item(x);
+  }
+  std::string out;
+
+ private:
+  template <class T>
+  void item(const T& x) { pod(x); }
+  void item(const Vec3& x) { pod(x.x()), pod(x.y()), pod(x.z()); }
+  void item(const Quat& q) { pod(q.w()), pod(q.x()), pod(q.y()), pod(q.z()); }
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::string& bytes) : in(bytes) {}
+  template <class T>
+  T pod() {
+    T v;
+    need(sizeof(T));
+    std::memcpy(&v, in.data() + at, sizeof(T));
+    at += sizeof(T);
+    return v;
+  }
+  std::string text() {
+    const auto n = pod<std::uint64_t>();
+    need(n);
+    std::string s = in.substr(at, n);
+    at += n;
+    return s;
+  }
+  template <class T>
+  void list(std::vector<T>& v) {
+    const auto n = pod<std::uint64_t>();
+    need(n);  // every item is at least a byte: a corrupt count cannot allocate wildly
+    v.resize(n);
+    for (T& x : v) item(x);
+  }
+  bool done() const { return at == in.size(); }
+
+ private:
+  void need(size_t n) const {
+    if (in.size() - at < n) throw CheckpointError("truncated");
+  }
+  template <class T>
+  void item(T& x) { x = pod<T>(); }
+  void item(Vec3& x) {
+    const double a = pod<double>(), b = pod<double>(), c = pod<double>();
+    x = Vec3(a, b, c);
+  }
+  void item(Quat& q) {
+    const double w = pod<double>(), x = pod<double>(), y = pod<double>(), z = pod<double>();
+    q = Quat(w, x, y, z);
+  }
+  const std::string& in;
+  size_t at = 0;
+};
+
+// one list of field pointers, so that writing and reading cannot drift apart.
+template <class Io, class S>
+void state_fields(Io& io, S& s) {
+  auto& b = s.bodies;
+  io.list(b.position), io.list(b.velocity), io.list(b.orientation), io.list(b.angular_momentum);
+  io.list(b.angular_velocity), io.list(b.force), io.list(b.torque), io.list(b.mass);
+  io.list(b.inertia), io.list(b.diameter), io.list(b.shape), io.list(b.first_sphere);
+  io.list(b.sphere_count);
+  auto& p = s.spheres;
+  io.list(p.body), io.list(p.offset), io.list(p.radius), io.list(p.stiffness);
+  io.list(p.damping_mass), io.list(p.position), io.list(p.velocity), io.list(p.force);
+  io.list(p.torque), io.list(p.position_at_build);
+  io.list(s.pairs.a), io.list(s.pairs.b), io.list(s.pairs.spring);
+  io.list(s.wall_pairs.sphere), io.list(s.wall_pairs.wall), io.list(s.wall_pairs.spring);
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
+  Writer w;
+  w.text(c.scenario_json);
+  w.text(c.progress_json);
+  w.list(c.part_lengths);
+  w.pod(c.state.time);
+  w.pod(c.state.step);
+  w.pod(c.state.neighbour_builds);
+  state_fields(w, c.state);
+  std::string bytes(magic, sizeof magic);
+  bytes.append(reinterpret_cast<const char*>(&version), sizeof version);
+  const std::uint64_t sum = checksum(w.out);
+  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  bytes += w.out;
+  const std::filesystem::path temporary = file.string() + ".part";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) throw CheckpointError(fmt::format("{}: cannot be written", temporary.string()));
+  }
+  std::filesystem::rename(temporary, file);
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CheckpointError(fmt::format("{}: no checkpoint to resume from", file.string()));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t header = sizeof magic + sizeof version + sizeof(std::uint64_t);
+  if (bytes.size() < header || std::memcmp(bytes.data(), magic, sizeof magic) != 0)
+    throw CheckpointError(fmt::format("{}: not a talus checkpoint", file.string()));
+  std::uint32_t found_version;
+  std::uint64_t sum;
+  std::memcpy(&found_version, bytes.data() + sizeof magic, sizeof found_version);
+  std::memcpy(&sum, bytes.data() + sizeof magic + sizeof version, sizeof sum);
+  if (found_version != version)
+    throw CheckpointError(fmt::format("{}: checkpoint version {} (this talus reads {})",
+                                      file.string(), found_version, version));
+  const std::string payload = bytes.substr(header);
+  if (checksum(payload) != sum)
+    throw CheckpointError(fmt::format("{}: checksum mismatch: the checkpoint is truncated or corrupted",
+                                      file.string()));
+  Checkpoint c;
+  try {
+    Reader r(payload);
+    c.scenario_json = r.text();
+    c.progress_json = r.text();
+    r.list(c.part_lengths);
+    c.state.time = r.pod<double>();
+    c.state.step = r.pod<long long>();
+    c.state.neighbour_builds = r.pod<long long>();
+    state_fields(r, c.state);
+    if (!r.done()) throw CheckpointError("trailing bytes");
+  } catch (const CheckpointError& e) {
+    throw CheckpointError(fmt::format("{}: unreadable checkpoint ({})", file.string(), e.what()));
+  }
+  return c;
+}
+
+}  // namespace talus::runner

@@ -1,0 +1,32 @@
+#pragma once
+// DIR/checkpoint.bin: everything a run needs to continue as if never stopped — the resolved
+// scenario, the run's progress, the lengths of its growing .part files, and the engine state
+// (poses, momenta, forces, tangential springs). versioned and checksummed; written to a
+// temporary file and renamed into place, so a kill leaves the previous checkpoint whole.
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/state.h"
+
+namespace talus::runner {
+
+struct CheckpointError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Checkpoint {
+  std::string scenario_json;  // the resolved scenario
+  std::string progress_json;  // the runner's own counters (phase, intervals, accounts)
+  std::vector<std::uint64_t> part_lengths;  // bytes of each .part file at the checkpoint
+  State state;                // walls excluded: they follow from the scenario and the phase
+};
+
+void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint);
+
+// throws CheckpointError for a missing, truncated, corrupted or foreign file.
+Checkpoint read_checkpoint(const std::filesystem::path& file);
+
+}  // namespace talus::runner

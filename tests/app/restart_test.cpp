@@ -1,0 +1,133 @@
+// interrupted runs resumed from their checkpoint give the uninterrupted run's bytes: a SIGTERM
+// at some step, and kill -9 after a periodic checkpoint. bad checkpoints are refused.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path work = fs::temp_directory_path() / "talus-restart";
+
+std::string bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// starts talus with these arguments, its output to a log file; returns the pid.
+pid_t start(const std::vector<std::string>& arguments, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> argv{const_cast<char*>(TALUS_BINARY)};
+    for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(TALUS_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int finish(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return WEXITSTATUS(status);
+}
+
+void wait_for(const std::function<bool()>& ready) {
+  for (int i = 0; i < 6000 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
+class Restart : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    fs::remove_all(work);
+    fs::create_directories(work);
+    std::ofstream(scenario()) << "[flume]\nlength = 0.12\n[sample]\nlength = 0.10\nheight = 0.04\n"
+                                 "[settling]\nmax_time = 0.1\n[run]\nflow_time = 0.15\n";
+    const pid_t pid = start({"run", scenario().string(), "--out", (work / "whole").string(),
+                             "--threads", "1"}, work / "whole.log");
+    ASSERT_EQ(finish(pid), 0) << bytes(work / "whole.log");
+  }
+  static fs::path scenario() { return work / "small.toml"; }
+  static std::string reference(const char* name) { return bytes(work / "whole" / name); }
+};
+
+TEST_F(Restart, SigtermWritesACheckpointAndResumeGivesTheSameBytes) {
+  const fs::path out = work / "term";
+  // a first checkpoint 0.12 s into the run (settling is 0.1 s) tells that the flow has begun.
+  const pid_t pid = start({"run", scenario().string(), "--out", out.string(), "--threads", "1",
+                           "--checkpoint-every", "0.12"},
+                          work / "term.log");
+  wait_for([&] { return fs::exists(out / "checkpoint.bin"); });
+  kill(pid, SIGTERM);
+  EXPECT_EQ(finish(pid), 128 + SIGTERM) << bytes(work / "term.log");
+  ASSERT_TRUE(fs::exists(out / "checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(out / "wall_forces.csv"));  // never a half file under a final name
+  const pid_t resumed = start({"resume", out.string(), "--threads", "2"}, work / "term-resume.log");
+  ASSERT_EQ(finish(resumed), 0) << bytes(work / "term-resume.log");
+  std::ifstream timing(out / "timing.json");
+  EXPECT_GT(nlohmann::json::parse(timing)["resumed_at_s"].get<double>(), 0.12);  // after it
+  for (const char* name : {"wall_forces.csv", "energy.csv", "flow_window.csv", "run.json"})
+    EXPECT_TRUE(bytes(out / name) == reference(name)) << name;
+  EXPECT_FALSE(fs::exists(out / "checkpoint.bin"));  // a whole run has nothing to resume
+}
+
+TEST_F(Restart, KillNineLosesOnlyTheWorkSinceThePeriodicCheckpoint) {
+  const fs::path out = work / "nine";
+  const pid_t pid = start({"run", scenario().string(), "--out", out.string(), "--threads", "1",
+                           "--checkpoint-every", "0.03"},
+                          work / "nine.log");
+  wait_for([&] { return fs::exists(out / "checkpoint.bin"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // work past the checkpoint
+  kill(pid, SIGKILL);
+  finish(pid);
+  ASSERT_TRUE(fs::exists(out / "checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(out / "wall_forces.csv"));
+  const pid_t resumed = start({"resume", out.string()}, work / "nine-resume.log");
+  ASSERT_EQ(finish(resumed), 0) << bytes(work / "nine-resume.log");
+  std::ifstream timing(out / "timing.json");
+  EXPECT_GT(nlohmann::json::parse(timing)["resumed_at_s"].get<double>(), 0.0);
+  for (const char* name : {"wall_forces.csv", "energy.csv", "flow_window.csv", "run.json"})
+    EXPECT_TRUE(bytes(out / name) == reference(name)) << name;
+}
+
+TEST_F(Restart, CorruptedOrTruncatedCheckpointsAreRefused) {
+  const fs::path out = work / "bad";
+  const pid_t pid = start({"run", scenario().string(), "--out", out.string(), "--threads", "1",
+                           "--checkpoint-every", "0.05"},
+                          work / "bad.log");
+  wait_for([&] { return fs::exists(out / "checkpoint.bin"); });
+  kill(pid, SIGINT);
+  EXPECT_EQ(finish(pid), 128 + SIGINT);
+  const std::string good = bytes(out / "checkpoint.bin");
+  ASSERT_GT(good.size(), 1000u);
+  std::string flipped = good;
+  flipped[good.size() / 2] ^= 0x10;
+  std::ofstream(out / "checkpoint.bin", std::ios::binary) << flipped;
+  EXPECT_EQ(finish(start({"resume", out.string()}, work / "bad-resume.log")), 2);
+  EXPECT_NE(bytes(work / "bad-resume.log").find("checksum"), std::string::npos);
+  std::ofstream(out / "checkpoint.bin", std::ios::binary) << good.substr(0, good.size() / 3);
+  EXPECT_EQ(finish(start({"resume", out.string()}, work / "bad-resume.log")), 2);
+  std::ofstream(out / "checkpoint.bin", std::ios::binary) << "not a checkpoint at all";
+  EXPECT_EQ(finish(start({"resume", out.string()}, work / "bad-resume.log")), 2);
+  EXPECT_NE(bytes(work / "bad-resume.log").find("not a talus checkpoint"), std::string::npos);
+}
+
+}  // namespace
