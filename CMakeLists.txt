@@ -48,7 +48,8 @@ add_library(talus_runner
   src/runner/checkpoint.cpp
   src/runner/flume_run.cpp
   src/runner/output_files.cpp
-  src/runner/progress.cpp)
+  src/runner/progress.cpp
+  src/runner/vtk_output.cpp)
 target_compile_definitions(talus_runner PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(talus_runner PUBLIC talus_scenario nlohmann_json::nlohmann_json fmt::fmt)
 

@@ -108,6 +108,9 @@ int main(int argc, char** argv) {
   run->add_option("--checkpoint-every", options.checkpoint_every,
                   "write DIR/checkpoint.bin every T simulated seconds")
       ->check(CLI::PositiveNumber);
+  run->add_option("--vtk-every", options.vtk_every,
+                  "write paraview frames (DIR/vtk, DIR/*.pvd) every T simulated seconds of the flow")
+      ->check(CLI::PositiveNumber);
 
   std::string resume_dir;
   auto* resume = app.add_subcommand("resume", "continue an interrupted run from its checkpoint");
@@ -116,6 +119,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   resume->add_option("--checkpoint-every", options.checkpoint_every,
                      "write DIR/checkpoint.bin every T simulated seconds")
+      ->check(CLI::PositiveNumber);
+  resume->add_option("--vtk-every", options.vtk_every, "paraview frames every T simulated seconds")
       ->check(CLI::PositiveNumber);
 
   std::string report_dir, compare_dir;

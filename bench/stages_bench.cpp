@@ -60,7 +60,7 @@ void BM_integrate_second_half(benchmark::State& state) {
 }
 void BM_neighbour_rebuild(benchmark::State& state) {
   World& world = settled_heap();
-  for (auto _ : state) refresh_neighbours(world.state(), world.model().skin);
+  for (auto _ : state) refresh_neighbours(world.state(), world.model());
   per_sphere(state, world);
 }
 void BM_sphere_sphere(benchmark::State& state) {

@@ -32,6 +32,11 @@ struct Model {
   ContactSettings contact;
   std::vector<ClumpTemplate> shapes;  // per unit grain diameter; bodies index into this
   double skin = 0.001;  // unit: m; verlet skin: a rebuild when a member moved skin/2
+  // unit: m; the region where contacts are sought. a sphere outside it (a grain thrown out of
+  // the flume) flies on without contacts and neither stretches the cell grid nor triggers
+  // rebuilds by its fall; it is picked up again if it comes back in.
+  Vec3 domain_lower{-1e300, -1e300, -1e300};
+  Vec3 domain_upper{1e300, 1e300, 1e300};
 };
 
 }  // namespace talus

@@ -7,15 +7,26 @@
 
 namespace talus {
 
-bool neighbours_need_refresh(const State& state, double skin) {
+namespace {
+
+bool inside(const Model& m, const Vec3& x) {
+  return (x.array() >= m.domain_lower.array()).all() && (x.array() <= m.domain_upper.array()).all();
+}
+
+}  // namespace
+
+bool neighbours_need_refresh(const State& state, const Model& model) {
   if (state.neighbours_stale) return true;
   const auto& s = state.spheres;
-  const double limit2 = 0.25 * skin * skin;
+  const double limit2 = 0.25 * model.skin * model.skin;
   const long n = static_cast<long>(s.size());
   bool moved = false;
 #pragma omp parallel for schedule(static) reduction(|| : moved)
   for (long i = 0; i < n; ++i) {
-    moved = moved || (s.position[i] - s.position_at_build[i]).squaredNorm() > limit2;
+    // a sphere outside the domain at the build counts only when it comes back in.
+    const bool was_inside = inside(model, s.position_at_build[i]);
+    moved = moved || (was_inside ? (s.position[i] - s.position_at_build[i]).squaredNorm() > limit2
+                                 : inside(model, s.position[i]));
   }
   return moved;
 }
@@ -41,16 +52,18 @@ struct Grid {
   }
 };
 
-Grid build_grid(const SphereArrays& s, double skin) {
+Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double skin) {
   Grid g;
   const size_t n = s.size();
-  Vec3 lo = s.position[0], hi = s.position[0];
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   double largest = 0;
   for (size_t i = 0; i < n; ++i) {
+    largest = std::max(largest, s.radius[i]);
+    if (!tracked[i]) continue;
     lo = lo.cwiseMin(s.position[i]);
     hi = hi.cwiseMax(s.position[i]);
-    largest = std::max(largest, s.radius[i]);
   }
+  if (lo.x() > hi.x()) lo = hi = Vec3::Zero();  // nothing inside: an empty one-cell grid
   g.cell = 2 * largest + skin;
   g.lower = lo;
   // cap the cell count so that a far-flung sphere cannot blow up memory; clamping into the
@@ -67,13 +80,15 @@ Grid build_grid(const SphereArrays& s, double skin) {
   g.cell_begin.assign(cells + 1, 0);
   int ix, iy, iz;
   for (size_t i = 0; i < n; ++i) {
+    if (!tracked[i]) continue;
     cell_of[i] = g.cell_of(s.position[i], ix, iy, iz);
     ++g.cell_begin[cell_of[i] + 1];
   }
   for (size_t c = 0; c < cells; ++c) g.cell_begin[c + 1] += g.cell_begin[c];
-  g.members.resize(n);
+  g.members.resize(g.cell_begin[cells]);
   std::vector<Index> fill(g.cell_begin.begin(), g.cell_begin.end() - 1);
-  for (size_t i = 0; i < n; ++i) g.members[fill[cell_of[i]]++] = static_cast<Index>(i);
+  for (size_t i = 0; i < n; ++i)
+    if (tracked[i]) g.members[fill[cell_of[i]]++] = static_cast<Index>(i);
   return g;
 }
 
@@ -118,10 +133,10 @@ std::vector<Vec3> carry_springs(const std::vector<Index>& old_first,
   return spring;
 }
 
-void build_sphere_pairs(State& state, double skin) {
+void build_sphere_pairs(State& state, const std::vector<char>& tracked, double skin) {
   const SphereArrays& s = state.spheres;
   const Index n = static_cast<Index>(s.size());
-  const Grid grid = build_grid(s, skin);
+  const Grid grid = build_grid(s, tracked, skin);
   const int threads = omp_get_max_threads();
   std::vector<std::vector<Index>> local_a(threads), local_b(threads);
   std::vector<Index> count(n + 1, 0);
@@ -135,6 +150,10 @@ void build_sphere_pairs(State& state, double skin) {
     const Index end = static_cast<Index>(static_cast<size_t>(n) * (t + 1) / used);
     std::vector<Index> partners;
     for (Index a = begin; a < end; ++a) {
+      if (!tracked[a]) {
+        count[a + 1] = 0;
+        continue;
+      }
       collect_partners(grid, s, a, skin, partners);
       count[a + 1] = static_cast<Index>(partners.size());
       for (Index b : partners) {
@@ -166,13 +185,13 @@ void build_sphere_pairs(State& state, double skin) {
   state.pairs = std::move(fresh);
 }
 
-void build_wall_pairs(State& state, double skin) {
+void build_wall_pairs(State& state, const std::vector<char>& tracked, double skin) {
   const SphereArrays& s = state.spheres;
   const Index n = static_cast<Index>(s.size());
   WallPairs fresh;
   fresh.sphere_begin.assign(n + 1, 0);
   for (Index i = 0; i < n; ++i) {
-    for (Index w = 0; w < state.walls.size(); ++w) {
+    for (Index w = 0; tracked[i] && w < state.walls.size(); ++w) {
       const double reach = s.radius[i] + skin;
       if ((s.position[i] - closest_point(state.walls[w], s.position[i])).squaredNorm() <
           reach * reach) {
@@ -193,10 +212,13 @@ void build_wall_pairs(State& state, double skin) {
 
 }  // namespace
 
-void refresh_neighbours(State& state, double skin) {
+void refresh_neighbours(State& state, const Model& model) {
   if (state.spheres.size() == 0) return;
-  build_sphere_pairs(state, skin);
-  build_wall_pairs(state, skin);
+  const SphereArrays& s = state.spheres;
+  std::vector<char> tracked(s.size());
+  for (size_t i = 0; i < s.size(); ++i) tracked[i] = inside(model, s.position[i]);
+  build_sphere_pairs(state, tracked, model.skin);
+  build_wall_pairs(state, tracked, model.skin);
   state.spheres.position_at_build = state.spheres.position;
   state.neighbours_stale = false;
   ++state.neighbour_builds;

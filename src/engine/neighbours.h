@@ -10,8 +10,8 @@ namespace talus {
 
 // true when any member sphere moved more than skin/2 since the last build (a spinning clump
 // moves its members without moving its centre), or a build was requested.
-bool neighbours_need_refresh(const State& state, double skin);
+bool neighbours_need_refresh(const State& state, const Model& model);
 
-void refresh_neighbours(State& state, double skin);
+void refresh_neighbours(State& state, const Model& model);
 
 }  // namespace talus

@@ -105,7 +105,7 @@ void World::restore_state(State saved) {
 void World::compute_forces() {
   {
     StageTimer timer(stage_seconds_, Stage::neighbours);
-    if (neighbours_need_refresh(state_, model_.skin)) refresh_neighbours(state_, model_.skin);
+    if (neighbours_need_refresh(state_, model_)) refresh_neighbours(state_, model_);
   }
   {
     StageTimer timer(stage_seconds_, Stage::contacts);

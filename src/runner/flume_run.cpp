@@ -16,6 +16,7 @@
 #include "runner/checkpoint.h"
 #include "runner/output_files.h"
 #include "runner/progress.h"
+#include "runner/vtk_output.h"
 #include "scenario/flume.h"
 #include "scenario/keys.h"
 #include "scenario/sample.h"
@@ -89,6 +90,7 @@ struct Counters {
   MomentumAccount account;
   double peak_total = 0, final_total = 0;
   nlohmann::json basics;  // counts, mass, dt: what run.json reports of the set-up
+  std::vector<std::pair<double, std::string>> vtk_frames;  // (t, frame stem) written so far
 
   nlohmann::json to_json() const {
     return {{"phase", phase}, {"holding_height", holding_height}, {"fall_time", fall_time},
@@ -96,7 +98,8 @@ struct Counters {
             {"settle_steps", settle_steps}, {"profile", profile},
             {"flow_intervals", flow_intervals}, {"momentum_start", account.momentum_start},
             {"wall_impulse", account.wall_impulse}, {"wall_names", account.wall_names},
-            {"peak_total", peak_total}, {"final_total", final_total}, {"basics", basics}};
+            {"peak_total", peak_total}, {"final_total", final_total}, {"basics", basics},
+            {"vtk_frames", vtk_frames}};
   }
   static Counters from_json(const nlohmann::json& j) {
     Counters c;
@@ -114,6 +117,7 @@ struct Counters {
     c.peak_total = j.at("peak_total");
     c.final_total = j.at("final_total");
     c.basics = j.at("basics");
+    c.vtk_frames = j.at("vtk_frames").get<std::vector<std::pair<double, std::string>>>();
     return c;
   }
 };
@@ -290,8 +294,32 @@ class FlumeRun {
     for (const Wall& w : state.walls) c_.account.wall_names.push_back(w.name);
   }
 
+  // a paraview frame: particles and walls, and both time series rewritten to include it.
+  void write_frame(double t, const WallPatchLoads& loads) {
+    const std::string stem = fmt::format("{:06d}", c_.vtk_frames.size());
+    fs::create_directories(options_.out / "vtk");
+    write_particles_vtu(options_.out / "vtk" / ("particles_" + stem + ".vtu"), world_.state());
+    write_walls_vtu(options_.out / "vtk" / ("walls_" + stem + ".vtu"), world_.state(),
+                    scenario::end_wall, loads);
+    c_.vtk_frames.emplace_back(t, stem);
+    for (const char* kind : {"particles", "walls"}) {
+      std::vector<std::pair<double, std::string>> frames;
+      for (const auto& [time, name] : c_.vtk_frames)
+        frames.emplace_back(time, fmt::format("vtk/{}_{}.vtu", kind, name));
+      write_pvd(options_.out / (std::string(kind) + ".pvd"), frames);
+    }
+  }
+
   void flow() {
     const State& state = world_.state();
+    const long long vtk_every =
+        options_.vtk_every > 0
+            ? std::max(1LL, std::llround(options_.vtk_every / spec_.run.sampling_interval))
+            : 0;
+    if (vtk_every > 0 && c_.flow_intervals == 0 && c_.vtk_frames.empty()) {
+      write_frame(0, {std::vector<double>(spec_.flume.segment_count, 0.0),
+                      std::vector<double>(state.walls.size(), 0.0)});
+    }
     const std::vector<double> heights = scenario::segment_heights(spec_);
     const int segments = spec_.flume.segment_count;
     const double width = spec_.flume.width, dt = world_.time_step();
@@ -318,6 +346,11 @@ class FlumeRun {
       parts_[0]->stream() << row(t, values);
       for (size_t w = 0; w < sums.wall_force.size(); ++w)
         c_.account.wall_impulse[w] -= sums.wall_force[w].x() * dt;  // the wall's push on grains
+      if (vtk_every > 0 && k % vtk_every == 0) {
+        WallPatchLoads loads{std::vector<double>(values.begin(), values.begin() + segments), {}};
+        for (const Vec3& f : sums.wall_force) loads.wall_force_per_width.push_back(f.norm() / (sums.steps * width));
+        write_frame(t, loads);
+      }
       sums.reset(state.walls);
       const KineticEnergy e = kinetic_energy(state);
       parts_[1]->stream() << row(t, {e.translational, e.rotational});
@@ -365,8 +398,14 @@ class FlumeRun {
                        {"fastest_grain_mps", c_.settle_speed},
                        {"steps", c_.settle_steps}};
     run["settled_surface"] = c_.profile;
+    long outside = 0;  // grains thrown out of the flume
+    for (const Vec3& x : state.bodies.position) {
+      const Model& m = world_.model();
+      outside += !((x.array() >= m.domain_lower.array()).all() && (x.array() <= m.domain_upper.array()).all());
+    }
     run["flow"] = {{"time_s", c_.flow_intervals * spec_.run.sampling_interval},
-                   {"steps", flow_steps}};
+                   {"steps", flow_steps},
+                   {"grains_outside_flume", outside}};
     run["scenario"] = scenario::resolved_json(spec_);
     write_file(options_.out / "run.json", run.dump(2) + "\n");
     nlohmann::json stages = nlohmann::json::object();

@@ -3,7 +3,8 @@
 // remove the gate at t = 0, let it flow, and write the results folder:
 //   wall_forces.csv, energy.csv, flow_window.csv (grains 0.40-0.50 m upstream of the wall every
 //   5 ms: t, grain, z, v_x), run.json (reproducible), timing.json (this machine's clock),
-//   checkpoint.bin (with --checkpoint-every, and on SIGINT / SIGTERM).
+//   checkpoint.bin (with --checkpoint-every, and on SIGINT / SIGTERM), vtk/ and *.pvd (with
+//   --vtk-every).
 #include <filesystem>
 #include <ostream>
 #include <stdexcept>
@@ -20,6 +21,7 @@ struct RunOptions {
   int threads = 0;               // 0: openmp's default
   std::ostream* log = nullptr;   // counts and progress lines; null: silent
   double checkpoint_every = 0;   // simulated s between checkpoints; 0: only on a signal
+  double vtk_every = 0;          // simulated s between paraview frames of the flow; 0: none
 };
 
 // the grains' x-momentum account over the flow (gate removal to the end), for checks:

@@ -65,6 +65,11 @@ Model flume_model(const ScenarioSpec& s) {
   m.contact.damping_mass = s.contact.damping_mass == "member" ? DampingMass::member : DampingMass::body;
   m.shapes = {s.grain.shape == "sphere" ? sphere_template() : dyad_template()};
   m.skin = s.run.skin;
+  // contacts are sought over the flume and well above it; a grain thrown out over a side or
+  // the end wall flies on alone.
+  const double margin = 0.05;  // m, more than a grain
+  m.domain_lower = Vec3(-margin, -margin, -margin);
+  m.domain_upper = Vec3(s.flume.length + margin, s.flume.width + margin, 10.0);
   return m;
 }
 

@@ -16,7 +16,7 @@ TEST(Divergence, FindsNonFiniteBodiesAndDeepOverlaps) {
   b.position = Vec3(0.014, 0, 0);  // 1 mm overlap of two 15 mm spheres: 13 % of a radius
   world.add_body(testing::sphere_shape, 0.015, a);
   world.add_body(testing::sphere_shape, 0.015, b);
-  refresh_neighbours(world.state(), 0.001);
+  refresh_neighbours(world.state(), world.model());
   EXPECT_FALSE(check_divergence(world.state(), 0.2).found);
   const Divergence deep = check_divergence(world.state(), 0.1);
   EXPECT_TRUE(deep.found);

@@ -15,7 +15,9 @@ using testing::sphere_shape;
 using testing::test_model;
 
 TEST(Neighbours, VerletListEqualsBruteForceAndSkipsMembersOfOneClump) {
-  World world(test_model());
+  Model model = test_model();
+  model.skin = 0.002;
+  World world(model);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 0.2);
   for (int i = 0; i < 400; ++i) {
@@ -25,8 +27,8 @@ TEST(Neighbours, VerletListEqualsBruteForceAndSkipsMembersOfOneClump) {
     world.add_body(i % 3 == 0 ? sphere_shape : dyad_shape, 0.01 + 0.05 * u(rng), pose);
   }
   State& state = world.state();
-  const double skin = 0.002;
-  refresh_neighbours(state, skin);
+  const double skin = model.skin;
+  refresh_neighbours(state, model);
   const SphereArrays& s = state.spheres;
   std::vector<std::pair<Index, Index>> brute;
   for (Index a = 0; a < s.size(); ++a) {
@@ -86,6 +88,34 @@ TEST(Neighbours, SpinningClumpTriggersARebuildWithoutMovingItsCentre) {
   for (int i = 0; i < 1000; ++i) world.step();
   EXPECT_GT(world.state().neighbour_builds, builds);
   EXPECT_LT(world.state().bodies.position[0].norm(), 1e-15);
+}
+
+}  // namespace
+}  // namespace talus
+
+namespace talus {
+namespace {
+
+TEST(Neighbours, SpheresOutsideTheDomainAreLeftOutAndPickedUpWhenBack) {
+  Model model = testing::test_model();
+  model.domain_lower = Vec3(-0.1, -0.1, -0.1);
+  model.domain_upper = Vec3(0.1, 0.1, 0.1);
+  World world(model);
+  BodyPose in, out, far;
+  out.position = Vec3(0.5, 0, 0);  // outside, overlapping its partner below
+  far.position = Vec3(0.51, 0, 0);
+  world.add_body(testing::sphere_shape, 0.015, in);
+  world.add_body(testing::sphere_shape, 0.015, out);
+  world.add_body(testing::sphere_shape, 0.015, far);
+  State& state = world.state();
+  refresh_neighbours(state, model);
+  EXPECT_EQ(state.pairs.size(), 0u);  // the pair outside is not sought
+  EXPECT_FALSE(neighbours_need_refresh(state, model));
+  state.spheres.position[1] = Vec3(0.0, 0.0, 0.014);  // back in, touching sphere 0
+  EXPECT_TRUE(neighbours_need_refresh(state, model));
+  refresh_neighbours(state, model);
+  ASSERT_EQ(state.pairs.size(), 1u);
+  EXPECT_EQ(state.pairs.b[0], 1u);
 }
 
 }  // namespace

@@ -1,0 +1,145 @@
+#include "runner/vtk_output.h"
+
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <utility>
+
+#include "runner/output_files.h"
+
+namespace talus::runner {
+namespace {
+
+// one appended block per array: the xml names its offset, the data follow after "_".
+class AppendedArrays {
+ public:
+  template <class T>
+  void add(const std::string& name, const char* vtk_type, int components, const std::vector<T>& v) {
+    xml_ += fmt::format(
+        "        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"appended\" "
+        "offset=\"{}\"/>\n",
+        vtk_type, name, components, data_.size());
+    const std::uint64_t bytes = v.size() * sizeof(T);
+    data_.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+    data_.append(reinterpret_cast<const char*>(v.data()), bytes);
+  }
+  std::string take_xml() { return std::exchange(xml_, {}); }
+  const std::string& data() const { return data_; }
+
+ private:
+  std::string xml_, data_;
+};
+
+std::vector<double> flat(const std::vector<Vec3>& v) {
+  std::vector<double> out;
+  out.reserve(3 * v.size());
+  for (const Vec3& x : v) out.insert(out.end(), {x.x(), x.y(), x.z()});
+  return out;
+}
+
+std::string grid(std::size_t points, std::size_t cells, const std::string& point_data,
+                 const std::string& cell_data, const std::string& points_xml,
+                 const std::string& cells_xml, const std::string& appended) {
+  std::string out =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n  <UnstructuredGrid>\n";
+  out += fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", points, cells);
+  out += "      <PointData>\n" + point_data + "      </PointData>\n";
+  out += "      <CellData>\n" + cell_data + "      </CellData>\n";
+  out += "      <Points>\n" + points_xml + "      </Points>\n";
+  out += "      <Cells>\n" + cells_xml + "      </Cells>\n";
+  out += "    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
+  out += appended;
+  out += "\n  </AppendedData>\n</VTKFile>\n";
+  return out;
+}
+
+void cells_of(AppendedArrays& a, std::size_t cells, int corners, std::uint8_t type) {
+  std::vector<std::int64_t> connectivity(cells * corners), offsets(cells);
+  for (std::size_t i = 0; i < connectivity.size(); ++i) connectivity[i] = static_cast<std::int64_t>(i);
+  for (std::size_t c = 0; c < cells; ++c) offsets[c] = static_cast<std::int64_t>((c + 1) * corners);
+  a.add("connectivity", "Int64", 1, connectivity);
+  a.add("offsets", "Int64", 1, offsets);
+  a.add("types", "UInt8", 1, std::vector<std::uint8_t>(cells, type));
+}
+
+}  // namespace
+
+void write_particles_vtu(const std::filesystem::path& file, const State& state) {
+  const SphereArrays& s = state.spheres;
+  const BodyArrays& b = state.bodies;
+  const std::size_t n = s.size();
+  std::vector<std::int64_t> body(n);
+  std::vector<Vec3> omega(n);
+  std::vector<double> orientation;
+  orientation.reserve(4 * n);
+  for (std::size_t k = 0; k < n; ++k) {
+    body[k] = s.body[k];
+    omega[k] = b.angular_velocity[s.body[k]];
+    const Quat& q = b.orientation[s.body[k]];
+    orientation.insert(orientation.end(), {q.w(), q.x(), q.y(), q.z()});
+  }
+  AppendedArrays a;
+  a.add("radius", "Float64", 1, s.radius);
+  a.add("body_id", "Int64", 1, body);
+  a.add("velocity", "Float64", 3, flat(s.velocity));
+  a.add("angular_velocity", "Float64", 3, flat(omega));
+  a.add("orientation", "Float64", 4, orientation);
+  const std::string point_data = a.take_xml();
+  a.add("Points", "Float64", 3, flat(s.position));
+  const std::string points = a.take_xml();
+  cells_of(a, n, 1, 1);  // VTK_VERTEX
+  const std::string cells = a.take_xml();
+  write_file(file, grid(n, n, point_data, "", points, cells, a.data()));
+}
+
+void write_walls_vtu(const std::filesystem::path& file, const State& state, int sensor_wall,
+                     const WallPatchLoads& loads) {
+  std::vector<Vec3> corners;
+  std::vector<std::int64_t> segment;
+  std::vector<double> force;
+  auto quad = [&](const Vec3& o, const Vec3& u, const Vec3& v, std::int64_t id, double f) {
+    corners.insert(corners.end(), {o, Vec3(o + u), Vec3(o + u + v), Vec3(o + v)});
+    segment.push_back(id);
+    force.push_back(f);
+  };
+  for (std::size_t w = 0; w < state.walls.size(); ++w) {
+    const Wall& wall = state.walls[w];
+    if (static_cast<int>(w) != sensor_wall || wall.sensor_bins == 0) {
+      quad(wall.origin, wall.edge_u, wall.edge_v, 0, loads.wall_force_per_width.at(w));
+      continue;
+    }
+    // the end wall as its segments, then the unmeasured rest above them.
+    const Vec3 up = wall.edge_v.normalized();
+    for (int i = 0; i < wall.sensor_bins; ++i) {
+      quad(wall.origin + i * wall.sensor_bin_size * up, wall.edge_u, wall.sensor_bin_size * up,
+           i + 1, loads.segment_force_per_width.at(i));
+    }
+    const double measured = wall.sensor_bins * wall.sensor_bin_size;
+    const double rest = wall.edge_v.norm() - measured;
+    if (rest > 0) quad(wall.origin + measured * up, wall.edge_u, rest * up, 0, 0.0);
+  }
+  const std::size_t cells = segment.size();
+  AppendedArrays a;
+  a.add("segment", "Int64", 1, segment);
+  a.add("force_per_width", "Float64", 1, force);
+  const std::string cell_data = a.take_xml();
+  a.add("Points", "Float64", 3, flat(corners));
+  const std::string points = a.take_xml();
+  cells_of(a, cells, 4, 9);  // VTK_QUAD
+  const std::string cells_xml = a.take_xml();
+  write_file(file, grid(corners.size(), cells, "", cell_data, points, cells_xml, a.data()));
+}
+
+void write_pvd(const std::filesystem::path& file,
+               const std::vector<std::pair<double, std::string>>& frames) {
+  std::string out =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n";
+  for (const auto& [t, name] : frames)
+    out += fmt::format("    <DataSet timestep=\"{:.9g}\" file=\"{}\"/>\n", t, name);
+  out += "  </Collection>\n</VTKFile>\n";
+  write_file(file, out);
+}
+
+}  // namespace talus::runner

@@ -1,0 +1,30 @@
+#pragma once
+// paraview output: vtk xml unstructured grids with binary appended data (the documented
+// format, raw encoding, UInt64 headers), one file per frame, and .pvd time series.
+//   vtk/particles_NNNNNN.vtu: one vertex per sphere: radius, body_id, velocity,
+//     angular_velocity, orientation (the body's quaternion w, x, y, z)
+//   vtk/walls_NNNNNN.vtu: one quad per wall patch (the end wall cut at its segments):
+//     segment (1 = bottom, 0 off the sensor), force_per_width (N/m, +x load over the last
+//     sampling interval for a segment, |force| / width for other walls)
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/state.h"
+
+namespace talus::runner {
+
+struct WallPatchLoads {
+  std::vector<double> segment_force_per_width;  // N/m, per end-wall segment
+  std::vector<double> wall_force_per_width;     // N/m, per wall: |mean force| / width
+};
+
+void write_particles_vtu(const std::filesystem::path& file, const State& state);
+void write_walls_vtu(const std::filesystem::path& file, const State& state, int sensor_wall,
+                     const WallPatchLoads& loads);
+
+// a .pvd collection listing (time, file relative to the pvd's folder) in order.
+void write_pvd(const std::filesystem::path& file,
+               const std::vector<std::pair<double, std::string>>& frames);
+
+}  // namespace talus::runner
