@@ -43,16 +43,6 @@ add_library(talus_scenario
   src/scenario/flume.cpp)
 target_link_libraries(talus_scenario PUBLIC talus_engine PkgConfig::TOMLPP fmt::fmt nlohmann_json::nlohmann_json)
 
-# runner: the phases of a flume test and the files they write.
-add_library(talus_runner
-  src/runner/checkpoint.cpp
-  src/runner/flume_run.cpp
-  src/runner/output_files.cpp
-  src/runner/progress.cpp
-  src/runner/vtk_output.cpp)
-target_compile_definitions(talus_runner PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(talus_runner PUBLIC talus_scenario nlohmann_json::nlohmann_json fmt::fmt)
-
 # analysis: the paper's data treatment of the recorded curves.
 add_library(talus_analysis
   src/analysis/smoothing_spline.cpp
@@ -66,6 +56,17 @@ target_include_directories(talus_analysis PUBLIC src)
 target_link_libraries(talus_analysis PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
 # where tools/plot_report.py and data/paper-values.json live (TALUS_SHARE_DIR overrides).
 target_compile_definitions(talus_analysis PUBLIC TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# runner: the phases of a flume test and the files they write.
+add_library(talus_runner
+  src/runner/calibration.cpp
+  src/runner/checkpoint.cpp
+  src/runner/flume_run.cpp
+  src/runner/output_files.cpp
+  src/runner/progress.cpp
+  src/runner/vtk_output.cpp)
+target_compile_definitions(talus_runner PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(talus_runner PUBLIC talus_scenario talus_analysis nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(talus app/main.cpp)
 target_link_libraries(talus PRIVATE talus_runner talus_analysis CLI11::CLI11)

@@ -8,6 +8,7 @@
 #include "analysis/csv_table.h"
 #include "analysis/python.h"
 #include "analysis/report.h"
+#include "runner/calibration.h"
 #include "runner/checkpoint.h"
 #include "runner/flume_run.h"
 #include "runner/output_files.h"
@@ -138,6 +139,26 @@ int main(int argc, char** argv) {
   report_app->add_option("--flow-time", report.flow_state_time_s,
                          "s: flow state at this time instead of the total-force peak");
 
+  talus::runner::CalibrationOptions calibration;
+  std::string calibration_values, calibration_target;
+  auto* calibrate = app.add_subcommand(
+      "calibrate", "run a scenario for several values of one key and find the value that meets a target");
+  calibrate->add_option("scenario", calibration.scenario, "scenario file (toml)")->required();
+  calibrate->add_option("--param", calibration.key, "the key to sweep, e.g. contact.restitution")
+      ->required();
+  calibrate->add_option("--values", calibration_values, "comma-separated values: 0.1,0.3,0.5")
+      ->required();
+  calibrate->add_option("--target", calibration_target,
+                        "METRIC=VALUE, METRIC a dotted path in summary.json: "
+                        "flow_state.thickness_m=0.039")
+      ->required();
+  calibrate->add_option("--out", calibration.out, "folder of the sweep")->required();
+  calibrate->add_option("--seeds", calibration.seeds, "seeds per value")->check(CLI::Range(1, 1000));
+  calibrate->add_option("--threads", calibration.threads, "cases run at once")
+      ->check(CLI::Range(1, 1024));
+  calibrate->add_option("--set", calibration.overrides, "override a scenario key")->take_all();
+  calibrate->add_flag("--force", calibration.force, "replace a previous sweep in --out");
+
   app.add_subcommand("keys", "print every scenario key with its default, unit and range");
 
   try {
@@ -158,6 +179,27 @@ int main(int argc, char** argv) {
         talus::runner::resume_flume(options);
         report_after_run(options.out);
       });
+    }
+    if (app.got_subcommand("calibrate")) {
+      const size_t eq = calibration_target.find('=');
+      if (eq == std::string::npos) {
+        std::cerr << "talus: --target " << calibration_target << ": expected METRIC=VALUE\n";
+        return bad_input;
+      }
+      calibration.metric = calibration_target.substr(0, eq);
+      try {
+        calibration.target = std::stod(calibration_target.substr(eq + 1));
+      } catch (const std::exception&) {
+        std::cerr << "talus: --target " << calibration_target << ": VALUE is not a number\n";
+        return bad_input;
+      }
+      for (size_t start = 0; start <= calibration_values.size();) {
+        const size_t comma = std::min(calibration_values.find(',', start), calibration_values.size());
+        calibration.values.push_back(calibration_values.substr(start, comma - start));
+        start = comma + 1;
+      }
+      calibration.log = &std::cout;
+      return guarded(calibration.scenario.string(), [&] { talus::runner::calibrate(calibration); });
     }
     if (app.got_subcommand("report")) {
       if (!compare_dir.empty()) report.compare_dir = compare_dir;

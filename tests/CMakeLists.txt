@@ -33,6 +33,7 @@ target_compile_definitions(scenario_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_
 set(TALUS_TEST_LIBS talus_runner)
 talus_suite(runner_tests runner/flume_run_test.cpp)
 talus_suite(determinism_tests runner/determinism_test.cpp)
+talus_suite(calibration_tests runner/calibration_test.cpp)
 
 set(TALUS_TEST_LIBS talus_analysis)
 talus_test(analysis_tests
