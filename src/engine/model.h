@@ -39,4 +39,8 @@ struct Model {
   Vec3 domain_upper{1e300, 1e300, 1e300};
 };
 
+inline bool in_domain(const Model& m, const Vec3& x) {
+  return (x.array() >= m.domain_lower.array()).all() && (x.array() <= m.domain_upper.array()).all();
+}
+
 }  // namespace talus

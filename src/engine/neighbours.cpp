@@ -7,14 +7,6 @@
 
 namespace talus {
 
-namespace {
-
-bool inside(const Model& m, const Vec3& x) {
-  return (x.array() >= m.domain_lower.array()).all() && (x.array() <= m.domain_upper.array()).all();
-}
-
-}  // namespace
-
 bool neighbours_need_refresh(const State& state, const Model& model) {
   if (state.neighbours_stale) return true;
   const auto& s = state.spheres;
@@ -24,9 +16,9 @@ bool neighbours_need_refresh(const State& state, const Model& model) {
 #pragma omp parallel for schedule(static) reduction(|| : moved)
   for (long i = 0; i < n; ++i) {
     // a sphere outside the domain at the build counts only when it comes back in.
-    const bool was_inside = inside(model, s.position_at_build[i]);
+    const bool was_inside = in_domain(model, s.position_at_build[i]);
     moved = moved || (was_inside ? (s.position[i] - s.position_at_build[i]).squaredNorm() > limit2
-                                 : inside(model, s.position[i]));
+                                 : in_domain(model, s.position[i]));
   }
   return moved;
 }
@@ -216,7 +208,7 @@ void refresh_neighbours(State& state, const Model& model) {
   if (state.spheres.size() == 0) return;
   const SphereArrays& s = state.spheres;
   std::vector<char> tracked(s.size());
-  for (size_t i = 0; i < s.size(); ++i) tracked[i] = inside(model, s.position[i]);
+  for (size_t i = 0; i < s.size(); ++i) tracked[i] = in_domain(model, s.position[i]);
   build_sphere_pairs(state, tracked, model.skin);
   build_wall_pairs(state, tracked, model.skin);
   state.spheres.position_at_build = state.spheres.position;

@@ -399,10 +399,7 @@ class FlumeRun {
                        {"steps", c_.settle_steps}};
     run["settled_surface"] = c_.profile;
     long outside = 0;  // grains thrown out of the flume
-    for (const Vec3& x : state.bodies.position) {
-      const Model& m = world_.model();
-      outside += !((x.array() >= m.domain_lower.array()).all() && (x.array() <= m.domain_upper.array()).all());
-    }
+    for (const Vec3& x : state.bodies.position) outside += !in_domain(world_.model(), x);
     run["flow"] = {{"time_s", c_.flow_intervals * spec_.run.sampling_interval},
                    {"steps", flow_steps},
                    {"grains_outside_flume", outside}};

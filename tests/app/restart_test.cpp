@@ -1,5 +1,6 @@
 // interrupted runs resumed from their checkpoint give the uninterrupted run's bytes: a SIGTERM
 // at some step, and kill -9 after a periodic checkpoint. bad checkpoints are refused.
+#include "support/file_bytes.h"
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -20,12 +21,7 @@ namespace fs = std::filesystem;
 
 const fs::path work = fs::temp_directory_path() / "talus-restart";
 
-std::string bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using talus::testing::file_bytes;
 
 // starts talus with these arguments, its output to a log file; returns the pid.
 pid_t start(const std::vector<std::string>& arguments, const fs::path& log) {
@@ -63,10 +59,10 @@ class Restart : public ::testing::Test {
                                  "[settling]\nmax_time = 0.1\n[run]\nflow_time = 0.15\n";
     const pid_t pid = start({"run", scenario().string(), "--out", (work / "whole").string(),
                              "--threads", "1"}, work / "whole.log");
-    ASSERT_EQ(finish(pid), 0) << bytes(work / "whole.log");
+    ASSERT_EQ(finish(pid), 0) << file_bytes(work / "whole.log");
   }
   static fs::path scenario() { return work / "small.toml"; }
-  static std::string reference(const char* name) { return bytes(work / "whole" / name); }
+  static std::string reference(const char* name) { return file_bytes(work / "whole" / name); }
 };
 
 TEST_F(Restart, SigtermWritesACheckpointAndResumeGivesTheSameBytes) {
@@ -77,15 +73,15 @@ TEST_F(Restart, SigtermWritesACheckpointAndResumeGivesTheSameBytes) {
                           work / "term.log");
   wait_for([&] { return fs::exists(out / "checkpoint.bin"); });
   kill(pid, SIGTERM);
-  EXPECT_EQ(finish(pid), 128 + SIGTERM) << bytes(work / "term.log");
+  EXPECT_EQ(finish(pid), 128 + SIGTERM) << file_bytes(work / "term.log");
   ASSERT_TRUE(fs::exists(out / "checkpoint.bin"));
   EXPECT_FALSE(fs::exists(out / "wall_forces.csv"));  // never a half file under a final name
   const pid_t resumed = start({"resume", out.string(), "--threads", "2"}, work / "term-resume.log");
-  ASSERT_EQ(finish(resumed), 0) << bytes(work / "term-resume.log");
+  ASSERT_EQ(finish(resumed), 0) << file_bytes(work / "term-resume.log");
   std::ifstream timing(out / "timing.json");
   EXPECT_GT(nlohmann::json::parse(timing)["resumed_at_s"].get<double>(), 0.12);  // after it
   for (const char* name : {"wall_forces.csv", "energy.csv", "flow_window.csv", "run.json"})
-    EXPECT_TRUE(bytes(out / name) == reference(name)) << name;
+    EXPECT_TRUE(file_bytes(out / name) == reference(name)) << name;
   EXPECT_FALSE(fs::exists(out / "checkpoint.bin"));  // a whole run has nothing to resume
 }
 
@@ -101,11 +97,11 @@ TEST_F(Restart, KillNineLosesOnlyTheWorkSinceThePeriodicCheckpoint) {
   ASSERT_TRUE(fs::exists(out / "checkpoint.bin"));
   EXPECT_FALSE(fs::exists(out / "wall_forces.csv"));
   const pid_t resumed = start({"resume", out.string()}, work / "nine-resume.log");
-  ASSERT_EQ(finish(resumed), 0) << bytes(work / "nine-resume.log");
+  ASSERT_EQ(finish(resumed), 0) << file_bytes(work / "nine-resume.log");
   std::ifstream timing(out / "timing.json");
   EXPECT_GT(nlohmann::json::parse(timing)["resumed_at_s"].get<double>(), 0.0);
   for (const char* name : {"wall_forces.csv", "energy.csv", "flow_window.csv", "run.json"})
-    EXPECT_TRUE(bytes(out / name) == reference(name)) << name;
+    EXPECT_TRUE(file_bytes(out / name) == reference(name)) << name;
 }
 
 TEST_F(Restart, CorruptedOrTruncatedCheckpointsAreRefused) {
@@ -116,18 +112,18 @@ TEST_F(Restart, CorruptedOrTruncatedCheckpointsAreRefused) {
   wait_for([&] { return fs::exists(out / "checkpoint.bin"); });
   kill(pid, SIGINT);
   EXPECT_EQ(finish(pid), 128 + SIGINT);
-  const std::string good = bytes(out / "checkpoint.bin");
+  const std::string good = file_bytes(out / "checkpoint.bin");
   ASSERT_GT(good.size(), 1000u);
   std::string flipped = good;
   flipped[good.size() / 2] ^= 0x10;
   std::ofstream(out / "checkpoint.bin", std::ios::binary) << flipped;
   EXPECT_EQ(finish(start({"resume", out.string()}, work / "bad-resume.log")), 2);
-  EXPECT_NE(bytes(work / "bad-resume.log").find("checksum"), std::string::npos);
+  EXPECT_NE(file_bytes(work / "bad-resume.log").find("checksum"), std::string::npos);
   std::ofstream(out / "checkpoint.bin", std::ios::binary) << good.substr(0, good.size() / 3);
   EXPECT_EQ(finish(start({"resume", out.string()}, work / "bad-resume.log")), 2);
   std::ofstream(out / "checkpoint.bin", std::ios::binary) << "not a checkpoint at all";
   EXPECT_EQ(finish(start({"resume", out.string()}, work / "bad-resume.log")), 2);
-  EXPECT_NE(bytes(work / "bad-resume.log").find("not a talus checkpoint"), std::string::npos);
+  EXPECT_NE(file_bytes(work / "bad-resume.log").find("not a talus checkpoint"), std::string::npos);
 }
 
 }  // namespace

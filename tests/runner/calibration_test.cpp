@@ -1,5 +1,6 @@
 // a two-value sweep: the table, the chosen value, and the same table whether the cases run one
 // after the other or two at once.
+#include "support/file_bytes.h"
 #include "runner/calibration.h"
 
 #include <gtest/gtest.h>
@@ -14,12 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using talus::testing::file_bytes;
 
 TEST(Calibration, PicksTheValueClosestToTheTargetAndRunsCasesInParallelAlike) {
   const fs::path work = fs::temp_directory_path() / "talus-calibration";
@@ -46,7 +42,7 @@ TEST(Calibration, PicksTheValueClosestToTheTargetAndRunsCasesInParallelAlike) {
   o.out = work / "parallel";
   o.threads = 2;
   calibrate(o);
-  EXPECT_EQ(bytes(work / "serial" / "calibration.csv"), bytes(work / "parallel" / "calibration.csv"));
+  EXPECT_EQ(file_bytes(work / "serial" / "calibration.csv"), file_bytes(work / "parallel" / "calibration.csv"));
   fs::remove_all(work);
 }
 

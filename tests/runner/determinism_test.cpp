@@ -1,5 +1,6 @@
 // same scenario and seed: the same bytes in every output but timing.json, run to run and for
 // one or two threads.
+#include "support/file_bytes.h"
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,12 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using talus::testing::file_bytes;
 
 fs::path run_with(int threads, const std::string& name) {
   // a short settle into a heap and its slump onto a wall 2 cm beyond the gate.
@@ -50,10 +46,10 @@ TEST(Determinism, SameBytesRunToRunAndForOneOrTwoThreads) {
   std::ifstream timing(two / "timing.json");
   EXPECT_EQ(nlohmann::json::parse(timing)["threads"], 2);  // two threads really ran
   for (const char* name : {"wall_forces.csv", "energy.csv", "flow_window.csv", "run.json"}) {
-    const std::string reference = bytes(one / name);
+    const std::string reference = file_bytes(one / name);
     EXPECT_FALSE(reference.empty()) << name;
-    EXPECT_TRUE(reference == bytes(two / name)) << name << ": 1 vs 2 threads differ";
-    EXPECT_TRUE(reference == bytes(again / name)) << name << ": run to run differs";
+    EXPECT_TRUE(reference == file_bytes(two / name)) << name << ": 1 vs 2 threads differ";
+    EXPECT_TRUE(reference == file_bytes(again / name)) << name << ": run to run differs";
   }
   // the wall was loaded: the comparison covers contact forces, not only free flight.
   std::ifstream forces(one / "wall_forces.csv");
