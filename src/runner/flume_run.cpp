@@ -243,9 +243,12 @@ class FlumeRun {
   void after_interval(const std::string& when) {
     const Divergence d = check_divergence(world_.state(), overlap_limit);
     if (d.found) {
+      // the state as it diverged, for a look; a periodic checkpoint.bin (the last good state)
+      // is kept as it was.
+      save_checkpoint(options_.out / "checkpoint-diverged.bin");
       throw DivergenceError(fmt::format(
-          "diverged at {}: {}; rerun with a smaller time step (e.g. --set run.dt_factor={:g}) or "
-          "check the stiffness keys",
+          "diverged at {}: {}; the state is in checkpoint-diverged.bin; rerun with a smaller time "
+          "step (e.g. --set run.dt_factor={:g}) or check the stiffness keys",
           when, d.what, spec_.run.dt_factor / 4));
     }
     const double every = options_.checkpoint_every;
@@ -253,18 +256,18 @@ class FlumeRun {
         every > 0 ? std::max(1LL, std::llround(every / spec_.run.sampling_interval)) : 0;
     const int signal_number = pending_signal;
     if (signal_number != 0 || (every_intervals > 0 && interval() % every_intervals == 0)) {
-      save_checkpoint();
+      save_checkpoint(options_.out / "checkpoint.bin");
     }
     if (signal_number != 0) throw Interrupted(signal_number);
   }
 
-  void save_checkpoint() {
+  void save_checkpoint(const fs::path& file) {
     Checkpoint c;
     c.scenario_json = scenario::resolved_json(spec_).dump();
     c.progress_json = c_.to_json().dump();
     for (auto& part : parts_) c.part_lengths.push_back(part->length());
     c.state = world_.state();
-    write_checkpoint(options_.out / "checkpoint.bin", c);
+    write_checkpoint(file, c);
   }
 
   void settle() {

@@ -161,6 +161,7 @@ TEST(DivergenceGuard, StopsWithExitCode3NamingTheBodyAndASafeStep) {
   EXPECT_NE(r.output.find("body "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("run.dt_factor="), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "wall_forces.csv"));  // nothing under a final name
+  EXPECT_TRUE(fs::exists(out / "checkpoint-diverged.bin"));
   fs::remove_all(out);
 }
 
