@@ -131,6 +131,7 @@ class FlumeRun {
 
   // a new run: sample, time step, then (and only then) the output folder.
   void start() {
+    const auto began = Clock::now();
     const ClumpTemplate& shape = world_.model().shapes[0];
     const scenario::Sample sample = scenario::build_sample(spec_, shape.bounding_radius);
     double smallest = sample.grains.front().diameter, mass = 0;
@@ -171,6 +172,7 @@ class FlumeRun {
     prepare_output_folder(options_.out, options_.force);  // bad input has left nothing behind
     configure_phase();
     open_parts({});
+    setup_seconds_ = seconds_since(began);
   }
 
   // a resumed run: state and counters from the checkpoint, parts cut back to its lengths.
@@ -203,6 +205,7 @@ class FlumeRun {
   std::vector<std::unique_ptr<PartFile>> parts_;
   double resumed_at_ = 0;
   long long steps_at_start_ = 0;
+  double setup_seconds_ = 0;  // sample placement and set-up, wall s
 
   long steps_per_interval() const { return c_.basics.at("steps_per_interval"); }
   long long interval() const { return c_.settle_intervals + c_.flow_intervals; }
@@ -418,9 +421,13 @@ class FlumeRun {
         {"threads", omp_get_max_threads()},
         {"resumed_at_s", resumed_at_},
         {"wall_seconds",
-         {{"settling", settle_seconds}, {"flow", flow_seconds}, {"total", total_seconds}}},
+         {{"setup", setup_seconds_},
+          {"settling", settle_seconds},
+          {"flow", flow_seconds},
+          {"total", setup_seconds_ + total_seconds}}},
         {"engine_stage_seconds", stages},
         {"steps", state.step},
+        {"steps_per_second", stepped > 0 ? (state.step - steps_at_start_) / stepped : 0.0},
         {"ns_per_sphere_step", stepped > 0 ? 1e9 * stepped / sphere_steps : 0.0},
         {"neighbour_builds", state.neighbour_builds},
     };
@@ -429,8 +436,9 @@ class FlumeRun {
     fs::remove(options_.out / "checkpoint.bin", ignore);  // the run is whole: nothing to resume
     if (options_.log) {
       *options_.log << fmt::format(
-          "  F_total peak {:.1f} N/m, final {:.1f} N/m; wall time {:.1f} s\n  results in {}\n",
-          result.peak_total, result.final_total, total_seconds, options_.out.string());
+          "  F_total peak {:.1f} N/m, final {:.1f} N/m (raw 1 ms means); wall time {:.1f} s\n"
+          "  results in {}\n",
+          result.peak_total, result.final_total, setup_seconds_ + total_seconds, options_.out.string());
     }
     return result;
   }
