@@ -1,7 +1,7 @@
 // talus: the command line. it only wires the libraries: scenario -> runner.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 
@@ -109,8 +109,9 @@ int main(int argc, char** argv) {
   run->add_option("--checkpoint-every", options.checkpoint_every,
                   "write DIR/checkpoint.bin every T simulated seconds")
       ->check(CLI::PositiveNumber);
-  run->add_option("--vtk-every", options.vtk_every,
-                  "write paraview frames (DIR/vtk, DIR/*.pvd) every T simulated seconds of the flow")
+  run->add_option(
+         "--vtk-every", options.vtk_every,
+         "write paraview frames (DIR/vtk, DIR/*.pvd) every T simulated seconds of the flow")
       ->check(CLI::PositiveNumber);
 
   std::string resume_dir;
@@ -118,8 +119,9 @@ int main(int argc, char** argv) {
   resume->add_option("dir", resume_dir, "results folder of the interrupted run")->required();
   resume->add_option("--threads", options.threads, "threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
-  resume->add_option("--checkpoint-every", options.checkpoint_every,
-                     "write DIR/checkpoint.bin every T simulated seconds")
+  resume
+      ->add_option("--checkpoint-every", options.checkpoint_every,
+                   "write DIR/checkpoint.bin every T simulated seconds")
       ->check(CLI::PositiveNumber);
   resume->add_option("--vtk-every", options.vtk_every, "paraview frames every T simulated seconds")
       ->check(CLI::PositiveNumber);
@@ -133,8 +135,9 @@ int main(int argc, char** argv) {
   report_app->add_option("--lambda", report.lambda_s3, "smoothing parameter (s^3) for every curve")
       ->check(CLI::NonNegativeNumber);
   report_app->add_option("--df", report.degrees_of_freedom, "effective degrees of freedom instead");
-  report_app->add_option("--residual-window", report.residual_window_s,
-                         "s at the end over which the residual is averaged")
+  report_app
+      ->add_option("--residual-window", report.residual_window_s,
+                   "s at the end over which the residual is averaged")
       ->check(CLI::PositiveNumber);
   report_app->add_option("--flow-time", report.flow_state_time_s,
                          "s: flow state at this time instead of the total-force peak");
@@ -142,18 +145,21 @@ int main(int argc, char** argv) {
   talus::runner::CalibrationOptions calibration;
   std::string calibration_values, calibration_target;
   auto* calibrate = app.add_subcommand(
-      "calibrate", "run a scenario for several values of one key and find the value that meets a target");
+      "calibrate",
+      "run a scenario for several values of one key and find the value that meets a target");
   calibrate->add_option("scenario", calibration.scenario, "scenario file (toml)")->required();
   calibrate->add_option("--param", calibration.key, "the key to sweep, e.g. contact.restitution")
       ->required();
   calibrate->add_option("--values", calibration_values, "comma-separated values: 0.1,0.3,0.5")
       ->required();
-  calibrate->add_option("--target", calibration_target,
-                        "METRIC=VALUE, METRIC a dotted path in summary.json: "
-                        "flow_state.thickness_m=0.039")
+  calibrate
+      ->add_option("--target", calibration_target,
+                   "METRIC=VALUE, METRIC a dotted path in summary.json: "
+                   "flow_state.thickness_m=0.039")
       ->required();
   calibrate->add_option("--out", calibration.out, "folder of the sweep")->required();
-  calibrate->add_option("--seeds", calibration.seeds, "seeds per value")->check(CLI::Range(1, 1000));
+  calibrate->add_option("--seeds", calibration.seeds, "seeds per value")
+      ->check(CLI::Range(1, 1000));
   calibrate->add_option("--threads", calibration.threads, "cases run at once")
       ->check(CLI::Range(1, 1024));
   calibrate->add_option("--set", calibration.overrides, "override a scenario key")->take_all();
@@ -194,7 +200,8 @@ int main(int argc, char** argv) {
         return bad_input;
       }
       for (size_t start = 0; start <= calibration_values.size();) {
-        const size_t comma = std::min(calibration_values.find(',', start), calibration_values.size());
+        const size_t comma =
+            std::min(calibration_values.find(',', start), calibration_values.size());
         calibration.values.push_back(calibration_values.substr(start, comma - start));
         start = comma + 1;
       }

@@ -67,7 +67,8 @@ CsvTable read_csv(const std::filesystem::path& file) {
     if (trimmed(line).empty()) continue;
     for (std::string_view field : split_fields(line)) {
       if (field.empty())
-        throw InputError(fmt::format("{}:{}: the header has an empty column name", where, line_number));
+        throw InputError(
+            fmt::format("{}:{}: the header has an empty column name", where, line_number));
       if (std::find(names.begin(), names.end(), field) != names.end())
         throw InputError(fmt::format("{}:{}: column '{}' appears twice in the header", where,
                                      line_number, field));

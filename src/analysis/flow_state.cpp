@@ -43,11 +43,14 @@ FlowState flow_state(const WindowRecord& record, double requested_time_s,
   const std::size_t n = record.z_m.size();
   if (n == 0 || record.v_x_mps.size() != n)
     throw std::invalid_argument(fmt::format("flow window at t = {} s: no grains", record.t_s));
-  if (!(options.d50_m > 0)) throw std::invalid_argument(fmt::format("d50 must be > 0 m, got {}", options.d50_m));
+  if (!(options.d50_m > 0))
+    throw std::invalid_argument(fmt::format("d50 must be > 0 m, got {}", options.d50_m));
   if (!(options.quantile > 0 && options.quantile <= 1))
-    throw std::invalid_argument(fmt::format("quantile must be in (0, 1], got {}", options.quantile));
+    throw std::invalid_argument(
+        fmt::format("quantile must be in (0, 1], got {}", options.quantile));
   if (!(options.slope_deg >= 0 && options.slope_deg < 90))
-    throw std::invalid_argument(fmt::format("slope must be in [0, 90) degrees, got {}", options.slope_deg));
+    throw std::invalid_argument(
+        fmt::format("slope must be in [0, 90) degrees, got {}", options.slope_deg));
 
   FlowState s;
   s.requested_time_s = requested_time_s;
@@ -74,7 +77,8 @@ FlowState flow_state(const WindowRecord& record, double requested_time_s,
     v_sum += record.v_x_mps[i];
     ++s.velocity_grains;
   }
-  s.velocity_mps = v_sum / static_cast<double>(s.velocity_grains);  // the grain at the height counts
+  s.velocity_mps =
+      v_sum / static_cast<double>(s.velocity_grains);  // the grain at the height counts
   const double cos_slope = std::cos(options.slope_deg * std::numbers::pi / 180);
   s.froude = s.velocity_mps / std::sqrt(options.gravity_mps2 * s.thickness_m * cos_slope);
 

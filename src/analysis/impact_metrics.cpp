@@ -19,7 +19,8 @@ void validate(const ImpactOptions& options) {
   // the bound df <= n depends on the record and is left to smooth_spline.
   const auto& s = options.smoothing;
   if (s.lambda && !(*s.lambda >= 0 && std::isfinite(*s.lambda)))
-    throw std::invalid_argument(fmt::format("smoothing lambda must be >= 0 s^3, got {}", *s.lambda));
+    throw std::invalid_argument(
+        fmt::format("smoothing lambda must be >= 0 s^3, got {}", *s.lambda));
   if (s.degrees_of_freedom && !(*s.degrees_of_freedom > 2 && std::isfinite(*s.degrees_of_freedom)))
     throw std::invalid_argument(
         fmt::format("smoothing degrees of freedom must be > 2, got {}", *s.degrees_of_freedom));
@@ -72,7 +73,8 @@ CurveMetrics curve_metrics(std::string name, std::span<const double> t_s,
 
 double interval_impulse(std::span<const double> t_s, std::span<const double> values) {
   if (t_s.size() != values.size())
-    throw std::invalid_argument(fmt::format("impulse: {} times but {} values", t_s.size(), values.size()));
+    throw std::invalid_argument(
+        fmt::format("impulse: {} times but {} values", t_s.size(), values.size()));
   if (t_s.size() < 2) throw std::invalid_argument("impulse: need at least 2 rows");
   double sum = values[0] * (t_s[1] - t_s[0]);
   for (std::size_t i = 1; i < t_s.size(); ++i) sum += values[i] * (t_s[i] - t_s[i - 1]);
@@ -99,13 +101,16 @@ ImpactMetrics impact_metrics(const CsvTable& wall_forces, const ImpactOptions& o
       out.curves.push_back(curve_metrics(name, out.t_s, wall_forces.column(name), options));
     } catch (const std::invalid_argument& e) {
       // a bad record (times not increasing, ...) is the file's fault: say which file.
-      throw InputError(fmt::format("{}: column {}: {}", wall_forces.source().string(), name, e.what()));
+      throw InputError(
+          fmt::format("{}: column {}: {}", wall_forces.source().string(), name, e.what()));
     }
   }
   out.total_impulse_N_s_per_m = interval_impulse(out.t_s, total);
   return out;
 }
 
-std::string curve_unit(std::string_view name) { return name == "M" ? "N*m/m" : "N/m"; }
+std::string curve_unit(std::string_view name) {
+  return name == "M" ? "N*m/m" : "N/m";
+}
 
 }  // namespace talus::analysis

@@ -48,7 +48,7 @@ double interval_impulse(std::span<const double> t_s, std::span<const double> val
 
 struct ImpactMetrics {
   std::vector<double> t_s;
-  std::vector<CurveMetrics> curves;  // every column but t, in the file's order
+  std::vector<CurveMetrics> curves;    // every column but t, in the file's order
   double total_impulse_N_s_per_m = 0;  // of the raw F_total
   const CurveMetrics& curve(std::string_view name) const;  // throws std::out_of_range
 };

@@ -71,7 +71,8 @@ std::vector<std::string> curve_names(const json* test, const std::vector<TalusHe
       const json* values = child(block, quantity);
       if (values == nullptr || !values->is_object()) continue;
       for (const auto& [name, value] : values->items())
-        if (std::find(segments.begin(), segments.end(), name) == segments.end()) segments.push_back(name);
+        if (std::find(segments.begin(), segments.end(), name) == segments.end())
+          segments.push_back(name);
     }
   }
   // F1 < F2 < ... < F10 by number, not by text.
@@ -86,13 +87,16 @@ std::vector<std::string> curve_names(const json* test, const std::vector<TalusHe
   return names;
 }
 
-std::string unit_of(const std::string& curve) { return curve == "M" ? "N*m/m" : "N/m"; }
+std::string unit_of(const std::string& curve) {
+  return curve == "M" ? "N*m/m" : "N/m";
+}
 
 }  // namespace
 
 nlohmann::json load_paper_values(const std::filesystem::path& file) {
   std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: cannot be opened (the paper's values)", file.string()));
+  if (!in)
+    throw InputError(fmt::format("{}: cannot be opened (the paper's values)", file.string()));
   json paper = json::parse(in, nullptr, false);
   if (paper.is_discarded()) throw InputError(fmt::format("{}: not valid json", file.string()));
   if (!paper.contains("tests") || !paper["tests"].is_object())
@@ -108,8 +112,8 @@ PaperComparison compare_with_paper(const nlohmann::json& paper, const std::strin
   out.in_paper = entry != nullptr;
   const json* model = child(entry, "model");
 
-  const bool paper_has_f1_time = paper_value(model, "F1", "peak_time") ||
-                                 experiment_value(entry, "F1", "peak_time");
+  const bool paper_has_f1_time =
+      paper_value(model, "F1", "peak_time") || experiment_value(entry, "F1", "peak_time");
   out.lag_reference = paper_has_f1_time ? "F1" : "F_total";
   const std::string& ref = out.lag_reference;
 
@@ -147,7 +151,8 @@ PaperComparison compare_with_paper(const nlohmann::json& paper, const std::strin
     row.label = fmt::format("{} peak time - {} peak time", curve, ref);
     row.unit = "ms";
     row.kind = QuantityKind::lag;
-    row.model = paper_lag(paper_value(model, curve, "peak_time"), paper_value(model, ref, "peak_time"));
+    row.model =
+        paper_lag(paper_value(model, curve, "peak_time"), paper_value(model, ref, "peak_time"));
     row.experiment = paper_lag(experiment_value(entry, curve, "peak_time"),
                                experiment_value(entry, ref, "peak_time"));
     for (const auto& run : runs) {
@@ -163,8 +168,8 @@ PaperComparison compare_with_paper(const nlohmann::json& paper, const std::strin
   }
 
   const json* calibration = child(entry, "calibration");
-  const auto flow_row = [&](const std::string& key, const std::string& label, const std::string& unit,
-                            const std::string& paper_key, auto talus_of) {
+  const auto flow_row = [&](const std::string& key, const std::string& label,
+                            const std::string& unit, const std::string& paper_key, auto talus_of) {
     ComparisonRow row;
     row.key = key;
     row.label = label;
@@ -186,7 +191,8 @@ PaperComparison compare_with_paper(const nlohmann::json& paper, const std::strin
            [](const TalusHeadline& r) { return r.flow_velocity_mps; });
 
   if (!out.in_paper) {
-    out.notes.push_back(fmt::format("test {} is not reported in the paper: talus values alone", test));
+    out.notes.push_back(
+        fmt::format("test {} is not reported in the paper: talus values alone", test));
     return out;
   }
   out.notes.push_back(fmt::format(
@@ -194,11 +200,13 @@ PaperComparison compare_with_paper(const nlohmann::json& paper, const std::strin
       "compared as lags from the {} peak",
       ref));
   const auto note = [&](const json* text, const std::string& prefix) {
-    if (text != nullptr && text->is_string()) out.notes.push_back(prefix + text->get<std::string>());
+    if (text != nullptr && text->is_string())
+      out.notes.push_back(prefix + text->get<std::string>());
   };
   note(child(entry, "experiment_notes"), "experiment: ");
   note(child(child(entry, "experiment"), "residual_note"), "experiment: ");
-  note(child(child(entry, "segment_6_spheres_vs_clumps"), "note"), "segment 6, spheres vs clumps: ");
+  note(child(child(entry, "segment_6_spheres_vs_clumps"), "note"),
+       "segment 6, spheres vs clumps: ");
   note(child(calibration, "measure_window"), "flow measure: ");
   return out;
 }

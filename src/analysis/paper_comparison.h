@@ -2,11 +2,10 @@
 // talus against the values Albaba et al. (2015) report (data/paper-values.json): the paper's
 // model and, where it gives them, the experiment (Jiang & Towhata 2013).
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace talus::analysis {
 

@@ -19,8 +19,7 @@ std::optional<std::string> environment(const char* name) {
 
 // why a candidate cannot serve, or nothing when it can.
 std::optional<std::string> unusable(const std::string& interpreter) {
-  const std::string command =
-      shell_quoted(interpreter) + " -c 'import matplotlib' >/dev/null 2>&1";
+  const std::string command = shell_quoted(interpreter) + " -c 'import matplotlib' >/dev/null 2>&1";
   const int status = std::system(command.c_str());
   if (status == 0) return std::nullopt;
   if (status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 127) return "cannot be run";
@@ -32,8 +31,10 @@ std::optional<std::string> unusable(const std::string& interpreter) {
 std::string shell_quoted(const std::string& text) {
   std::string out = "'";
   for (char c : text) {
-    if (c == '\'') out += "'\\''";  // close, escaped quote, reopen
-    else out += c;
+    if (c == '\'')
+      out += "'\\''";  // close, escaped quote, reopen
+    else
+      out += c;
   }
   out += '\'';
   return out;
@@ -129,8 +130,7 @@ std::filesystem::path share_dir() {
 #ifdef TALUS_SOURCE_DIR
   return TALUS_SOURCE_DIR;
 #else
-  throw PythonError(
-      "the project's folder (tools/, data/) is not known: set TALUS_SHARE_DIR to it");
+  throw PythonError("the project's folder (tools/, data/) is not known: set TALUS_SHARE_DIR to it");
 #endif
 }
 

@@ -41,8 +41,9 @@ void write_atomically(const fs::path& path, const std::string& text) {
 json read_run_json(const fs::path& dir) {
   const fs::path file = dir / "run.json";
   std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: cannot be opened (is {} a talus results folder?)",
-                                        file.string(), dir.string()));
+  if (!in)
+    throw InputError(fmt::format("{}: cannot be opened (is {} a talus results folder?)",
+                                 file.string(), dir.string()));
   json run = json::parse(in, nullptr, false);
   if (run.is_discarded() || !run.is_object())
     throw InputError(fmt::format("{}: not a json object", file.string()));
@@ -94,7 +95,9 @@ ordered_json reported_percent(const std::optional<double>& fraction) {
 }
 
 // the text of a reported number: the shortest that reads back as the same double.
-std::string number_text(double value) { return fmt::format("{}", value); }
+std::string number_text(double value) {
+  return fmt::format("{}", value);
+}
 
 // ---- the analysis of one run ----
 
@@ -145,7 +148,8 @@ ordered_json difference_json(const std::optional<Difference>& d) {
   return {{"difference", reported(d->absolute)}, {"relative_pct", reported_percent(d->relative)}};
 }
 
-ordered_json comparison_json(const PaperComparison& c, const std::vector<const RunAnalysis*>& runs) {
+ordered_json comparison_json(const PaperComparison& c,
+                             const std::vector<const RunAnalysis*>& runs) {
   ordered_json labels = ordered_json::array();
   for (const auto* r : runs) labels.push_back(r->label);
   ordered_json rows = ordered_json::array();
@@ -163,12 +167,8 @@ ordered_json comparison_json(const PaperComparison& c, const std::vector<const R
                     {"experiment", reported(row.experiment)},
                     {"runs", cells}});
   }
-  return {{"test", c.test},
-          {"in_paper", c.in_paper},
-          {"lag_reference", c.lag_reference},
-          {"runs", labels},
-          {"notes", c.notes},
-          {"rows", rows}};
+  return {{"test", c.test}, {"in_paper", c.in_paper}, {"lag_reference", c.lag_reference},
+          {"runs", labels}, {"notes", c.notes},       {"rows", rows}};
 }
 
 std::string grain_shape(const RunAnalysis& a) {
@@ -217,13 +217,18 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const Pape
       {"d50_m", reported(a.run.value("d50_m", nan))},
       {"grain_shape", grain_shape(a)},
       {"units",
-       {{"force", "N/m"}, {"moment", "N*m/m"}, {"time", "s"}, {"lag", "ms"}, {"impulse", "N*s/m"},
-        {"lambda", "s^3"}, {"energy", "J"}}},
+       {{"force", "N/m"},
+        {"moment", "N*m/m"},
+        {"time", "s"},
+        {"lag", "ms"},
+        {"impulse", "N*s/m"},
+        {"lambda", "s^3"},
+        {"energy", "J"}}},
       {"smoothing",
        {{"method", method},
         {"lambda_s3", reported(options.lambda_s3)},
-        {"degrees_of_freedom", options.lambda_s3 ? ordered_json(nullptr)
-                                                 : reported(options.degrees_of_freedom)}}},
+        {"degrees_of_freedom",
+         options.lambda_s3 ? ordered_json(nullptr) : reported(options.degrees_of_freedom)}}},
       {"residual_window_s", reported(options.residual_window_s)},
       {"first_load_fraction", reported(ImpactOptions{}.first_load_fraction)},
       {"curves", curves_json(a.impact)},
@@ -303,11 +308,20 @@ std::string escaped(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -325,7 +339,8 @@ class Cells {
   std::string number(const std::string& pointer, const std::string& suffix = "") const {
     if (!has(pointer)) return "<span class=\"none\">&mdash;</span>";
     const double v = summary_.at(ordered_json::json_pointer(pointer)).get<double>();
-    return fmt::format("<span data-key=\"{}\">{}</span>{}", escaped(pointer), number_text(v), suffix);
+    return fmt::format("<span data-key=\"{}\">{}</span>{}", escaped(pointer), number_text(v),
+                       suffix);
   }
   std::string td(const std::string& pointer, const std::string& suffix = "") const {
     return "<td>" + number(pointer, suffix) + "</td>";
@@ -370,9 +385,11 @@ std::string comparison_table(const Cells& cells, const ordered_json& comparison)
   for (const auto& l : labels) html += "<th>talus: " + escaped(l.get<std::string>()) + "</th>";
   if (in_paper) {
     html += "<th>paper model</th>";
-    for (const auto& l : labels) html += "<th>&Delta; model: " + escaped(l.get<std::string>()) + "</th>";
+    for (const auto& l : labels)
+      html += "<th>&Delta; model: " + escaped(l.get<std::string>()) + "</th>";
     html += "<th>experiment</th>";
-    for (const auto& l : labels) html += "<th>&Delta; experiment: " + escaped(l.get<std::string>()) + "</th>";
+    for (const auto& l : labels)
+      html += "<th>&Delta; experiment: " + escaped(l.get<std::string>()) + "</th>";
   }
   html += "</tr>\n";
   const auto& rows = comparison.at("rows");
@@ -380,8 +397,9 @@ std::string comparison_table(const Cells& cells, const ordered_json& comparison)
     const auto& row = rows[i];
     const std::string p = fmt::format("/paper_comparison/rows/{}", i);
     const bool lag = row.at("kind") == "lag";
-    html += fmt::format("<tr data-row=\"{}\"><td>{}</td><td>{}</td>", escaped(row.at("key").get<std::string>()),
-                        escaped(row.at("label").get<std::string>()), escaped(row.at("unit").get<std::string>()));
+    html += fmt::format(
+        "<tr data-row=\"{}\"><td>{}</td><td>{}</td>", escaped(row.at("key").get<std::string>()),
+        escaped(row.at("label").get<std::string>()), escaped(row.at("unit").get<std::string>()));
     for (std::size_t r = 0; r < n; ++r) html += cells.td(fmt::format("{}/runs/{}/talus", p, r));
     if (in_paper) {
       html += cells.td(p + "/model");
@@ -411,14 +429,16 @@ std::string report_html(const ordered_json& s) {
       escaped(test));
 
   html += "<h2>Run</h2>\n<table>\n";
-  html += "<tr><td>results folder</td><td>" + escaped(s.at("label").get<std::string>()) + "</td></tr>\n";
+  html += "<tr><td>results folder</td><td>" + escaped(s.at("label").get<std::string>()) +
+          "</td></tr>\n";
   html += "<tr><td>grains</td>" + cells.td("/grains") + "</tr>\n";
   html += "<tr><td>sample mass (kg)</td>" + cells.td("/sample_mass_kg") + "</tr>\n";
   html += "<tr><td>D50 (m)</td>" + cells.td("/d50_m") + "</tr>\n";
-  html += "<tr><td>smoothing</td><td>" + escaped(s.at("/smoothing/method"_json_pointer).get<std::string>()) +
-          "</td></tr>\n";
+  html += "<tr><td>smoothing</td><td>" +
+          escaped(s.at("/smoothing/method"_json_pointer).get<std::string>()) + "</td></tr>\n";
   html += "<tr><td>residual window (s)</td>" + cells.td("/residual_window_s") + "</tr>\n";
-  html += "<tr><td>impulse of F_total (N&middot;s/m)</td>" + cells.td("/impulse_N_s_per_m") + "</tr>\n";
+  html +=
+      "<tr><td>impulse of F_total (N&middot;s/m)</td>" + cells.td("/impulse_N_s_per_m") + "</tr>\n";
   html += "<tr><td>mean rotational / total kinetic energy</td>" +
           cells.td("/energy/rotational_fraction_mean") + "</tr>\n";
   html += "</table>\n";
@@ -428,13 +448,15 @@ std::string report_html(const ordered_json& s) {
           cells.number("/residual_window_s") + " s).</p>\n";
   html += metrics_table(cells, s.at("curves"), "/curves", true);
   if (s.contains("compare")) {
-    html += "<h3>Compared run: " + escaped(s.at("/compare/label"_json_pointer).get<std::string>()) + "</h3>\n";
+    html += "<h3>Compared run: " + escaped(s.at("/compare/label"_json_pointer).get<std::string>()) +
+            "</h3>\n";
     if (s.at("/compare/test"_json_pointer) != s.at("test"))
       html += "<p>Its test, " + escaped(s.at("/compare/test"_json_pointer).get<std::string>()) +
               ", differs from this run's.</p>\n";
     html += metrics_table(cells, s.at("/compare/curves"_json_pointer), "/compare/curves", false);
     html += "<table>\n<tr><td>impulse of F_total (N&middot;s/m)</td>" +
-            cells.td("/compare/impulse_N_s_per_m") + "</tr>\n<tr><td>mean rotational / total kinetic energy</td>" +
+            cells.td("/compare/impulse_N_s_per_m") +
+            "</tr>\n<tr><td>mean rotational / total kinetic energy</td>" +
             cells.td("/compare/energy_rotational_fraction_mean") + "</tr>\n</table>\n";
   }
 
@@ -445,10 +467,12 @@ std::string report_html(const ordered_json& s) {
     const std::string f = "/flow_state";
     html += "<table>\n";
     html += "<tr><td>record time (s)</td>" + cells.td(f + "/record_time_s") + "</tr>\n";
-    html += "<tr><td>asked for (s, " + escaped(s.at("/flow_state/time_source"_json_pointer).get<std::string>()) +
-            ")</td>" + cells.td(f + "/requested_time_s") + "</tr>\n";
+    html += "<tr><td>asked for (s, " +
+            escaped(s.at("/flow_state/time_source"_json_pointer).get<std::string>()) + ")</td>" +
+            cells.td(f + "/requested_time_s") + "</tr>\n";
     html += "<tr><td>grains in the window</td>" + cells.td(f + "/grains") + "</tr>\n";
-    html += "<tr><td>height at the quantile (m)</td>" + cells.td(f + "/height_at_quantile_m") + "</tr>\n";
+    html += "<tr><td>height at the quantile (m)</td>" + cells.td(f + "/height_at_quantile_m") +
+            "</tr>\n";
     html += "<tr><td>flow thickness (m)</td>" + cells.td(f + "/thickness_m") + "</tr>\n";
     html += "<tr><td>flow velocity (m/s)</td>" + cells.td(f + "/velocity_mps") + "</tr>\n";
     html += "<tr><td>Froude number</td>" + cells.td(f + "/froude") + "</tr>\n";
@@ -467,8 +491,9 @@ std::string report_html(const ordered_json& s) {
       {"flow_state.png", "cumulative frequency of centre heights and velocity profile (figure 3)"},
       {"energy_ratio.png", "rotational / total kinetic energy (figure 2a)"}};
   for (const auto& [file, caption] : figures)
-    html += fmt::format("<figure><img src=\"figures/{0}\" alt=\"{1}\"><figcaption>{1}</figcaption></figure>\n",
-                        file, caption);
+    html += fmt::format(
+        "<figure><img src=\"figures/{0}\" alt=\"{1}\"><figcaption>{1}</figcaption></figure>\n",
+        file, caption);
   return html + "</body>\n</html>\n";
 }
 
@@ -497,7 +522,8 @@ EnergyRatio energy_ratio(const CsvTable& energy) {
 
 TalusHeadline RunAnalysis::headline() const {
   TalusHeadline h;
-  for (const auto& c : impact.curves) h.curves.push_back({c.name, c.peak, c.peak_time_s, c.residual});
+  for (const auto& c : impact.curves)
+    h.curves.push_back({c.name, c.peak, c.peak_time_s, c.residual});
   if (flow) {
     h.flow_thickness_m = flow->thickness_m;
     h.flow_velocity_mps = flow->velocity_mps;
@@ -530,8 +556,14 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   }
   EnergyRatio energy = energy_ratio(read_csv(dir / "energy.csv"));
 
-  RunAnalysis a{dir, folder_name(dir), std::move(run), test, std::move(wall_forces),
-                std::move(impact), std::move(flow), std::move(energy)};
+  RunAnalysis a{dir,
+                folder_name(dir),
+                std::move(run),
+                test,
+                std::move(wall_forces),
+                std::move(impact),
+                std::move(flow),
+                std::move(energy)};
   const std::string shape = grain_shape(a);
   if (!shape.empty()) a.label += " (" + shape + ")";
   return a;
@@ -554,10 +586,12 @@ void write_report(const fs::path& dir, const ReportOptions& options) {
     }
   }
 
-  const fs::path paper_file = options.paper_values.value_or(share_dir() / "data" / "paper-values.json");
+  const fs::path paper_file =
+      options.paper_values.value_or(share_dir() / "data" / "paper-values.json");
   std::vector<TalusHeadline> headlines{a.headline()};
   if (b) headlines.push_back(b->headline());
-  const PaperComparison paper = compare_with_paper(load_paper_values(paper_file), a.test, headlines);
+  const PaperComparison paper =
+      compare_with_paper(load_paper_values(paper_file), a.test, headlines);
   const ordered_json summary = summary_json(a, b ? &*b : nullptr, paper, options);
 
   write_atomically(dir / "smoothed.csv", smoothed_csv(a));
@@ -571,9 +605,10 @@ void write_report(const fs::path& dir, const ReportOptions& options) {
 
   const fs::path script = share_dir() / "tools" / "plot_report.py";
   if (!fs::exists(script))
-    throw PythonError(fmt::format("{}: the plotting script is missing; set TALUS_SHARE_DIR to the "
-                                  "talus source folder",
-                                  script.string()));
+    throw PythonError(
+        fmt::format("{}: the plotting script is missing; set TALUS_SHARE_DIR to the "
+                    "talus source folder",
+                    script.string()));
   const std::string python = find_python();
   run_python(python, script, {(figures / "plot_data.json").string(), figures.string()});
 

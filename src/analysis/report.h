@@ -3,11 +3,10 @@
 // the folder as summary.json, smoothed.csv, figures/*.png and report.html (issue 3).
 #include <cstddef>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "analysis/csv_table.h"
 #include "analysis/flow_state.h"
@@ -20,7 +19,7 @@ struct ReportOptions {
   std::optional<double> lambda_s3;           // one smoothing for every curve; wins over df
   std::optional<double> degrees_of_freedom;  // neither given: gcv per curve
   double residual_window_s = 0.5;
-  std::optional<double> flow_state_time_s;  // unset: the smoothed F_total peak
+  std::optional<double> flow_state_time_s;            // unset: the smoothed F_total peak
   std::optional<std::filesystem::path> compare_dir;   // a second run overlaid (e.g. spheres)
   std::optional<std::filesystem::path> paper_values;  // unset: share_dir()/data/paper-values.json
 };
@@ -29,7 +28,7 @@ struct ReportOptions {
 struct EnergyRatio {
   std::vector<double> t_s;
   std::vector<double> rotational_fraction;  // NaN where the total is 0
-  double mean = 0;             // over the rows with total > 0; NaN when there are none
+  double mean = 0;                          // over the rows with total > 0; NaN when there are none
   std::size_t rows_used = 0;
 };
 
@@ -39,10 +38,10 @@ EnergyRatio energy_ratio(const CsvTable& energy);
 // one results folder, read and measured.
 struct RunAnalysis {
   std::filesystem::path dir;
-  std::string label;        // the folder's name and grain shape, for legends and tables
-  nlohmann::json run;       // run.json as written
-  std::string test;         // run.json "test"
-  CsvTable wall_forces;     // the raw record
+  std::string label;     // the folder's name and grain shape, for legends and tables
+  nlohmann::json run;    // run.json as written
+  std::string test;      // run.json "test"
+  CsvTable wall_forces;  // the raw record
   ImpactMetrics impact;
   std::optional<FlowState> flow;  // none without a (non-empty) flow_window.csv
   EnergyRatio energy;

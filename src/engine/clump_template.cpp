@@ -9,11 +9,11 @@ namespace talus {
 namespace {
 
 struct RevolutionIntegrals {
-  double volume = 0;       // int pi rho^2 dz
-  double first_moment = 0; // int pi rho^2 z dz
-  double axial = 0;        // int pi rho^4 / 2 dz        (inertia about the axis / density)
-  double quartic = 0;      // int pi rho^4 / 4 dz
-  double second = 0;       // int pi rho^2 z^2 dz
+  double volume = 0;        // int pi rho^2 dz
+  double first_moment = 0;  // int pi rho^2 z dz
+  double axial = 0;         // int pi rho^4 / 2 dz        (inertia about the axis / density)
+  double quartic = 0;       // int pi rho^4 / 4 dz
+  double second = 0;        // int pi rho^2 z^2 dz
 };
 
 // squared radius of the union's cross-section at height z.
@@ -73,9 +73,13 @@ RevolutionIntegrals integrate_union(const std::vector<double>& radius,
 
 }  // namespace
 
-ClumpTemplate sphere_template() { return collinear_template("sphere", {0.5}, {0.0}); }
+ClumpTemplate sphere_template() {
+  return collinear_template("sphere", {0.5}, {0.0});
+}
 
-ClumpTemplate dyad_template() { return collinear_template("dyad", {1.0, 1.0}, {-0.5, 0.5}); }
+ClumpTemplate dyad_template() {
+  return collinear_template("dyad", {1.0, 1.0}, {-0.5, 0.5});
+}
 
 ClumpTemplate collinear_template(std::string name, const std::vector<double>& radius,
                                  const std::vector<double>& axis_position) {

@@ -16,9 +16,9 @@ struct ContactParams {
 };
 
 struct ContactGeometry {
-  Vec3 normal;            // unit vector from a to b
-  double overlap;         // unit: m, > 0
-  Vec3 relative_velocity; // unit: m/s, of b against a at the contact point
+  Vec3 normal;             // unit vector from a to b
+  double overlap;          // unit: m, > 0
+  Vec3 relative_velocity;  // unit: m/s, of b against a at the contact point
 };
 
 struct ContactForce {
@@ -27,7 +27,9 @@ struct ContactForce {
 };
 
 // springs in series: a softer partner dominates.
-inline double series_stiffness(double k_a, double k_b) { return k_a * k_b / (k_a + k_b); }
+inline double series_stiffness(double k_a, double k_b) {
+  return k_a * k_b / (k_a + k_b);
+}
 
 inline ContactParams contact_params(double k_a, double k_b, double effective_mass,
                                     double damping_ratio, double tangential_ratio,

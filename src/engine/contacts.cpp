@@ -9,8 +9,7 @@
 namespace talus {
 
 LawConstants law_constants(const Model& model) {
-  return {damping_ratio_for_restitution(model.contact.restitution),
-          model.contact.tangential_ratio,
+  return {damping_ratio_for_restitution(model.contact.restitution), model.contact.tangential_ratio,
           std::tan(model.grain.friction_deg * std::numbers::pi / 180), model.grain.young_modulus};
 }
 
@@ -41,9 +40,9 @@ void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
     const Vec3 v = (s.velocity[b] + omega[s.body[b]].cross(arm_b)) -
                    (s.velocity[a] + omega[s.body[a]].cross(arm_a));
     const double ma = s.damping_mass[a], mb = s.damping_mass[b];
-    const ContactParams params = contact_params(s.stiffness[a], s.stiffness[b], ma * mb / (ma + mb),
-                                                law.damping_ratio, law.tangential_ratio,
-                                                law.grain_friction);
+    const ContactParams params =
+        contact_params(s.stiffness[a], s.stiffness[b], ma * mb / (ma + mb), law.damping_ratio,
+                       law.tangential_ratio, law.grain_friction);
     const ContactForce f = contact_force({n, overlap, v}, params, p.spring[k], dt);
     p.spring[k] = f.spring;
     p.force[k] = f.force;
@@ -80,10 +79,9 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
     const Vec3 v = s.velocity[b] + omega[s.body[b]].cross(arm);
     // a wall's stiffness is E_wall times the diameter of the sphere touching it.
     const double wall_k = wall.material.young_modulus * 2 * r;
-    const ContactParams params =
-        contact_params(wall_k, s.stiffness[b], s.damping_mass[b], law.damping_ratio,
-                       law.tangential_ratio,
-                       std::tan(wall.material.friction_deg * std::numbers::pi / 180));
+    const ContactParams params = contact_params(
+        wall_k, s.stiffness[b], s.damping_mass[b], law.damping_ratio, law.tangential_ratio,
+        std::tan(wall.material.friction_deg * std::numbers::pi / 180));
     const ContactForce f = contact_force({n, overlap, v}, params, p.spring[k], dt);
     p.spring[k] = f.spring;
     p.force[k] = f.force;

@@ -6,7 +6,9 @@
 namespace talus {
 namespace {
 
-bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
 
 }  // namespace
 
@@ -32,8 +34,9 @@ Divergence check_divergence(const State& state, double overlap_limit) {
       d.body = s.body[a];
       d.overlap_ratio = ratio;
       std::ostringstream what;
-      what << "body " << s.body[a] << " overlaps body " << s.body[c] << " by " << std::lround(100 * ratio)
-           << " % of the smaller radius (limit " << std::lround(100 * overlap_limit) << " %)";
+      what << "body " << s.body[a] << " overlaps body " << s.body[c] << " by "
+           << std::lround(100 * ratio) << " % of the smaller radius (limit "
+           << std::lround(100 * overlap_limit) << " %)";
       d.what = what.str();
     }
   }

@@ -10,9 +10,9 @@ namespace talus {
 
 struct Divergence {
   bool found = false;
-  Index body = 0;           // the body at fault (its stable id)
-  double overlap_ratio = 0; // overlap / smaller radius, when an overlap is the cause
-  std::string what;         // a sentence naming the body and the cause
+  Index body = 0;            // the body at fault (its stable id)
+  double overlap_ratio = 0;  // overlap / smaller radius, when an overlap is the cause
+  std::string what;          // a sentence naming the body and the cause
 };
 
 // overlap_limit: the largest accepted overlap / smaller radius (e.g. 0.2).

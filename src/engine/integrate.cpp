@@ -9,7 +9,8 @@ Vec3 damped(const Vec3& force, const Vec3& velocity, double damping) {
   if (damping == 0) return force;
   Vec3 out;
   for (int c = 0; c < 3; ++c) {
-    const double sign = force[c] * velocity[c] > 0 ? 1.0 : (force[c] * velocity[c] < 0 ? -1.0 : 0.0);
+    const double sign =
+        force[c] * velocity[c] > 0 ? 1.0 : (force[c] * velocity[c] < 0 ? -1.0 : 0.0);
     out[c] = force[c] * (1 - damping * sign);
   }
   return out;

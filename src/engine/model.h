@@ -31,7 +31,7 @@ struct Model {
   GrainMaterial grain;
   ContactSettings contact;
   std::vector<ClumpTemplate> shapes;  // per unit grain diameter; bodies index into this
-  double skin = 0.001;  // unit: m; verlet skin: a rebuild when a member moved skin/2
+  double skin = 0.001;                // unit: m; verlet skin: a rebuild when a member moved skin/2
   // unit: m; the region where contacts are sought. a sphere outside it (a grain thrown out of
   // the flume) flies on without contacts and neither stretches the cell grid nor triggers
   // rebuilds by its fall; it is picked up again if it comes back in.

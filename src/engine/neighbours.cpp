@@ -115,8 +115,8 @@ std::vector<Vec3> carry_springs(const std::vector<Index>& old_first,
   std::vector<Vec3> spring(new_first.size(), Vec3::Zero());
   size_t o = 0;
   for (size_t k = 0; k < new_first.size(); ++k) {
-    while (o < old_first.size() && (old_first[o] < new_first[k] ||
-                                    (old_first[o] == new_first[k] && old_second[o] < new_second[k])))
+    while (o < old_first.size() && (old_first[o] < new_first[k] || (old_first[o] == new_first[k] &&
+                                                                    old_second[o] < new_second[k])))
       ++o;
     if (o < old_first.size() && old_first[o] == new_first[k] && old_second[o] == new_second[k]) {
       spring[k] = old_spring[o];
@@ -166,7 +166,8 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
   fresh.torque_a.assign(m, Vec3::Zero());
   fresh.torque_b.assign(m, Vec3::Zero());
   fresh.outgoing_begin.assign(n + 1, 0);
-  for (Index i = 0; i < n; ++i) fresh.outgoing_begin[i + 1] = fresh.outgoing_begin[i] + count[i + 1];
+  for (Index i = 0; i < n; ++i)
+    fresh.outgoing_begin[i + 1] = fresh.outgoing_begin[i] + count[i + 1];
   // incoming lists: a counting sort over b, stable in pair order, hence ascending in a.
   fresh.incoming_begin.assign(n + 1, 0);
   for (size_t k = 0; k < m; ++k) ++fresh.incoming_begin[fresh.b[k] + 1];

@@ -19,7 +19,8 @@ ClampedCollision clamped_collision(double zeta) {
   }
   if (zeta < 1) {
     const double w = std::sqrt(1 - zeta * zeta);
-    // x' = e^(-zeta t)(cos wt - zeta/w sin wt); force zero where tan wt = -2 zeta w / (1 - 2 zeta^2).
+    // x' = e^(-zeta t)(cos wt - zeta/w sin wt); force zero where tan wt = -2 zeta w / (1 - 2
+    // zeta^2).
     const double phase = std::numbers::pi - std::atan2(2 * zeta * w, 1 - 2 * zeta * zeta);
     const double t = phase / w;
     const double speed = std::exp(-zeta * t) * (std::cos(phase) - zeta / w * std::sin(phase));
@@ -27,7 +28,8 @@ ClampedCollision clamped_collision(double zeta) {
   }
   const double big = std::sqrt(zeta * zeta - 1);
   const double s1 = -zeta + big, s2 = -zeta - big;  // both negative
-  // x = (e^(s1 t) - e^(s2 t)) / (2 big); force zero where e^((s1-s2)t) = (1+2 zeta s2)/(1+2 zeta s1).
+  // x = (e^(s1 t) - e^(s2 t)) / (2 big); force zero where e^((s1-s2)t) = (1+2 zeta s2)/(1+2 zeta
+  // s1).
   const double t = std::log((1 + 2 * zeta * s2) / (1 + 2 * zeta * s1)) / (s1 - s2);
   const double speed = (s1 * std::exp(s1 * t) - s2 * std::exp(s2 * t)) / (2 * big);
   return {-speed, t};
@@ -35,7 +37,8 @@ ClampedCollision clamped_collision(double zeta) {
 
 double damping_ratio_for_restitution(double restitution) {
   if (!(restitution > 0 && restitution <= 1)) {
-    throw std::invalid_argument("restitution must be in (0, 1], got " + std::to_string(restitution));
+    throw std::invalid_argument("restitution must be in (0, 1], got " +
+                                std::to_string(restitution));
   }
   if (restitution == 1) return 0;
   // epsilon(zeta) falls monotonically from 1 to 0; bisect on zeta in a bracket grown upward.

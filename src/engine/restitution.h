@@ -8,8 +8,8 @@
 namespace talus {
 
 struct ClampedCollision {
-  double restitution;    // rebound / approach speed
-  double duration;       // time the force is non-zero, in units of 1 / omega0
+  double restitution;  // rebound / approach speed
+  double duration;     // time the force is non-zero, in units of 1 / omega0
 };
 
 // the collision of the clamped law for a damping ratio zeta >= 0, in all three regimes

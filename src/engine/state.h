@@ -12,7 +12,7 @@ namespace talus {
 
 using Index = std::uint32_t;
 
-struct BodyArrays {  // shape: (n_bodies)
+struct BodyArrays {                    // shape: (n_bodies)
   std::vector<Vec3> position;          // unit: m, centre of mass
   std::vector<Vec3> velocity;          // unit: m/s
   std::vector<Quat> orientation;       // body (principal) frame -> flume frame
@@ -31,14 +31,14 @@ struct BodyArrays {  // shape: (n_bodies)
 
 struct SphereArrays {  // shape: (n_spheres)
   std::vector<Index> body;
-  std::vector<Vec3> offset;           // unit: m, from the body centre, body frame
-  std::vector<double> radius;         // unit: m
-  std::vector<double> stiffness;      // unit: N/m, k_i = E d_i
-  std::vector<double> damping_mass;   // unit: kg, body or ball mass by the damping convention
-  std::vector<Vec3> position;         // unit: m
-  std::vector<Vec3> velocity;         // unit: m/s, of the sphere centre
-  std::vector<Vec3> force;            // unit: N, sum of its contact forces
-  std::vector<Vec3> torque;           // unit: N m, of its contacts about the sphere centre
+  std::vector<Vec3> offset;             // unit: m, from the body centre, body frame
+  std::vector<double> radius;           // unit: m
+  std::vector<double> stiffness;        // unit: N/m, k_i = E d_i
+  std::vector<double> damping_mass;     // unit: kg, body or ball mass by the damping convention
+  std::vector<Vec3> position;           // unit: m
+  std::vector<Vec3> velocity;           // unit: m/s, of the sphere centre
+  std::vector<Vec3> force;              // unit: N, sum of its contact forces
+  std::vector<Vec3> torque;             // unit: N m, of its contacts about the sphere centre
   std::vector<Vec3> position_at_build;  // unit: m, where it was at the last neighbour build
   size_t size() const { return radius.size(); }
 };

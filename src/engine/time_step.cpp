@@ -23,7 +23,8 @@ double contact_time_scale(const Model& model, const ClumpTemplate& shape, double
 }
 
 TimeStep choose_time_step(double contact_time, double dt_factor, double interval) {
-  if (!(dt_factor > 0) || !(interval > 0)) throw std::invalid_argument("time step inputs must be > 0");
+  if (!(dt_factor > 0) || !(interval > 0))
+    throw std::invalid_argument("time step inputs must be > 0");
   const double raw = dt_factor * contact_time;
   const long steps = std::max(1L, static_cast<long>(std::ceil(interval / raw - 1e-9)));
   return {interval / static_cast<double>(steps), contact_time, steps};

@@ -19,7 +19,7 @@ struct Wall {
   Vec3 edge_u{1, 0, 0};  // unit: m; first edge from the corner
   Vec3 edge_v{0, 1, 0};  // unit: m; second edge, orthogonal to the first; sensor bins run along it
   WallMaterial material;
-  int sensor_bins = 0;       // 0: no sensor; else bins of sensor_bin_size along edge_v from origin
+  int sensor_bins = 0;  // 0: no sensor; else bins of sensor_bin_size along edge_v from origin
   double sensor_bin_size = 0;  // unit: m
 
   // unit normal u x v (the sensor reads the load along minus this normal).

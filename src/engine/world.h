@@ -18,10 +18,10 @@ constexpr std::array<std::string_view, 5> stage_names{"integrate", "neighbours",
                                                       "gather", "sensors"};
 
 struct BodyPose {
-  Vec3 position{0, 0, 0};                 // unit: m
-  Quat orientation = Quat::Identity();    // body frame -> flume frame
-  Vec3 velocity{0, 0, 0};                 // unit: m/s
-  Vec3 angular_velocity{0, 0, 0};         // unit: rad/s
+  Vec3 position{0, 0, 0};               // unit: m
+  Quat orientation = Quat::Identity();  // body frame -> flume frame
+  Vec3 velocity{0, 0, 0};               // unit: m/s
+  Vec3 angular_velocity{0, 0, 0};       // unit: rad/s
 };
 
 class World {

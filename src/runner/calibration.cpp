@@ -112,20 +112,21 @@ CalibrationResult calibrate(const CalibrationOptions& o) {
     if (gap < best_gap) best_gap = gap, result.best = o.values[v];
   }
   write_file(o.out / "calibration.csv", table);
-  const nlohmann::json summary = {{"key", o.key},         {"values", o.values},
-                                  {"metric", o.metric},   {"target", o.target},
-                                  {"seeds", o.seeds},     {"mean", result.mean},
+  const nlohmann::json summary = {{"key", o.key},       {"values", o.values}, {"metric", o.metric},
+                                  {"target", o.target}, {"seeds", o.seeds},   {"mean", result.mean},
                                   {"best", result.best}};
   write_file(o.out / "calibration.json", summary.dump(2) + "\n");
   try {
-    analysis::run_python(analysis::find_python(), analysis::share_dir() / "tools" / "plot_calibration.py",
-                         {(o.out / "calibration.json").string(), (o.out / "calibration.csv").string(),
-                          (o.out / "calibration.png").string()});
+    analysis::run_python(
+        analysis::find_python(), analysis::share_dir() / "tools" / "plot_calibration.py",
+        {(o.out / "calibration.json").string(), (o.out / "calibration.csv").string(),
+         (o.out / "calibration.png").string()});
   } catch (const analysis::PythonError& e) {
     if (o.log) *o.log << "talus: calibration plot not drawn: " << e.what() << "\n";
   }
   if (o.log)
-    *o.log << fmt::format("  closest to {} = {:g}: {} = {}\n", o.metric, o.target, o.key, result.best);
+    *o.log << fmt::format("  closest to {} = {:g}: {} = {}\n", o.metric, o.target, o.key,
+                          result.best);
   return result;
 }
 

@@ -39,7 +39,9 @@ class Writer {
 
  private:
   template <class T>
-  void item(const T& x) { pod(x); }
+  void item(const T& x) {
+    pod(x);
+  }
   void item(const Vec3& x) { pod(x.x()), pod(x.y()), pod(x.z()); }
   void item(const Quat& q) { pod(q.w()), pod(q.x()), pod(q.y()), pod(q.z()); }
 };
@@ -76,7 +78,9 @@ class Reader {
     if (in.size() - at < n) throw CheckpointError("truncated");
   }
   template <class T>
-  void item(T& x) { x = pod<T>(); }
+  void item(T& x) {
+    x = pod<T>();
+  }
   void item(Vec3& x) {
     const double a = pod<double>(), b = pod<double>(), c = pod<double>();
     x = Vec3(a, b, c);
@@ -147,8 +151,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
                                       file.string(), found_version, version));
   const std::string payload = bytes.substr(header);
   if (checksum(payload) != sum)
-    throw CheckpointError(fmt::format("{}: checksum mismatch: the checkpoint is truncated or corrupted",
-                                      file.string()));
+    throw CheckpointError(fmt::format(
+        "{}: checksum mismatch: the checkpoint is truncated or corrupted", file.string()));
   Checkpoint c;
   try {
     Reader r(payload);

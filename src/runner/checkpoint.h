@@ -21,7 +21,7 @@ struct Checkpoint {
   std::string scenario_json;  // the resolved scenario
   std::string progress_json;  // the runner's own counters (phase, intervals, accounts)
   std::vector<std::uint64_t> part_lengths;  // bytes of each .part file at the checkpoint
-  State state;                // walls excluded: they follow from the scenario and the phase
+  State state;  // walls excluded: they follow from the scenario and the phase
 };
 
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint);

@@ -7,8 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <nlohmann/json.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "engine/divergence.h"
 #include "engine/time_step.h"
@@ -30,7 +30,9 @@ using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
 volatile std::sig_atomic_t pending_signal = 0;
-extern "C" void remember_signal(int signal_number) { pending_signal = signal_number; }
+extern "C" void remember_signal(int signal_number) {
+  pending_signal = signal_number;
+}
 
 // the flow-thickness window of the paper: grains 0.40-0.50 m upstream of the wall, every 5 ms.
 constexpr double window_upstream_far = 0.50, window_upstream_near = 0.40;  // m
@@ -67,7 +69,9 @@ nlohmann::json surface_profile(const State& s, double gate) {
   }
   std::vector<double> centre;
   for (int b = 0; b < bins; ++b) centre.push_back((b + 0.5) * bin);
-  return {{"bin_width_m", bin}, {"x_m", centre}, {"top_m", top},
+  return {{"bin_width_m", bin},
+          {"x_m", centre},
+          {"top_m", top},
           {"max_m", *std::max_element(top.begin(), top.end())}};
 }
 
@@ -93,12 +97,20 @@ struct Counters {
   std::vector<std::pair<double, std::string>> vtk_frames;  // (t, frame stem) written so far
 
   nlohmann::json to_json() const {
-    return {{"phase", phase}, {"holding_height", holding_height}, {"fall_time", fall_time},
-            {"settle_intervals", settle_intervals}, {"settle_speed", settle_speed},
-            {"settle_steps", settle_steps}, {"profile", profile},
-            {"flow_intervals", flow_intervals}, {"momentum_start", account.momentum_start},
-            {"wall_impulse", account.wall_impulse}, {"wall_names", account.wall_names},
-            {"peak_total", peak_total}, {"final_total", final_total}, {"basics", basics},
+    return {{"phase", phase},
+            {"holding_height", holding_height},
+            {"fall_time", fall_time},
+            {"settle_intervals", settle_intervals},
+            {"settle_speed", settle_speed},
+            {"settle_steps", settle_steps},
+            {"profile", profile},
+            {"flow_intervals", flow_intervals},
+            {"momentum_start", account.momentum_start},
+            {"wall_impulse", account.wall_impulse},
+            {"wall_names", account.wall_names},
+            {"peak_total", peak_total},
+            {"final_total", final_total},
+            {"basics", basics},
             {"vtk_frames", vtk_frames}};
   }
   static Counters from_json(const nlohmann::json& j) {
@@ -146,9 +158,9 @@ class FlumeRun {
     // the time step from the smallest grain actually drawn, against every wall material.
     std::vector<WallMaterial> materials;
     for (const Wall& w : scenario::flow_walls(spec_)) materials.push_back(w.material);
-    const TimeStep step = choose_time_step(
-        contact_time_scale(world_.model(), shape, smallest, materials), spec_.run.dt_factor,
-        spec_.run.sampling_interval);
+    const TimeStep step =
+        choose_time_step(contact_time_scale(world_.model(), shape, smallest, materials),
+                         spec_.run.dt_factor, spec_.run.sampling_interval);
     const double eq6_mass = spec_.sample.length * spec_.sample.height * spec_.flume.width *
                             spec_.sample.unit_weight / scenario::standard_gravity;
     c_.basics = {{"grains", world_.state().bodies.size()},
@@ -285,7 +297,8 @@ class FlumeRun {
       const double elapsed = c_.settle_intervals * dt_sample;
       progress.update(elapsed, state.step);
       // the grains start at rest: the speed test counts once the cloud could have fallen.
-      const bool settled = elapsed > c_.fall_time && c_.settle_speed < spec_.settling.speed_threshold;
+      const bool settled =
+          elapsed > c_.fall_time && c_.settle_speed < spec_.settling.speed_threshold;
       if (settled) break;
       after_interval(fmt::format("{:.4f} s into settling", elapsed));
     }
@@ -354,7 +367,8 @@ class FlumeRun {
         c_.account.wall_impulse[w] -= sums.wall_force[w].x() * dt;  // the wall's push on grains
       if (vtk_every > 0 && k % vtk_every == 0) {
         WallPatchLoads loads{std::vector<double>(values.begin(), values.begin() + segments), {}};
-        for (const Vec3& f : sums.wall_force) loads.wall_force_per_width.push_back(f.norm() / (sums.steps * width));
+        for (const Vec3& f : sums.wall_force)
+          loads.wall_force_per_width.push_back(f.norm() / (sums.steps * width));
         write_frame(t, loads);
       }
       sums.reset(state.walls);
@@ -415,8 +429,7 @@ class FlumeRun {
     for (size_t s = 0; s < stage_names.size(); ++s)
       stages[std::string(stage_names[s])] = world_.stage_seconds()[s];
     const double stepped = settle_seconds + flow_seconds;
-    const double sphere_steps =
-        static_cast<double>(state.step - steps_at_start_) * result.spheres;
+    const double sphere_steps = static_cast<double>(state.step - steps_at_start_) * result.spheres;
     nlohmann::json timing = {
         {"threads", omp_get_max_threads()},
         {"resumed_at_s", resumed_at_},
@@ -438,7 +451,8 @@ class FlumeRun {
       *options_.log << fmt::format(
           "  F_total peak {:.1f} N/m, final {:.1f} N/m (raw 1 ms means); wall time {:.1f} s\n"
           "  results in {}\n",
-          result.peak_total, result.final_total, setup_seconds_ + total_seconds, options_.out.string());
+          result.peak_total, result.final_total, setup_seconds_ + total_seconds,
+          options_.out.string());
     }
     return result;
   }
@@ -461,7 +475,8 @@ RunResult run_flume(const ScenarioSpec& spec, const RunOptions& options) {
 RunResult resume_flume(const RunOptions& options) {
   pending_signal = 0;
   Checkpoint checkpoint = read_checkpoint(options.out / "checkpoint.bin");
-  const ScenarioSpec spec = scenario::spec_from_json(nlohmann::json::parse(checkpoint.scenario_json));
+  const ScenarioSpec spec =
+      scenario::spec_from_json(nlohmann::json::parse(checkpoint.scenario_json));
   FlumeRun run(spec, options);
   run.resume(std::move(checkpoint));
   return run.run();

@@ -17,20 +17,20 @@ namespace talus::runner {
 
 struct RunOptions {
   std::filesystem::path out;
-  bool force = false;            // replace a previous talus run in `out`
-  int threads = 0;               // 0: openmp's default
-  std::ostream* log = nullptr;   // counts and progress lines; null: silent
-  double checkpoint_every = 0;   // simulated s between checkpoints; 0: only on a signal
-  double vtk_every = 0;          // simulated s between paraview frames of the flow; 0: none
+  bool force = false;           // replace a previous talus run in `out`
+  int threads = 0;              // 0: openmp's default
+  std::ostream* log = nullptr;  // counts and progress lines; null: silent
+  double checkpoint_every = 0;  // simulated s between checkpoints; 0: only on a signal
+  double vtk_every = 0;         // simulated s between paraview frames of the flow; 0: none
 };
 
 // the grains' x-momentum account over the flow (gate removal to the end), for checks:
 // momentum_end - momentum_start = gravity_impulse + sum of wall_impulse.
 struct MomentumAccount {
-  double momentum_start = 0;           // kg m/s, sum m v_x at gate removal
-  double momentum_end = 0;             // kg m/s
-  double gravity_impulse = 0;          // N s, sum m g_x times the flow time
-  std::vector<double> wall_impulse;    // N s, x-impulse of each flow wall on the grains
+  double momentum_start = 0;         // kg m/s, sum m v_x at gate removal
+  double momentum_end = 0;           // kg m/s
+  double gravity_impulse = 0;        // N s, sum m g_x times the flow time
+  std::vector<double> wall_impulse;  // N s, x-impulse of each flow wall on the grains
   std::vector<std::string> wall_names;
 };
 

@@ -28,7 +28,8 @@ void prepare_output_folder(const fs::path& folder, bool force) {
   }
   fs::create_directories(folder, ec);
   if (ec)
-    throw OutputError(fmt::format("--out {}: cannot create the folder: {}", folder.string(), ec.message()));
+    throw OutputError(
+        fmt::format("--out {}: cannot create the folder: {}", folder.string(), ec.message()));
   std::ofstream marker(folder / run_marker);
   marker << "talus run folder\n";
   if (!marker)
@@ -46,10 +47,12 @@ PartFile::PartFile(fs::path final_path, std::uint64_t resume_length)
   std::error_code ec;
   const auto size = fs::file_size(part_path_, ec);
   if (ec || size < resume_length)
-    throw OutputError(fmt::format("{}: missing or shorter ({} bytes) than the checkpoint records ({})",
-                                  part_path_.string(), ec ? 0 : size, resume_length));
+    throw OutputError(
+        fmt::format("{}: missing or shorter ({} bytes) than the checkpoint records ({})",
+                    part_path_.string(), ec ? 0 : size, resume_length));
   fs::resize_file(part_path_, resume_length, ec);
-  if (ec) throw OutputError(fmt::format("{}: cannot be cut back: {}", part_path_.string(), ec.message()));
+  if (ec)
+    throw OutputError(fmt::format("{}: cannot be cut back: {}", part_path_.string(), ec.message()));
   out_.open(part_path_, std::ios::binary | std::ios::app);
   if (!out_) throw OutputError(fmt::format("{}: cannot be written", part_path_.string()));
 }
@@ -70,7 +73,8 @@ void PartFile::finish() {
   if (!good) throw OutputError(fmt::format("{}: write failed", part_path_.string()));
   std::error_code ec;
   fs::rename(part_path_, final_path_, ec);
-  if (ec) throw OutputError(fmt::format("{}: cannot be renamed: {}", part_path_.string(), ec.message()));
+  if (ec)
+    throw OutputError(fmt::format("{}: cannot be renamed: {}", part_path_.string(), ec.message()));
   done_ = true;
 }
 

@@ -29,7 +29,7 @@ class PartFile {
   ~PartFile();  // an unfinished file stays .part
   std::ofstream& stream() { return out_; }
   std::uint64_t length();  // bytes written so far (flushes)
-  void finish();  // flush, close, rename into place
+  void finish();           // flush, close, rename into place
 
  private:
   std::filesystem::path final_path_, part_path_;

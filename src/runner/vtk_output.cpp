@@ -57,7 +57,8 @@ std::string grid(std::size_t points, std::size_t cells, const std::string& point
 
 void cells_of(AppendedArrays& a, std::size_t cells, int corners, std::uint8_t type) {
   std::vector<std::int64_t> connectivity(cells * corners), offsets(cells);
-  for (std::size_t i = 0; i < connectivity.size(); ++i) connectivity[i] = static_cast<std::int64_t>(i);
+  for (std::size_t i = 0; i < connectivity.size(); ++i)
+    connectivity[i] = static_cast<std::int64_t>(i);
   for (std::size_t c = 0; c < cells; ++c) offsets[c] = static_cast<std::int64_t>((c + 1) * corners);
   a.add("connectivity", "Int64", 1, connectivity);
   a.add("offsets", "Int64", 1, offsets);

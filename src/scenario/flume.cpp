@@ -43,7 +43,9 @@ std::vector<Wall> walls(const ScenarioSpec& s, double side_height, bool with_gat
 
 }  // namespace
 
-std::vector<Wall> flow_walls(const ScenarioSpec& s) { return walls(s, s.flume.height, false); }
+std::vector<Wall> flow_walls(const ScenarioSpec& s) {
+  return walls(s, s.flume.height, false);
+}
 
 std::vector<Wall> settling_walls(const ScenarioSpec& s, double holding_height) {
   return walls(s, std::max(holding_height, s.flume.height), true);
@@ -62,7 +64,8 @@ Model flume_model(const ScenarioSpec& s) {
   m.grain.friction_deg = s.grain.friction_deg;
   m.contact.restitution = s.contact.restitution;
   m.contact.tangential_ratio = s.contact.kt_over_kn;
-  m.contact.damping_mass = s.contact.damping_mass == "member" ? DampingMass::member : DampingMass::body;
+  m.contact.damping_mass =
+      s.contact.damping_mass == "member" ? DampingMass::member : DampingMass::body;
   m.shapes = {s.grain.shape == "sphere" ? sphere_template() : dyad_template()};
   m.skin = s.run.skin;
   // contacts are sought over the flume and well above it; a grain thrown out over a side or

@@ -13,7 +13,14 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 template <class F>
 Key number(std::string name, std::string meaning, double min, double max, bool min_open,
            bool max_open, F field) {
-  return {std::move(name), KeyKind::number, std::move(meaning), min, max, min_open, max_open, {},
+  return {std::move(name),
+          KeyKind::number,
+          std::move(meaning),
+          min,
+          max,
+          min_open,
+          max_open,
+          {},
           [field](ScenarioSpec& s) -> void* { return &field(s); }};
 }
 // a length, time or modulus: > 0.
@@ -27,33 +34,62 @@ Key angle(std::string name, std::string meaning, F field) {
 }
 template <class F>
 Key optional_positive(std::string name, std::string meaning, F field) {
-  return {std::move(name), KeyKind::optional_number, std::move(meaning), 0, inf, true, false, {},
+  return {std::move(name),
+          KeyKind::optional_number,
+          std::move(meaning),
+          0,
+          inf,
+          true,
+          false,
+          {},
           [field](ScenarioSpec& s) -> void* { return &field(s); }};
 }
 template <class F>
 Key text(std::string name, std::string meaning, std::vector<std::string> choices, F field) {
-  return {std::move(name), KeyKind::text, std::move(meaning), -inf, inf, false, false,
-          std::move(choices), [field](ScenarioSpec& s) -> void* { return &field(s); }};
+  return {std::move(name),
+          KeyKind::text,
+          std::move(meaning),
+          -inf,
+          inf,
+          false,
+          false,
+          std::move(choices),
+          [field](ScenarioSpec& s) -> void* { return &field(s); }};
 }
 template <class F>
 Key integer(std::string name, std::string meaning, double min, double max, F field) {
-  return {std::move(name), KeyKind::integer, std::move(meaning), min, max, false, false, {},
+  return {std::move(name),
+          KeyKind::integer,
+          std::move(meaning),
+          min,
+          max,
+          false,
+          false,
+          {},
           [field](ScenarioSpec& s) -> void* { return &field(s); }};
 }
 template <class F>
 Key number_list(std::string name, std::string meaning, double min, double max, F field) {
-  return {std::move(name), KeyKind::number_list, std::move(meaning), min, max, false, false, {},
+  return {std::move(name),
+          KeyKind::number_list,
+          std::move(meaning),
+          min,
+          max,
+          false,
+          false,
+          {},
           [field](ScenarioSpec& s) -> void* { return &field(s); }};
 }
 
 std::vector<Key> surface_keys(const std::string& surface, SurfaceSpec WallsSpec::*member) {
-  return {angle("walls." + surface + ".friction_deg", "degree, grain-" + surface + " friction angle",
-                [member](ScenarioSpec& s) -> double& { return (s.walls.*member).friction_deg; }),
-          optional_positive("walls." + surface + ".young_modulus",
-                            "Pa, stiffness E of this surface (unset: walls.young_modulus)",
-                            [member](ScenarioSpec& s) -> std::optional<double>& {
-                              return (s.walls.*member).young_modulus;
-                            })};
+  return {
+      angle("walls." + surface + ".friction_deg", "degree, grain-" + surface + " friction angle",
+            [member](ScenarioSpec& s) -> double& { return (s.walls.*member).friction_deg; }),
+      optional_positive("walls." + surface + ".young_modulus",
+                        "Pa, stiffness E of this surface (unset: walls.young_modulus)",
+                        [member](ScenarioSpec& s) -> std::optional<double>& {
+                          return (s.walls.*member).young_modulus;
+                        })};
 }
 
 std::vector<Key> build_keys() {
@@ -61,16 +97,18 @@ std::vector<Key> build_keys() {
   std::vector<Key> k = {
       positive("flume.length", "m, base 0 <= x <= length; the end wall stands at x = length",
                [](S& s) -> double& { return s.flume.length; }),
-      positive("flume.width", "m, between the side walls", [](S& s) -> double& { return s.flume.width; }),
+      positive("flume.width", "m, between the side walls",
+               [](S& s) -> double& { return s.flume.width; }),
       positive("flume.height", "m, of the side, back and end walls",
                [](S& s) -> double& { return s.flume.height; }),
       angle("flume.slope_deg", "degree, inclination: g = 9.81 (sin a, 0, -cos a) m/s^2",
             [](S& s) -> double& { return s.flume.slope_deg; }),
-      integer("flume.segment_count", "force-measuring segments of the end wall, 1 = bottom", 1, 1000,
-              [](S& s) -> int& { return s.flume.segment_count; }),
+      integer("flume.segment_count", "force-measuring segments of the end wall, 1 = bottom", 1,
+              1000, [](S& s) -> int& { return s.flume.segment_count; }),
       positive("flume.segment_height", "m, height of each segment",
                [](S& s) -> double& { return s.flume.segment_height; }),
-      optional_positive("walls.young_modulus", "Pa, wall stiffness E_wall (unset: 10 x grain.young_modulus)",
+      optional_positive("walls.young_modulus",
+                        "Pa, wall stiffness E_wall (unset: 10 x grain.young_modulus)",
                         [](S& s) -> std::optional<double>& { return s.walls.young_modulus; }),
       positive("sample.length", "m, L: length of the sample box behind the gate",
                [](S& s) -> double& { return s.sample.length; }),
@@ -80,10 +118,12 @@ std::vector<Key> build_keys() {
                [](S& s) -> double& { return s.sample.unit_weight; }),
       optional_positive("sample.gate_position", "m, x of the gate (unset: sample.length)",
                         [](S& s) -> std::optional<double>& { return s.sample.gate_position; }),
-      text("grain.shape", "\"dyad\": two-sphere clump of aspect 3/2; \"sphere\"", {"dyad", "sphere"},
-           [](S& s) -> std::string& { return s.grain.shape; }),
-      optional_positive("grain.d50", "m, D50 of eq. 6 and the flow measures (unset: 0.015 m, or the psd table's D50 by mass)",
-                        [](S& s) -> std::optional<double>& { return s.grain.d50; }),
+      text("grain.shape", "\"dyad\": two-sphere clump of aspect 3/2; \"sphere\"",
+           {"dyad", "sphere"}, [](S& s) -> std::string& { return s.grain.shape; }),
+      optional_positive(
+          "grain.d50",
+          "m, D50 of eq. 6 and the flow measures (unset: 0.015 m, or the psd table's D50 by mass)",
+          [](S& s) -> std::optional<double>& { return s.grain.d50; }),
       positive("grain.d_min", "m, smallest diameter (uniform in number when no table)",
                [](S& s) -> double& { return s.grain.d_min; }),
       positive("grain.d_max", "m, largest diameter", [](S& s) -> double& { return s.grain.d_max; }),
@@ -104,7 +144,8 @@ std::vector<Key> build_keys() {
       number("contact.kt_over_kn", "tangential / normal stiffness", 0, inf, true, false,
              [](S& s) -> double& { return s.contact.kt_over_kn; }),
       text("contact.damping_mass",
-           "\"body\": m_eff of the bodies (rebounds at epsilon); \"member\": of the member spheres as yade",
+           "\"body\": m_eff of the bodies (rebounds at epsilon); \"member\": of the member spheres "
+           "as yade",
            {"body", "member"}, [](S& s) -> std::string& { return s.contact.damping_mass; }),
       number("settling.damping", "numerical damping while settling (yade's NewtonIntegrator)", 0, 1,
              false, true, [](S& s) -> double& { return s.settling.damping; }),
@@ -123,8 +164,10 @@ std::vector<Key> build_keys() {
       positive("run.skin", "m, verlet skin: lists are rebuilt when a sphere moved skin/2",
                [](S& s) -> double& { return s.run.skin; }),
   };
-  for (auto [name, member] : {std::pair{"base", &WallsSpec::base}, {"sides", &WallsSpec::sides},
-                              {"back", &WallsSpec::back}, {"end", &WallsSpec::end},
+  for (auto [name, member] : {std::pair{"base", &WallsSpec::base},
+                              {"sides", &WallsSpec::sides},
+                              {"back", &WallsSpec::back},
+                              {"end", &WallsSpec::end},
                               {"gate", &WallsSpec::gate}}) {
     for (Key& key : surface_keys(name, member)) k.push_back(std::move(key));
   }
@@ -137,7 +180,9 @@ std::string range_text(const Key& key) {
     for (const auto& c : key.choices) out += (out.empty() ? "" : " or ") + ("\"" + c + "\"");
     return out;
   }
-  auto bound = [](double v) { return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : fmt::format("{:g}", v); };
+  auto bound = [](double v) {
+    return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : fmt::format("{:g}", v);
+  };
   const std::string what = key.kind == KeyKind::integer ? "an integer" : "a number";
   return fmt::format("{} in {}{}, {}{}", what, key.min_open ? "(" : "[", bound(key.min),
                      bound(key.max), key.max_open ? ")" : "]");
@@ -209,22 +254,27 @@ std::string nearest_key(std::string_view name) {
   return best ? best->name : std::string();
 }
 
-void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where) {
+void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value,
+             const std::string& where) {
   void* field = key.field(spec);
   switch (key.kind) {
     case KeyKind::number:
     case KeyKind::optional_number: {
       const auto v = as_number(value);
       if (!v || !in_range(key, *v)) fail(key, where, show(value));
-      if (key.kind == KeyKind::number) *static_cast<double*>(field) = *v;
-      else *static_cast<std::optional<double>*>(field) = *v;
+      if (key.kind == KeyKind::number)
+        *static_cast<double*>(field) = *v;
+      else
+        *static_cast<std::optional<double>*>(field) = *v;
       break;
     }
     case KeyKind::integer: {
       const auto v = value.as_integer();
       if (!v || !in_range(key, static_cast<double>(v->get()))) fail(key, where, show(value));
-      if (key.name == "run.seed") *static_cast<std::int64_t*>(field) = v->get();
-      else *static_cast<int*>(field) = static_cast<int>(v->get());
+      if (key.name == "run.seed")
+        *static_cast<std::int64_t*>(field) = v->get();
+      else
+        *static_cast<int*>(field) = static_cast<int>(v->get());
       break;
     }
     case KeyKind::text: {
@@ -256,7 +306,9 @@ nlohmann::json resolved_json(const ScenarioSpec& spec_in) {
     void* field = key.field(spec);
     nlohmann::json value;
     switch (key.kind) {
-      case KeyKind::number: value = *static_cast<double*>(field); break;
+      case KeyKind::number:
+        value = *static_cast<double*>(field);
+        break;
       case KeyKind::optional_number: {
         const auto& v = *static_cast<std::optional<double>*>(field);
         value = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
@@ -266,8 +318,12 @@ nlohmann::json resolved_json(const ScenarioSpec& spec_in) {
         value = key.name == "run.seed" ? nlohmann::json(*static_cast<std::int64_t*>(field))
                                        : nlohmann::json(*static_cast<int*>(field));
         break;
-      case KeyKind::text: value = *static_cast<std::string*>(field); break;
-      case KeyKind::number_list: value = *static_cast<std::vector<double>*>(field); break;
+      case KeyKind::text:
+        value = *static_cast<std::string*>(field);
+        break;
+      case KeyKind::number_list:
+        value = *static_cast<std::vector<double>*>(field);
+        break;
     }
     out[nlohmann::json::json_pointer("/" + [&] {
       std::string p = key.name;
@@ -338,8 +394,9 @@ void validate(const ScenarioSpec& s, const std::string& where) {
               fmt::format("the gate at x = {:g} m is not inside the flume (length {:g} m)", gate,
                           s.flume.length));
   if (s.sample.height > s.flume.height)
-    fail_with("sample.height", fmt::format("the sample height {:g} m exceeds the flume height {:g} m",
-                                           s.sample.height, s.flume.height));
+    fail_with("sample.height",
+              fmt::format("the sample height {:g} m exceeds the flume height {:g} m",
+                          s.sample.height, s.flume.height));
   if (s.flume.segment_count * s.flume.segment_height > s.flume.height + 1e-12)
     fail_with("flume.segment_count",
               fmt::format("{} segments of {:g} m exceed the end wall's height {:g} m",

@@ -1,15 +1,15 @@
 #pragma once
 // the table of scenario keys: dotted name, type, unit, accepted range, and where in the spec
 // it lands. the file parser and --set both go through it, so both give the same errors.
+#include <toml++/toml.h>
+
 #include <functional>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
 #include "scenario/spec.h"
 

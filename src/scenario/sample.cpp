@@ -120,7 +120,8 @@ Sample build_sample(const ScenarioSpec& s, double bounding_per_d) {
   const double gate = s.sample.gate_position.value_or(s.sample.length);
   const double width = s.flume.width;
   double bounding_volume = 0;
-  for (double d : diameters) bounding_volume += 4.0 / 3.0 * std::numbers::pi * std::pow(bounding_per_d * d, 3);
+  for (double d : diameters)
+    bounding_volume += 4.0 / 3.0 * std::numbers::pi * std::pow(bounding_per_d * d, 3);
   // start at a bounding-sphere fraction of 0.25 (random addition jams near 0.38) and raise the
   // roof whenever a grain finds no room.
   double top = bounding_volume / (0.25 * gate * width);
@@ -146,7 +147,8 @@ Sample build_sample(const ScenarioSpec& s, double bounding_per_d) {
                             "sample.length");
       x = Vec3(b + (gate - 2 * b) * rng.uniform(), b + (width - 2 * b) * rng.uniform(),
                b + std::max(0.0, top - 2 * b) * rng.uniform());
-      const long long ix = std::floor(x.x() / cell), iy = std::floor(x.y() / cell), iz = std::floor(x.z() / cell);
+      const long long ix = std::floor(x.x() / cell), iy = std::floor(x.y() / cell),
+                      iz = std::floor(x.z() / cell);
       bool free = true;
       for (long long z = iz - 1; z <= iz + 1 && free; ++z)
         for (long long y = iy - 1; y <= iy + 1 && free; ++y)

@@ -13,15 +13,17 @@ std::string position(const std::string& name, const toml::source_region& where) 
 }
 
 void unknown(const std::string& where, const std::string& key) {
-  throw ScenarioError(fmt::format("{}: unknown key '{}' (did you mean '{}'? `talus keys` lists them all)",
-                                  where, key, nearest_key(key)),
-                      key);
+  throw ScenarioError(
+      fmt::format("{}: unknown key '{}' (did you mean '{}'? `talus keys` lists them all)", where,
+                  key, nearest_key(key)),
+      key);
 }
 
 void apply_table(ScenarioSpec& spec, const toml::table& table, const std::string& prefix,
                  const std::string& name) {
   for (const auto& [leaf, node] : table) {
-    const std::string key = prefix.empty() ? std::string(leaf.str()) : prefix + "." + std::string(leaf.str());
+    const std::string key =
+        prefix.empty() ? std::string(leaf.str()) : prefix + "." + std::string(leaf.str());
     const Key* known = find_key(key);
     if (const toml::table* sub = node.as_table(); sub && !known) {
       // a table is a section only if some key lives under it.

@@ -10,12 +10,12 @@
 namespace talus::scenario {
 
 struct FlumeSpec {
-  double length = 2.19;         // flume.length, m: base 0 <= x <= length, end wall at x = length
-  double width = 0.30;          // flume.width, m
-  double height = 0.35;         // flume.height, m: side, back and end walls
-  double slope_deg = 40;        // flume.slope_deg, degree: g = 9.81 (sin a, 0, -cos a)
-  int segment_count = 6;        // flume.segment_count: end-wall sensor segments, 1 = bottom
-  double segment_height = 0.05; // flume.segment_height, m
+  double length = 2.19;          // flume.length, m: base 0 <= x <= length, end wall at x = length
+  double width = 0.30;           // flume.width, m
+  double height = 0.35;          // flume.height, m: side, back and end walls
+  double slope_deg = 40;         // flume.slope_deg, degree: g = 9.81 (sin a, 0, -cos a)
+  int segment_count = 6;         // flume.segment_count: end-wall sensor segments, 1 = bottom
+  double segment_height = 0.05;  // flume.segment_height, m
 };
 
 struct SurfaceSpec {
@@ -33,47 +33,47 @@ struct WallsSpec {
 };
 
 struct SampleSpec {
-  double length = 0.44;                  // sample.length, m: L of the box behind the gate
-  double height = 0.15;                  // sample.height, m: H
-  double unit_weight = 13500;            // sample.unit_weight, N/m^3: gamma_t of eq. 6
-  std::optional<double> gate_position;   // sample.gate_position, m (unset: sample.length)
+  double length = 0.44;                 // sample.length, m: L of the box behind the gate
+  double height = 0.15;                 // sample.height, m: H
+  double unit_weight = 13500;           // sample.unit_weight, N/m^3: gamma_t of eq. 6
+  std::optional<double> gate_position;  // sample.gate_position, m (unset: sample.length)
 };
 
 struct PsdSpec {  // a grading table; empty diameters: uniform in number over [d_min, d_max]
-  std::string basis = "number";           // grain.psd.basis: "number" or "mass"
-  std::vector<double> diameters;          // grain.psd.diameters, m, ascending
-  std::vector<double> passing_percent;    // grain.psd.passing_percent, %, 0 .. 100 ascending
+  std::string basis = "number";         // grain.psd.basis: "number" or "mass"
+  std::vector<double> diameters;        // grain.psd.diameters, m, ascending
+  std::vector<double> passing_percent;  // grain.psd.passing_percent, %, 0 .. 100 ascending
 };
 
 struct GrainSpec {
-  std::string shape = "dyad";         // grain.shape: "dyad" (the paper's clump) or "sphere"
-  std::optional<double> d50;          // grain.d50, m (unset: 0.015, or the table's D50 by mass)
-  double d_min = 0.010;               // grain.d_min, m
-  double d_max = 0.020;               // grain.d_max, m
+  std::string shape = "dyad";  // grain.shape: "dyad" (the paper's clump) or "sphere"
+  std::optional<double> d50;   // grain.d50, m (unset: 0.015, or the table's D50 by mass)
+  double d_min = 0.010;        // grain.d_min, m
+  double d_max = 0.020;        // grain.d_max, m
   PsdSpec psd;
-  double unit_weight = 26500;         // grain.unit_weight, N/m^3: gamma_s; density = gamma_s / g
-  double young_modulus = 1e8;         // grain.young_modulus, Pa: k_i = E d_i
-  double friction_deg = 30;           // grain.friction_deg, degree (the paper is silent)
+  double unit_weight = 26500;  // grain.unit_weight, N/m^3: gamma_s; density = gamma_s / g
+  double young_modulus = 1e8;  // grain.young_modulus, Pa: k_i = E d_i
+  double friction_deg = 30;    // grain.friction_deg, degree (the paper is silent)
 };
 
 struct ContactSpec {
-  double restitution = 0.3;                  // contact.restitution, normal
-  double kt_over_kn = 2.0 / 7.0;             // contact.kt_over_kn
-  std::string damping_mass = "body";         // contact.damping_mass: "body" or "member"
+  double restitution = 0.3;           // contact.restitution, normal
+  double kt_over_kn = 2.0 / 7.0;      // contact.kt_over_kn
+  std::string damping_mass = "body";  // contact.damping_mass: "body" or "member"
 };
 
 struct SettlingSpec {
-  double damping = 0.3;          // settling.damping: numerical damping while settling
-  double speed_threshold = 0.01; // settling.speed_threshold, m/s: fastest grain below it ends it
-  double max_time = 1.0;         // settling.max_time, s
+  double damping = 0.3;           // settling.damping: numerical damping while settling
+  double speed_threshold = 0.01;  // settling.speed_threshold, m/s: fastest grain below it ends it
+  double max_time = 1.0;          // settling.max_time, s
 };
 
 struct RunSpec {
-  double flow_time = 4.0;           // run.flow_time, s after gate removal
-  double sampling_interval = 0.001; // run.sampling_interval, s: force means and output rows
-  double dt_factor = 0.1;           // run.dt_factor: C_dt
-  std::int64_t seed = 1;            // run.seed
-  double skin = 0.001;              // run.skin, m: verlet skin (speed only, not physics)
+  double flow_time = 4.0;            // run.flow_time, s after gate removal
+  double sampling_interval = 0.001;  // run.sampling_interval, s: force means and output rows
+  double dt_factor = 0.1;            // run.dt_factor: C_dt
+  std::int64_t seed = 1;             // run.seed
+  double skin = 0.001;               // run.skin, m: verlet skin (speed only, not physics)
 };
 
 struct ScenarioSpec {

@@ -1,8 +1,7 @@
 #include "analysis/impact_metrics.h"
 
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>

@@ -61,7 +61,9 @@ double segment_force(int i, double t) {
   return residual * rise + (peak - residual) * bump;
 }
 
-void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+void write(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
 
 fs::path make_run(const fs::path& dir, const SyntheticRun& run) {
   fs::remove_all(dir);
@@ -144,7 +146,8 @@ PngCounts png_counts(const fs::path& png) {
         "img = mpimg.imread(sys.argv[1])\n"
         "rgb = img[:, :, :3]\n"
         "spread = rgb.max(axis=2) - rgb.min(axis=2)\n"
-        "print(img.shape[1], img.shape[0], int((spread > 0.15).sum()), int((rgb.max(axis=2) < 0.3).sum()))\n");
+        "print(img.shape[1], img.shape[0], int((spread > 0.15).sum()), int((rgb.max(axis=2) < "
+        "0.3).sum()))\n");
   std::istringstream out(run_python(find_python(), script, {png.string()}));
   PngCounts c;
   out >> c.width >> c.height >> c.coloured >> c.dark;
@@ -171,7 +174,8 @@ std::vector<std::pair<std::string, std::string>> report_cells(const std::string&
       ADD_FAILURE() << "unclosed cell at " << at;
       break;
     }
-    cells.emplace_back(html.substr(at, key_end - at), html.substr(key_end + 2, text_end - key_end - 2));
+    cells.emplace_back(html.substr(at, key_end - at),
+                       html.substr(key_end + 2, text_end - key_end - 2));
   }
   return cells;
 }
@@ -203,8 +207,10 @@ class Report : public ::testing::Test {
     if (const char* p = std::getenv("TALUS_PYTHON")) saved_python_ = p;
   }
   void TearDown() override {
-    if (saved_python_) setenv("TALUS_PYTHON", saved_python_->c_str(), 1);
-    else unsetenv("TALUS_PYTHON");
+    if (saved_python_)
+      setenv("TALUS_PYTHON", saved_python_->c_str(), 1);
+    else
+      unsetenv("TALUS_PYTHON");
   }
   std::optional<std::string> saved_python_;
 };
@@ -257,7 +263,8 @@ TEST_F(Report, WritesEveryFileWithNumbersMatchingTheSummary) {
   const json& flow = summary.at("flow_state");
   ASSERT_TRUE(flow.is_object());
   EXPECT_EQ(flow.at("grains"), 40);
-  EXPECT_NEAR(flow.at("record_time_s").get<double>(), summary.at("/curves/F_total/peak_time_s"_json_pointer).get<double>(), 0.0025);
+  EXPECT_NEAR(flow.at("record_time_s").get<double>(),
+              summary.at("/curves/F_total/peak_time_s"_json_pointer).get<double>(), 0.0025);
   EXPECT_NEAR(flow.at("height_at_quantile_m").get<double>(), 0.0568, 1e-9);
   EXPECT_NEAR(flow.at("thickness_m").get<double>(), 0.0568 + 0.0075, 1e-9);
   // within 7.5 mm of it: the 32nd to the 40th grain (4 either side), centred on it, so their
@@ -265,10 +272,12 @@ TEST_F(Report, WritesEveryFileWithNumbersMatchingTheSummary) {
   EXPECT_EQ(flow.at("velocity_grains"), 9);
   EXPECT_NEAR(flow.at("velocity_mps").get<double>(), 1 + 40 * 0.0568, 1e-5);
   EXPECT_NEAR(flow.at("froude").get<double>(),
-              (1 + 40 * 0.0568) / std::sqrt(9.81 * 0.0643 * std::cos(40 * std::numbers::pi / 180)), 1e-4);
+              (1 + 40 * 0.0568) / std::sqrt(9.81 * 0.0643 * std::cos(40 * std::numbers::pi / 180)),
+              1e-4);
   // the ratio skips the first row (at rest) and averages 0.04 + 0.02 sin(10 t) over the rest.
   EXPECT_EQ(summary.at("/energy/rows_used"_json_pointer), 1199);
-  EXPECT_NEAR(summary.at("/energy/rotational_fraction_mean"_json_pointer).get<double>(), 0.04, 0.005);
+  EXPECT_NEAR(summary.at("/energy/rotational_fraction_mean"_json_pointer).get<double>(), 0.04,
+              0.005);
 
   // smoothed.csv: wall_forces.csv's header and rows.
   const CsvTable smoothed = read_csv(dir / "smoothed.csv");
@@ -282,7 +291,8 @@ TEST_F(Report, WritesEveryFileWithNumbersMatchingTheSummary) {
   const auto shown = expect_cells_match_summary(html, summary);
   EXPECT_GT(shown.size(), 100u);
   for (const auto& [name, c] : summary.at("curves").items())
-    for (const char* field : {"peak", "peak_time_s", "first_load_time_s", "residual", "lambda_s3", "degrees_of_freedom"})
+    for (const char* field : {"peak", "peak_time_s", "first_load_time_s", "residual", "lambda_s3",
+                              "degrees_of_freedom"})
       EXPECT_TRUE(contains(shown, "/curves/" + name + "/" + field)) << name << " " << field;
   for (const char* p : {"/impulse_N_s_per_m", "/flow_state/thickness_m", "/flow_state/velocity_mps",
                         "/flow_state/froude", "/energy/rotational_fraction_mean"})
@@ -374,9 +384,11 @@ TEST_F(Report, CompareModeAddsTheSecondRun) {
   // B's headline is what B's own report says.
   for (const char* curve : {"F1", "F6", "F_total", "M"})
     for (const char* field : {"peak", "peak_time_s", "residual"})
-      EXPECT_EQ(b.at("curves").at(curve).at(field), spheres_summary.at("curves").at(curve).at(field))
+      EXPECT_EQ(b.at("curves").at(curve).at(field),
+                spheres_summary.at("curves").at(curve).at(field))
           << curve << " " << field;
-  EXPECT_EQ(b.at("/flow_state/thickness_m"_json_pointer), spheres_summary.at("/flow_state/thickness_m"_json_pointer));
+  EXPECT_EQ(b.at("/flow_state/thickness_m"_json_pointer),
+            spheres_summary.at("/flow_state/thickness_m"_json_pointer));
   // forces 1.2 times larger, rotational share 1.2 times smaller.
   EXPECT_NEAR(b.at("/curves/F_total/peak"_json_pointer).get<double>() /
                   summary.at("/curves/F_total/peak"_json_pointer).get<double>(),
@@ -384,7 +396,8 @@ TEST_F(Report, CompareModeAddsTheSecondRun) {
   EXPECT_NEAR(b.at("energy_rotational_fraction_mean").get<double>() /
                   summary.at("/energy/rotational_fraction_mean"_json_pointer).get<double>(),
               1 / 1.2, 0.01);
-  EXPECT_NEAR(b.at("impulse_N_s_per_m").get<double>(), 1.2 * summary.at("impulse_N_s_per_m").get<double>(),
+  EXPECT_NEAR(b.at("impulse_N_s_per_m").get<double>(),
+              1.2 * summary.at("impulse_N_s_per_m").get<double>(),
               1e-4 * b.at("impulse_N_s_per_m").get<double>());
   // the table gains B's columns.
   const json& rows = summary.at("/paper_comparison/rows"_json_pointer);
@@ -404,7 +417,8 @@ TEST_F(Report, CompareModeAddsTheSecondRun) {
   const json plot = json::parse(read_text(clumps / "figures" / "plot_data.json"));
   ASSERT_EQ(plot.at("runs").size(), 2u);
   EXPECT_EQ(plot.at("/runs/1/label"_json_pointer), "spheres (sphere)");
-  for (const char* name : figure_names) EXPECT_GT(png_counts(clumps / "figures" / name).coloured, 3000) << name;
+  for (const char* name : figure_names)
+    EXPECT_GT(png_counts(clumps / "figures" / name).coloured, 3000) << name;
 }
 
 TEST_F(Report, MissingPythonIsAClearErrorAfterTheSummary) {
@@ -436,7 +450,9 @@ TEST(PythonSearch, ListsEveryInterpreterTried) {
     FAIL() << "no error";
   } catch (const PythonError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find((bin / "python3").string() + " (cannot import matplotlib)"), std::string::npos) << what;
+    EXPECT_NE(what.find((bin / "python3").string() + " (cannot import matplotlib)"),
+              std::string::npos)
+        << what;
     EXPECT_NE(what.find("/nonexistent/usr/bin/python3 (not found)"), std::string::npos) << what;
     EXPECT_NE(what.find("TALUS_PYTHON"), std::string::npos) << what;
   }
@@ -453,7 +469,8 @@ TEST(PythonSearch, ListsEveryInterpreterTried) {
 TEST(PythonSearch, QuotingAndTheShareFolder) {
   EXPECT_EQ(shell_quoted("a b'c"), "'a b'\\''c'");
   const char* saved = std::getenv("TALUS_SHARE_DIR");
-  const std::optional<std::string> before = saved ? std::optional<std::string>(saved) : std::nullopt;
+  const std::optional<std::string> before =
+      saved ? std::optional<std::string>(saved) : std::nullopt;
   setenv("TALUS_SHARE_DIR", "/opt/talus/share", 1);
   EXPECT_EQ(share_dir(), fs::path("/opt/talus/share"));
   unsetenv("TALUS_SHARE_DIR");

@@ -36,35 +36,37 @@ struct BadScenario {
 
 // each: a scenario file that must be refused before anything is written.
 const BadScenario bad_scenarios[] = {
-    {"[flume\nslope_deg = 40\n", "case.toml:1:"},                 // syntax
+    {"[flume\nslope_deg = 40\n", "case.toml:1:"},                   // syntax
     {"[flume]\nslope_deg = 40\nslope_deg = 41\n", "case.toml:3:"},  // duplicate key
-    {"[flume]\nslope = 40\n", "flume.slope_deg"},                 // unknown, nearest suggested
+    {"[flume]\nslope = 40\n", "flume.slope_deg"},                   // unknown, nearest suggested
     {"[flume]\nslope = 40\n", "case.toml:2:"},
     {"[nonsense]\nx = 1\n", "nonsense"},
-    {"[flume]\nslope_deg = \"steep\"\n", "flume.slope_deg"},      // wrong type
-    {"[flume]\nslope_deg = 90\n", "flume.slope_deg"},             // out of [0, 90)
+    {"[flume]\nslope_deg = \"steep\"\n", "flume.slope_deg"},  // wrong type
+    {"[flume]\nslope_deg = 90\n", "flume.slope_deg"},         // out of [0, 90)
     {"[flume]\nslope_deg = -5\n", "flume.slope_deg"},
-    {"[contact]\nrestitution = 0\n", "contact.restitution"},      // out of (0, 1]
+    {"[contact]\nrestitution = 0\n", "contact.restitution"},  // out of (0, 1]
     {"[contact]\nrestitution = 1.2\n", "contact.restitution"},
     {"[contact]\ndamping_mass = \"wall\"\n", "contact.damping_mass"},
     {"[contact]\nkt_over_kn = 0\n", "contact.kt_over_kn"},
     {"[grain]\nshape = \"cube\"\n", "grain.shape"},
     {"[grain]\nfriction_deg = 95\n", "grain.friction_deg"},
     {"[grain]\nyoung_modulus = 0\n", "grain.young_modulus"},
-    {"[grain]\nd_min = 0.03\n", "grain.d_min"},                   // d_min > d_max
-    {"[grain]\nd_max = 0.31\n", "grain.d_max"},                   // cannot fit
-    {"[grain.psd]\ndiameters = [0.01, 0.02]\npassing_percent = [0, 50, 100]\n", "grain.psd.diameters"},
-    {"[grain.psd]\ndiameters = [0.01, 0.02]\npassing_percent = [0, 90]\n", "grain.psd.passing_percent"},
+    {"[grain]\nd_min = 0.03\n", "grain.d_min"},  // d_min > d_max
+    {"[grain]\nd_max = 0.31\n", "grain.d_max"},  // cannot fit
+    {"[grain.psd]\ndiameters = [0.01, 0.02]\npassing_percent = [0, 50, 100]\n",
+     "grain.psd.diameters"},
+    {"[grain.psd]\ndiameters = [0.01, 0.02]\npassing_percent = [0, 90]\n",
+     "grain.psd.passing_percent"},
     {"[walls.base]\nfriction_deg = 90\n", "walls.base.friction_deg"},
     {"[walls]\nyoung_modulus = -1e9\n", "walls.young_modulus"},
     {"[sample]\nlength = 0\n", "sample.length"},
     {"[sample]\nheight = -0.1\n", "sample.height"},
-    {"[sample]\nheight = 0.5\n", "sample.height"},                // taller than the flume
-    {"[sample]\nlength = 2.5\n", "sample.length"},                // gate outside the flume
+    {"[sample]\nheight = 0.5\n", "sample.height"},  // taller than the flume
+    {"[sample]\nlength = 2.5\n", "sample.length"},  // gate outside the flume
     {"[sample]\ngate_position = 2.5\n", "sample.gate_position"},
     {"[sample]\ngate_position = 0.021\n", "sample.gate_position"},  // cannot be placed
     {"[flume]\nsegment_count = 0\n", "flume.segment_count"},
-    {"[flume]\nsegment_count = 10\n", "flume.segment_count"},     // taller than the end wall
+    {"[flume]\nsegment_count = 10\n", "flume.segment_count"},  // taller than the end wall
     {"[run]\nflow_time = 0\n", "run.flow_time"},
     {"[run]\nsampling_interval = -0.001\n", "run.sampling_interval"},
     {"[run]\ndt_factor = 0\n", "run.dt_factor"},
@@ -125,7 +127,8 @@ TEST(BadOutputFolder, ForeignFolderIsRefusedEvenWithForce) {
   fs::create_directories(out);
   std::ofstream(out / "thesis.tex") << "mine";
   std::ofstream(work / "good.toml") << "[sample]\nlength = 0.1\n";
-  const Outcome r = talus("run " + (work / "good.toml").string() + " --out " + out.string() + " --force");
+  const Outcome r =
+      talus("run " + (work / "good.toml").string() + " --out " + out.string() + " --force");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(out / "thesis.tex"));
@@ -139,7 +142,8 @@ TEST(BadOutputFolder, UnwritableFolderIsRefused) {
 }
 
 TEST(BadOutputFolder, MissingScenarioFileIsNamed) {
-  const Outcome r = talus("run " + (work / "absent.toml").string() + " --out " + (work / "o").string());
+  const Outcome r =
+      talus("run " + (work / "absent.toml").string() + " --out " + (work / "o").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("absent.toml"), std::string::npos) << r.output;
 }
@@ -151,8 +155,9 @@ namespace {
 TEST(DivergenceGuard, StopsWithExitCode3NamingTheBodyAndASafeStep) {
   // grains a million times softer: overlaps grow far beyond a fifth of a radius while settling.
   fs::create_directories(work);
-  std::ofstream(work / "soft.toml") << "[sample]\nlength = 0.1\nheight = 0.04\n[grain]\nyoung_modulus = 100\n"
-                                       "[walls]\nyoung_modulus = 1e9\n";
+  std::ofstream(work / "soft.toml")
+      << "[sample]\nlength = 0.1\nheight = 0.04\n[grain]\nyoung_modulus = 100\n"
+         "[walls]\nyoung_modulus = 1e9\n";
   const fs::path out = work / "soft-out";
   fs::remove_all(out);
   const Outcome r = talus("run " + (work / "soft.toml").string() + " --out " + out.string());

@@ -1,19 +1,20 @@
 // interrupted runs resumed from their checkpoint give the uninterrupted run's bytes: a SIGTERM
 // at some step, and kill -9 after a periodic checkpoint. bad checkpoints are refused.
-#include "support/file_bytes.h"
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+
+#include "support/file_bytes.h"
 
 namespace {
 
@@ -47,7 +48,8 @@ int finish(pid_t pid) {
 }
 
 void wait_for(const std::function<bool()>& ready) {
-  for (int i = 0; i < 6000 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 6000 && !ready(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
 }
 
 class Restart : public ::testing::Test {
@@ -57,8 +59,9 @@ class Restart : public ::testing::Test {
     fs::create_directories(work);
     std::ofstream(scenario()) << "[flume]\nlength = 0.12\n[sample]\nlength = 0.10\nheight = 0.04\n"
                                  "[settling]\nmax_time = 0.1\n[run]\nflow_time = 0.15\n";
-    const pid_t pid = start({"run", scenario().string(), "--out", (work / "whole").string(),
-                             "--threads", "1"}, work / "whole.log");
+    const pid_t pid =
+        start({"run", scenario().string(), "--out", (work / "whole").string(), "--threads", "1"},
+              work / "whole.log");
     ASSERT_EQ(finish(pid), 0) << file_bytes(work / "whole.log");
   }
   static fs::path scenario() { return work / "small.toml"; }

@@ -34,8 +34,9 @@ TEST(VtkOutput, FramesReadBackWithVtkMatchTheRun) {
   const fs::path work = fs::temp_directory_path() / "talus-vtk";
   fs::remove_all(work);
   fs::create_directories(work);
-  std::ofstream(work / "small.toml") << "[flume]\nlength = 0.12\n[sample]\nlength = 0.10\n"
-                                        "height = 0.04\n[settling]\nmax_time = 0.1\n[run]\nflow_time = 0.1\n";
+  std::ofstream(work / "small.toml")
+      << "[flume]\nlength = 0.12\n[sample]\nlength = 0.10\n"
+         "height = 0.04\n[settling]\nmax_time = 0.1\n[run]\nflow_time = 0.1\n";
   output_of(std::string(TALUS_BINARY) + " run " + (work / "small.toml").string() + " --out " +
             (work / "out").string() + " --threads 1 --vtk-every 0.05");
   const fs::path out = work / "out";
@@ -87,7 +88,7 @@ TEST(VtkOutput, FramesReadBackWithVtkMatchTheRun) {
     }
   }
   EXPECT_EQ(matched, 6);
-  EXPECT_GT(row[7], 1.0);  // a loaded wall: the comparison is not of zeros
+  EXPECT_GT(row[7], 1.0);                // a loaded wall: the comparison is not of zeros
   EXPECT_EQ(walls["cells"], 4 + 6 + 1);  // base, two sides, back; the end as 6 segments + the rest
   fs::remove_all(work);
 }

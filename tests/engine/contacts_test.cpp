@@ -102,13 +102,16 @@ class Epsilon : public ::testing::TestWithParam<double> {};
 // contact by a number of STEPS that does not shrink with dt and grows as epsilon falls
 // (measured at C_dt 0.002: -0.8 steps at 0.3, -1.2 sphere-sphere and -1.7 sphere-wall at 0.1).
 // within one step from 0.3 up; two steps at 0.1.
-double duration_tolerance_steps(double eps) { return eps < 0.2 ? 2.0 : 1.0; }
+double duration_tolerance_steps(double eps) {
+  return eps < 0.2 ? 2.0 : 1.0;
+}
 
 TEST_P(Epsilon, SphereSphereReboundsAtEpsilonAndLastsTheClosedForm) {
   const double eps = GetParam();
   const Impact fine = sphere_pair_impact(eps, 0.002);
   EXPECT_NEAR(fine.restitution, eps, 0.01 * eps);
-  const double closed = clamped_collision(damping_ratio_for_restitution(eps)).duration / fine.omega0;
+  const double closed =
+      clamped_collision(damping_ratio_for_restitution(eps)).duration / fine.omega0;
   EXPECT_NEAR(fine.duration, closed, duration_tolerance_steps(eps) * fine.dt);
   std::printf("sphere-sphere eps %.2f: duration %+.2f steps from the closed form\n", eps,
               (fine.duration - closed) / fine.dt);
@@ -121,7 +124,8 @@ TEST_P(Epsilon, SphereWallReboundsAtEpsilonAndLastsTheClosedForm) {
   const double eps = GetParam();
   const Impact fine = sphere_wall_impact(eps, 0.002);
   EXPECT_NEAR(fine.restitution, eps, 0.01 * eps);
-  const double closed = clamped_collision(damping_ratio_for_restitution(eps)).duration / fine.omega0;
+  const double closed =
+      clamped_collision(damping_ratio_for_restitution(eps)).duration / fine.omega0;
   EXPECT_NEAR(fine.duration, closed, duration_tolerance_steps(eps) * fine.dt);
   std::printf("sphere-wall eps %.2f: duration %+.2f steps from the closed form\n", eps,
               (fine.duration - closed) / fine.dt);

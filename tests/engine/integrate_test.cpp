@@ -1,12 +1,13 @@
 // analytic trajectories: free fall, a dyad sliding down a rough slope, a dyad at rest below
 // its friction angle, and a free symmetric top precessing.
+#include "engine/integrate.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "engine/contact_law.h"
-#include "engine/integrate.h"
 #include "engine/sensors.h"
 #include "scene.h"
 

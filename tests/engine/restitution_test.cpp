@@ -22,7 +22,8 @@ TEST(Restitution, ClampMakesTheTextbookFormulaOvershoot) {
   // the textbook eps = exp(-zeta pi / sqrt(1 - zeta^2)) ignores the clamp: damping solved
   // from it for 0.3 rebounds at about 0.40 under the clamp (DESIGN 1).
   const double log_eps = std::log(0.3);
-  const double textbook_zeta = -log_eps / std::sqrt(std::numbers::pi * std::numbers::pi + log_eps * log_eps);
+  const double textbook_zeta =
+      -log_eps / std::sqrt(std::numbers::pi * std::numbers::pi + log_eps * log_eps);
   EXPECT_NEAR(clamped_collision(textbook_zeta).restitution, 0.40, 0.01);
   EXPECT_GT(damping_ratio_for_restitution(0.3), textbook_zeta);  // the clamp needs more damping
 }

@@ -28,7 +28,11 @@ inline Wall floor_wall(double half = 1.0, double friction_deg = 21, double modul
   return w;
 }
 
-inline double degrees(double radians) { return radians * 180 / std::numbers::pi; }
-inline double radians(double degrees) { return degrees * std::numbers::pi / 180; }
+inline double degrees(double radians) {
+  return radians * 180 / std::numbers::pi;
+}
+inline double radians(double degrees) {
+  return degrees * std::numbers::pi / 180;
+}
 
 }  // namespace talus::testing

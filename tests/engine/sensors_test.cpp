@@ -31,8 +31,8 @@ Wall end_wall() {
 // a sphere pressed onto the end wall by gravity along +x, centred at height z.
 struct SeamResult {
   int loaded_bin = -1;
-  double load = 0;       // N, mean over the last steps
-  double weight = 0;     // N
+  double load = 0;    // N, mean over the last steps
+  double weight = 0;  // N
   int contacts = 0;
 };
 
@@ -95,8 +95,8 @@ TEST(Sensors, SettledPileIsInForceBalance) {
                    side({-0.05, 0.05, 0}, {0.1, 0, 0}, {0, 0, 0.3})});
   for (int i = 0; i < 64; ++i) {
     BodyPose pose;
-    pose.position = Vec3(-0.035 + 0.023 * (i % 4), -0.035 + 0.023 * ((i / 4) % 4),
-                         0.012 + 0.022 * (i / 16));
+    pose.position =
+        Vec3(-0.035 + 0.023 * (i % 4), -0.035 + 0.023 * ((i / 4) % 4), 0.012 + 0.022 * (i / 16));
     pose.orientation = Quat(Eigen::AngleAxisd(0.7 * i, Vec3(0.3, 1, 0.1).normalized()));
     world.add_body(dyad_shape, 0.012 + 0.0005 * (i % 7), pose);
   }

@@ -1,6 +1,5 @@
 // same scenario and seed: the same bytes in every output but timing.json, run to run and for
 // one or two threads.
-#include "support/file_bytes.h"
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +9,7 @@
 
 #include "runner/flume_run.h"
 #include "scenario/scenario_file.h"
+#include "support/file_bytes.h"
 
 namespace talus::runner {
 namespace {
@@ -30,7 +30,8 @@ height = 0.04
 max_time = 0.1
 [run]
 flow_time = 0.1
-)", "determinism.toml");
+)",
+                                             "determinism.toml");
   RunOptions options;
   options.out = fs::temp_directory_path() / ("talus-determinism-" + name);
   options.force = true;

@@ -32,7 +32,8 @@ height = 0.04
 max_time = 0.3
 [run]
 flow_time = 0.5
-)", "reduced.toml");
+)",
+                                  "reduced.toml");
 }
 
 std::vector<std::vector<double>> read_csv(const fs::path& file, std::string& header) {

@@ -34,14 +34,14 @@ TEST(ScenarioFile, PaperTestsResolveToTheirNames) {
   EXPECT_EQ(test_name(load_scenario(dir + "/L44-H20-a40.toml")), "L44-H20-a40");
   const ScenarioSpec s = load_scenario(dir + "/L44-H20-a40.toml");
   EXPECT_DOUBLE_EQ(s.sample.height, 0.20);
-  EXPECT_DOUBLE_EQ(s.flume.length, 2.19);        // a default
+  EXPECT_DOUBLE_EQ(s.flume.length, 2.19);          // a default
   EXPECT_DOUBLE_EQ(s.walls.end.friction_deg, 21);  // the paper's end wall
 }
 
 TEST(ScenarioFile, OverridesApplyInOrderAndNameTheTest) {
-  const ScenarioSpec s = parse_scenario("[sample]\nlength = 0.44\n", "case.toml",
-                                        {"sample.length=0.14", "flume.slope_deg=45",
-                                         "contact.damping_mass=member", "run.seed=7"});
+  const ScenarioSpec s = parse_scenario(
+      "[sample]\nlength = 0.44\n", "case.toml",
+      {"sample.length=0.14", "flume.slope_deg=45", "contact.damping_mass=member", "run.seed=7"});
   EXPECT_EQ(test_name(s), "L14-H15-a45");
   EXPECT_EQ(s.contact.damping_mass, "member");
   EXPECT_EQ(s.run.seed, 7);
