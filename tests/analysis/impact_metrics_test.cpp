@@ -15,23 +15,12 @@
 #include <vector>
 
 #include "analysis/csv_table.h"
+#include "support/gaussian.h"
 
 namespace talus::analysis {
 namespace {
 
-// platform-stable normal deviates (std::normal_distribution is not specified bit for bit).
-class Noise {
- public:
-  explicit Noise(std::uint64_t seed) : engine_(seed) {}
-  double operator()() {
-    const double u1 = (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53;
-    const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
+using Noise = talus::testing::Gaussian;
 
 // the sampling grid of a run: t_i = i ms, i = 1..n (each row ends its interval).
 std::vector<double> grid(std::size_t n, double spacing_s = 0.001) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "analysis/python.h"
+#include "support/gaussian.h"
 
 namespace talus::analysis {
 namespace {
@@ -35,19 +36,7 @@ struct SyntheticRun {
   int segments = 6;
 };
 
-// platform-stable white noise (std::normal_distribution is not specified bit for bit).
-class Noise {
- public:
-  explicit Noise(std::uint64_t seed) : engine_(seed) {}
-  double operator()() {
-    const double u1 = (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53;
-    const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
+using Noise = talus::testing::Gaussian;
 
 // segment i (1 = bottom), noise-free: from 0.2 + 0.01 i s it rises to a bump of peak_i about
 // 0.1 s later, then settles on residual_i.

@@ -12,24 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "support/gaussian.h"
+
 namespace talus::analysis {
 namespace {
 
-// platform-stable normal deviates: mt19937_64 is fully specified, std::normal_distribution is not.
-class Gaussian {
- public:
-  explicit Gaussian(std::uint64_t seed) : engine_(seed) {}
-  double operator()() {
-    // (0, 1] and [0, 1) from the top 53 bits.
-    const double u1 = (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53;
-    const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-  }
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-
- private:
-  std::mt19937_64 engine_;
-};
+using talus::testing::Gaussian;
 
 // strictly increasing, non-uniform times: spacing drawn from [0.5, 1.5] * mean_spacing (s).
 std::vector<double> jittered_times(std::size_t n, double start, double mean_spacing,
