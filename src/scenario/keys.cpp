@@ -10,18 +10,25 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// every factory below goes through this one: a key and where in the spec it lands.
 template <class F>
-Key number(std::string name, std::string meaning, double min, double max, bool min_open,
-           bool max_open, F field) {
+Key make_key(std::string name, KeyKind kind, std::string meaning, double min, double max,
+             bool min_open, bool max_open, std::vector<std::string> choices, F field) {
   return {std::move(name),
-          KeyKind::number,
+          kind,
           std::move(meaning),
           min,
           max,
           min_open,
           max_open,
-          {},
+          std::move(choices),
           [field](ScenarioSpec& s) -> void* { return &field(s); }};
+}
+template <class F>
+Key number(std::string name, std::string meaning, double min, double max, bool min_open,
+           bool max_open, F field) {
+  return make_key(std::move(name), KeyKind::number, std::move(meaning), min, max, min_open,
+                  max_open, {}, field);
 }
 // a length, time or modulus: > 0.
 template <class F>
@@ -34,51 +41,23 @@ Key angle(std::string name, std::string meaning, F field) {
 }
 template <class F>
 Key optional_positive(std::string name, std::string meaning, F field) {
-  return {std::move(name),
-          KeyKind::optional_number,
-          std::move(meaning),
-          0,
-          inf,
-          true,
-          false,
-          {},
-          [field](ScenarioSpec& s) -> void* { return &field(s); }};
+  return make_key(std::move(name), KeyKind::optional_number, std::move(meaning), 0, inf, true,
+                  false, {}, field);
 }
 template <class F>
 Key text(std::string name, std::string meaning, std::vector<std::string> choices, F field) {
-  return {std::move(name),
-          KeyKind::text,
-          std::move(meaning),
-          -inf,
-          inf,
-          false,
-          false,
-          std::move(choices),
-          [field](ScenarioSpec& s) -> void* { return &field(s); }};
+  return make_key(std::move(name), KeyKind::text, std::move(meaning), -inf, inf, false, false,
+                  std::move(choices), field);
 }
 template <class F>
 Key integer(std::string name, std::string meaning, double min, double max, F field) {
-  return {std::move(name),
-          KeyKind::integer,
-          std::move(meaning),
-          min,
-          max,
-          false,
-          false,
-          {},
-          [field](ScenarioSpec& s) -> void* { return &field(s); }};
+  return make_key(std::move(name), KeyKind::integer, std::move(meaning), min, max, false, false, {},
+                  field);
 }
 template <class F>
 Key number_list(std::string name, std::string meaning, double min, double max, F field) {
-  return {std::move(name),
-          KeyKind::number_list,
-          std::move(meaning),
-          min,
-          max,
-          false,
-          false,
-          {},
-          [field](ScenarioSpec& s) -> void* { return &field(s); }};
+  return make_key(std::move(name), KeyKind::number_list, std::move(meaning), min, max, false, false,
+                  {}, field);
 }
 
 std::vector<Key> surface_keys(const std::string& surface, SurfaceSpec WallsSpec::*member) {
