@@ -340,7 +340,7 @@ class FlumeRun {
                       std::vector<double>(state.walls.size(), 0.0)});
     }
     const std::vector<double> heights = scenario::segment_heights(spec_);
-    const int segments = spec_.flume.segment_count;
+    const int segments = static_cast<int>(spec_.flume.segment_count);
     const double width = spec_.flume.width, dt = world_.time_step();
     const double window_far = spec_.flume.length - window_upstream_far;
     const double window_near = spec_.flume.length - window_upstream_near;

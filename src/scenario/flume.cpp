@@ -31,7 +31,7 @@ std::vector<Wall> walls(const ScenarioSpec& s, double side_height, bool with_gat
       make_wall("back", {0, 0, 0}, {0, W, 0}, {0, 0, side_height}, material(s, s.walls.back)),
       make_wall("end", {L, W, 0}, {0, -W, 0}, {0, 0, H}, material(s, s.walls.end)),
   };
-  out[end_wall].sensor_bins = s.flume.segment_count;
+  out[end_wall].sensor_bins = static_cast<int>(s.flume.segment_count);  // <= 1000, checked
   out[end_wall].sensor_bin_size = s.flume.segment_height;
   if (with_gate) {
     const double gate = s.sample.gate_position.value_or(s.sample.length);

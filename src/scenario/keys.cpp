@@ -83,7 +83,7 @@ std::vector<Key> build_keys() {
       angle("flume.slope_deg", "degree, inclination: g = 9.81 (sin a, 0, -cos a) m/s^2",
             [](S& s) -> double& { return s.flume.slope_deg; }),
       integer("flume.segment_count", "force-measuring segments of the end wall, 1 = bottom", 1,
-              1000, [](S& s) -> int& { return s.flume.segment_count; }),
+              1000, [](S& s) -> std::int64_t& { return s.flume.segment_count; }),
       positive("flume.segment_height", "m, height of each segment",
                [](S& s) -> double& { return s.flume.segment_height; }),
       optional_positive("walls.young_modulus",
@@ -250,10 +250,7 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value,
     case KeyKind::integer: {
       const auto v = value.as_integer();
       if (!v || !in_range(key, static_cast<double>(v->get()))) fail(key, where, show(value));
-      if (key.name == "run.seed")
-        *static_cast<std::int64_t*>(field) = v->get();
-      else
-        *static_cast<int*>(field) = static_cast<int>(v->get());
+      *static_cast<std::int64_t*>(field) = v->get();  // every integer key is 64-bit
       break;
     }
     case KeyKind::text: {
@@ -294,8 +291,7 @@ nlohmann::json resolved_json(const ScenarioSpec& spec_in) {
         break;
       }
       case KeyKind::integer:
-        value = key.name == "run.seed" ? nlohmann::json(*static_cast<std::int64_t*>(field))
-                                       : nlohmann::json(*static_cast<int*>(field));
+        value = *static_cast<std::int64_t*>(field);
         break;
       case KeyKind::text:
         value = *static_cast<std::string*>(field);

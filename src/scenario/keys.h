@@ -22,6 +22,7 @@ struct ScenarioError : std::runtime_error {
   std::string key;
 };
 
+// fields: double, std::optional<double>, std::int64_t, std::string, std::vector<double>.
 enum class KeyKind { number, optional_number, integer, text, number_list };
 
 struct Key {

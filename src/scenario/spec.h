@@ -10,12 +10,12 @@
 namespace talus::scenario {
 
 struct FlumeSpec {
-  double length = 2.19;          // flume.length, m: base 0 <= x <= length, end wall at x = length
-  double width = 0.30;           // flume.width, m
-  double height = 0.35;          // flume.height, m: side, back and end walls
-  double slope_deg = 40;         // flume.slope_deg, degree: g = 9.81 (sin a, 0, -cos a)
-  int segment_count = 6;         // flume.segment_count: end-wall sensor segments, 1 = bottom
-  double segment_height = 0.05;  // flume.segment_height, m
+  double length = 2.19;            // flume.length, m: base 0 <= x <= length, end wall at x = length
+  double width = 0.30;             // flume.width, m
+  double height = 0.35;            // flume.height, m: side, back and end walls
+  double slope_deg = 40;           // flume.slope_deg, degree: g = 9.81 (sin a, 0, -cos a)
+  std::int64_t segment_count = 6;  // flume.segment_count: end-wall sensor segments, 1 = bottom
+  double segment_height = 0.05;    // flume.segment_height, m
 };
 
 struct SurfaceSpec {
