@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "support/file_bytes.h"
+#include "support/small_flume.h"
 
 namespace {
 
@@ -57,8 +58,7 @@ class Restart : public ::testing::Test {
   static void SetUpTestSuite() {
     fs::remove_all(work);
     fs::create_directories(work);
-    std::ofstream(scenario()) << "[flume]\nlength = 0.12\n[sample]\nlength = 0.10\nheight = 0.04\n"
-                                 "[settling]\nmax_time = 0.1\n[run]\nflow_time = 0.15\n";
+    std::ofstream(scenario()) << talus::testing::small_flume_toml(0.15);
     const pid_t pid =
         start({"run", scenario().string(), "--out", (work / "whole").string(), "--threads", "1"},
               work / "whole.log");

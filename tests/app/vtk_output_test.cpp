@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/small_flume.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -34,9 +36,7 @@ TEST(VtkOutput, FramesReadBackWithVtkMatchTheRun) {
   const fs::path work = fs::temp_directory_path() / "talus-vtk";
   fs::remove_all(work);
   fs::create_directories(work);
-  std::ofstream(work / "small.toml")
-      << "[flume]\nlength = 0.12\n[sample]\nlength = 0.10\n"
-         "height = 0.04\n[settling]\nmax_time = 0.1\n[run]\nflow_time = 0.1\n";
+  std::ofstream(work / "small.toml") << talus::testing::small_flume_toml();
   output_of(std::string(TALUS_BINARY) + " run " + (work / "small.toml").string() + " --out " +
             (work / "out").string() + " --threads 1 --vtk-every 0.05");
   const fs::path out = work / "out";

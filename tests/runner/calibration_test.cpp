@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "support/file_bytes.h"
+#include "support/small_flume.h"
 
 namespace talus::runner {
 namespace {
@@ -22,9 +23,7 @@ TEST(Calibration, PicksTheValueClosestToTheTargetAndRunsCasesInParallelAlike) {
   const fs::path work = fs::temp_directory_path() / "talus-calibration";
   fs::remove_all(work);
   fs::create_directories(work);
-  std::ofstream(work / "small.toml")
-      << "[flume]\nlength = 0.12\n[sample]\nlength = 0.10\n"
-         "height = 0.04\n[settling]\nmax_time = 0.1\n[run]\nflow_time = 0.1\n";
+  std::ofstream(work / "small.toml") << talus::testing::small_flume_toml();
   CalibrationOptions o;
   o.scenario = work / "small.toml";
   o.key = "contact.restitution";

@@ -10,6 +10,7 @@
 #include "runner/flume_run.h"
 #include "scenario/scenario_file.h"
 #include "support/file_bytes.h"
+#include "support/small_flume.h"
 
 namespace talus::runner {
 namespace {
@@ -19,19 +20,8 @@ namespace fs = std::filesystem;
 using talus::testing::file_bytes;
 
 fs::path run_with(int threads, const std::string& name) {
-  // a short settle into a heap and its slump onto a wall 2 cm beyond the gate.
-  const auto spec = scenario::parse_scenario(R"(
-[flume]
-length = 0.12
-[sample]
-length = 0.10
-height = 0.04
-[settling]
-max_time = 0.1
-[run]
-flow_time = 0.1
-)",
-                                             "determinism.toml");
+  const auto spec =
+      scenario::parse_scenario(talus::testing::small_flume_toml(), "determinism.toml");
   RunOptions options;
   options.out = fs::temp_directory_path() / ("talus-determinism-" + name);
   options.force = true;
