@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/rotation.h"
+
 namespace talus {
 namespace {
 
@@ -16,11 +18,6 @@ Vec3 damped(const Vec3& force, const Vec3& velocity, double damping) {
   return out;
 }
 
-Quat axis_angle(const Vec3& unit_axis, double angle) {
-  const double s = std::sin(0.5 * angle);
-  return Quat(std::cos(0.5 * angle), s * unit_axis.x(), s * unit_axis.y(), s * unit_axis.z());
-}
-
 // the body z axis in the flume frame: the third column of q's rotation matrix.
 Vec3 body_axis(const Quat& q) {
   return {2 * (q.x() * q.z() + q.w() * q.y()), 2 * (q.y() * q.z() - q.w() * q.x()),
@@ -28,28 +25,29 @@ Vec3 body_axis(const Quat& q) {
 }
 
 void free_rotor(Quat& q, const Vec3& momentum, const Vec3& inertia, double dt) {
-  const double size = momentum.norm();
-  if (size == 0) return;
   // every template is a symmetric top about body z (members on one axis): the exact flow is a
   // turn about L at |L| / I1 composed with a turn about the body axis at pi_3 (1/I3 - 1/I1).
-  const double axial = momentum.dot(body_axis(q));
-  const double spin = axial * (1 / inertia.z() - 1 / inertia.x()) * dt;
-  q = axis_angle(momentum / size, size / inertia.x() * dt) * q;
-  if (spin != 0) q = q * axis_angle(Vec3::UnitZ(), spin);
-  q.normalize();
+  // each turn as a quaternion (cos phi, sin phi axis) with phi half its angle.
+  const double scale = 0.5 * dt / inertia.x();  // phi / |L|
+  const HalfTurn a = half_turn(momentum.squaredNorm() * scale * scale);
+  const Quat about_momentum(a.cos, a.sinc * scale * momentum.x(), a.sinc * scale * momentum.y(),
+                            a.sinc * scale * momentum.z());
+  const double psi = 0.5 * momentum.dot(body_axis(q)) * (1 / inertia.z() - 1 / inertia.x()) * dt;
+  const HalfTurn b = half_turn(psi * psi);
+  q = normalized(multiply(multiply(about_momentum, q), Quat(b.cos, 0, 0, b.sinc * psi)));
 }
 
-// a matrix once per body: cheaper than a quaternion product per vector (15 flops against 30).
-Vec3 angular_velocity_from(const Mat3& rotation, const Vec3& inertia, const Vec3& momentum) {
-  return rotation * (rotation.transpose() * momentum).cwiseQuotient(inertia);
+// omega = R I^-1 R^T L, from the matrix once per body (15 flops against 30 for quaternions).
+Vec3 angular_velocity_from(const Rotation& rotation, const Vec3& inertia, const Vec3& momentum) {
+  return rotation.apply(rotation.apply_inverse(momentum).cwiseQuotient(inertia));
 }
 
-void place_body_members(State& state, long i, const Mat3& rotation) {
+void place_body_members(State& state, long i, const Rotation& rotation) {
   const BodyArrays& b = state.bodies;
   SphereArrays& s = state.spheres;
   const Index end = b.first_sphere[i] + b.sphere_count[i];
   for (Index k = b.first_sphere[i]; k < end; ++k) {
-    const Vec3 arm = rotation * s.offset[k];
+    const Vec3 arm = rotation.apply(s.offset[k]);
     s.position[k] = b.position[i] + arm;
     s.velocity[k] = b.velocity[i] + b.angular_velocity[i].cross(arm);
   }
@@ -67,7 +65,7 @@ void integrate_first_half(State& state, double dt, double numerical_damping) {
         0.5 * dt * damped(b.torque[i], b.angular_velocity[i], numerical_damping);
     b.position[i] += dt * b.velocity[i];
     free_rotor(b.orientation[i], b.angular_momentum[i], b.inertia[i], dt);
-    const Mat3 rotation = b.orientation[i].toRotationMatrix();
+    const Rotation rotation = rotation_of(b.orientation[i]);
     b.angular_velocity[i] = angular_velocity_from(rotation, b.inertia[i], b.angular_momentum[i]);
     place_body_members(state, i, rotation);
   }
@@ -81,15 +79,15 @@ void integrate_second_half(State& state, double dt, double numerical_damping) {
     b.velocity[i] += (0.5 * dt / b.mass[i]) * damped(b.force[i], b.velocity[i], numerical_damping);
     b.angular_momentum[i] +=
         0.5 * dt * damped(b.torque[i], b.angular_velocity[i], numerical_damping);
-    b.angular_velocity[i] = angular_velocity_from(b.orientation[i].toRotationMatrix(), b.inertia[i],
-                                                  b.angular_momentum[i]);
+    b.angular_velocity[i] =
+        angular_velocity_from(rotation_of(b.orientation[i]), b.inertia[i], b.angular_momentum[i]);
   }
 }
 
 void place_members(State& state) {
   const long n = static_cast<long>(state.bodies.size());
   for (long i = 0; i < n; ++i)
-    place_body_members(state, i, state.bodies.orientation[i].toRotationMatrix());
+    place_body_members(state, i, rotation_of(state.bodies.orientation[i]));
 }
 
 }  // namespace talus
