@@ -105,7 +105,7 @@ ImpactOptions impact_options(const ReportOptions& options) {
   ImpactOptions o;
   o.smoothing.lambda = options.lambda_s3;
   o.smoothing.degrees_of_freedom = options.degrees_of_freedom;
-  o.residual_window_s = options.residual_window_s;
+  o.residual_window_s = options.residual_window_s.value_or(ImpactOptions{}.residual_window_s);
   return o;
 }
 
@@ -569,7 +569,26 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   return a;
 }
 
-void write_report(const fs::path& dir, const ReportOptions& options) {
+// the flags given, else the scenario's report keys as the run resolved them.
+ReportOptions resolved_options(ReportOptions options, const json& run) {
+  const json::json_pointer where("/scenario/report");
+  if (!run.contains(where)) return options;
+  const json& keys = run.at(where);
+  auto number = [&](const char* key) -> std::optional<double> {
+    if (keys.contains(key) && keys.at(key).is_number()) return keys.at(key).get<double>();
+    return std::nullopt;
+  };
+  if (!options.lambda_s3 && !options.degrees_of_freedom) {
+    options.lambda_s3 = number("smoothing_lambda");
+    if (!options.lambda_s3) options.degrees_of_freedom = number("smoothing_df");
+  }
+  if (!options.residual_window_s) options.residual_window_s = number("residual_window");
+  return options;
+}
+
+void write_report(const fs::path& dir, const ReportOptions& given) {
+  ReportOptions options = resolved_options(given, read_run_json(dir));
+  options.residual_window_s = options.residual_window_s.value_or(ImpactOptions{}.residual_window_s);
   RunAnalysis a = analyse_run(dir, options);
   std::optional<RunAnalysis> b;
   if (options.compare_dir) {

@@ -15,10 +15,12 @@
 
 namespace talus::analysis {
 
+// an option left unset takes the run's scenario value (run.json's scenario.report), else the
+// default: gcv per curve and a 0.5 s residual window.
 struct ReportOptions {
   std::optional<double> lambda_s3;           // one smoothing for every curve; wins over df
   std::optional<double> degrees_of_freedom;  // neither given: gcv per curve
-  double residual_window_s = 0.5;
+  std::optional<double> residual_window_s;
   std::optional<double> flow_state_time_s;            // unset: the smoothed F_total peak
   std::optional<std::filesystem::path> compare_dir;   // a second run overlaid (e.g. spheres)
   std::optional<std::filesystem::path> paper_values;  // unset: share_dir()/data/paper-values.json

@@ -142,6 +142,15 @@ std::vector<Key> build_keys() {
               [](S& s) -> std::int64_t& { return s.run.seed; }),
       positive("run.skin", "m, verlet skin: lists are rebuilt when a sphere moved skin/2",
                [](S& s) -> double& { return s.run.skin; }),
+      optional_positive(
+          "report.smoothing_lambda",
+          "s^3, smoothing spline lambda for every curve (unset: smoothing_df, else gcv)",
+          [](S& s) -> std::optional<double>& { return s.report.smoothing_lambda; }),
+      optional_positive("report.smoothing_df",
+                        "effective degrees of freedom of every curve's spline instead",
+                        [](S& s) -> std::optional<double>& { return s.report.smoothing_df; }),
+      positive("report.residual_window", "s, the residual is the mean over this final stretch",
+               [](S& s) -> double& { return s.report.residual_window; }),
   };
   for (auto [name, member] : {std::pair{"base", &WallsSpec::base},
                               {"sides", &WallsSpec::sides},

@@ -76,6 +76,13 @@ struct RunSpec {
   double skin = 0.001;               // run.skin, m: verlet skin (speed only, not physics)
 };
 
+// the paper's data treatment of the run's records (talus report's flags win over these).
+struct ReportSpec {
+  std::optional<double> smoothing_lambda;  // report.smoothing_lambda, s^3 (unset: df, else gcv)
+  std::optional<double> smoothing_df;      // report.smoothing_df, effective degrees of freedom
+  double residual_window = 0.5;            // report.residual_window, s at the end of the record
+};
+
 struct ScenarioSpec {
   FlumeSpec flume;
   WallsSpec walls;
@@ -84,6 +91,7 @@ struct ScenarioSpec {
   ContactSpec contact;
   SettlingSpec settling;
   RunSpec run;
+  ReportSpec report;
 };
 
 constexpr double standard_gravity = 9.81;  // m/s^2, as the paper and DESIGN use

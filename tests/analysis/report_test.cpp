@@ -352,6 +352,31 @@ TEST_F(Report, TestNotInThePaperAndNoFlowWindow) {
   EXPECT_GT(png_counts(dir / "figures" / "segment_forces.png").coloured, 3000);
 }
 
+TEST_F(Report, ScenarioReportKeysApplyUnlessAFlagIsGiven) {
+  SyntheticRun spec;
+  spec.flow_window = false;
+  const fs::path dir = make_run(temp_root() / "scenario_keys" / "L44-H15-a40", spec);
+  json run = json::parse(read_text(dir / "run.json"));
+  run["scenario"]["report"] = {
+      {"smoothing_lambda", nullptr}, {"smoothing_df", 40.0}, {"residual_window", 0.3}};
+  write(dir / "run.json", run.dump(2));
+  write_report(dir);
+  json summary = json::parse(read_text(dir / "summary.json"));
+  EXPECT_EQ(summary.at("/smoothing/method"_json_pointer), "given degrees of freedom");
+  EXPECT_NEAR(summary.at("/curves/F_total/degrees_of_freedom"_json_pointer).get<double>(), 40,
+              0.05);
+  EXPECT_EQ(summary.at("/curves/F1/residual_rows"_json_pointer), 300);
+
+  ReportOptions flags;  // a flag wins over the scenario's keys
+  flags.lambda_s3 = 1e-3;
+  flags.residual_window_s = 0.2;
+  write_report(dir, flags);
+  summary = json::parse(read_text(dir / "summary.json"));
+  EXPECT_EQ(summary.at("/smoothing/method"_json_pointer), "given lambda");
+  EXPECT_DOUBLE_EQ(summary.at("/curves/F_total/lambda_s3"_json_pointer).get<double>(), 1e-3);
+  EXPECT_EQ(summary.at("/curves/F1/residual_rows"_json_pointer), 200);
+}
+
 TEST_F(Report, CompareModeAddsTheSecondRun) {
   const fs::path clumps = make_run(temp_root() / "compare" / "clumps", {});
   SyntheticRun sphere_spec;
