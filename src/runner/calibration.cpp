@@ -64,9 +64,10 @@ CalibrationResult calibrate(const CalibrationOptions& o) {
   std::vector<double> metric(cases.size(), 0.0);
   std::vector<std::string> failure(cases.size());
   std::atomic<size_t> next{0};
+  std::atomic<int> interrupted{0};  // a signal stops the sweep: no worker takes a new case
   std::mutex log_lock;
   auto worker = [&] {
-    for (size_t i = next++; i < cases.size(); i = next++) {
+    for (size_t i = next++; i < cases.size() && !interrupted; i = next++) {
       try {
         RunOptions run;
         run.out = cases[i].dir;
@@ -83,6 +84,8 @@ CalibrationResult calibrate(const CalibrationOptions& o) {
           *o.log << fmt::format("  {} = {}, seed {}: {} = {:.6g}\n", o.key, cases[i].value,
                                 cases[i].seed, o.metric, metric[i]);
         }
+      } catch (const Interrupted& e) {
+        interrupted = e.signal;
       } catch (const std::exception& e) {
         failure[i] = e.what();
       }
@@ -92,6 +95,7 @@ CalibrationResult calibrate(const CalibrationOptions& o) {
   const int workers = std::max(1, std::min<int>(o.threads, static_cast<int>(cases.size())));
   for (int w = 0; w < workers; ++w) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  if (interrupted) throw Interrupted(interrupted);
   for (size_t i = 0; i < cases.size(); ++i)
     if (!failure[i].empty())
       throw std::runtime_error(fmt::format("case {} = {} (seed {}): {}", o.key, cases[i].value,
