@@ -1,3 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(stages_bench stages_bench.cpp)
 target_link_libraries(stages_bench PRIVATE talus_scenario benchmark::benchmark)
+
+# the whole-workload comparison with yade and lammps: tools/bench-workloads.sh.
+add_executable(box_workload box_workload.cpp)
+target_link_libraries(box_workload PRIVATE talus_engine CLI11::CLI11)

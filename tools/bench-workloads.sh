@@ -1,0 +1,322 @@
+#!/usr/bin/env bash
+# whole-workload benchmark: talus against yade and lammps on one settled box of spheres, and
+# talus' own flume run of the paper's test; prints a table and appends to bench/results.csv.
+#   tools/bench-workloads.sh                        # 10,000 spheres, 2000 steps, 1 and 2 threads
+#   tools/bench-workloads.sh --spheres 2000 --steps 200 --stages box --no-append   # a quick check
+# run it on an otherwise idle machine: every number is a wall time.
+#
+# stage "box" (bench/box_workload.cpp, bench/box.yade.py, bench/box.lammps): talus settles
+# N spheres of 10-20 mm in a closed 1.0 x 0.3 x 0.6 m box once (build/bench/box-settled-N.txt,
+# kept for later runs: --resettle), then each code reads that file and times the same steps
+# with the same dt from rest; ns per sphere-step = wall s * 1e9 / (spheres * steps). the law
+# and how each code maps it are stated in the three files.
+# stage "flow": `talus run scenarios/L44-H15-a40.toml` with settling cut to 0.05 s and a short
+# flow (--flow-time); its timing.json's ns_per_sphere_step covers settling + flow together, and
+# the grains (dyads) are the scenario's, not the box's.
+#
+# options:
+#   --spheres N          box spheres (10000)
+#   --steps N            timed steps of every code (2000)
+#   --threads "1 2"      thread counts, for every code. lammps: debian's build has no OPENMP
+#                        package, so N > 1 runs N mpi ranks (code "lammps-mpi")
+#   --codes "talus yade lammps"
+#   --stages "box flow"
+#   --flow-time S        stage flow: run.flow_time in s (0.2)
+#   --flow-settle S      stage flow: settling.max_time in s (0.05)
+#   --build-dir DIR      cmake build folder (build)
+#   --no-build           use the binaries in DIR as they are
+#   --no-install         skip yade or lammps when missing, instead of apt-get install
+#   --resettle           settle the box again even if its file exists
+#   --no-append          print the table, leave bench/results.csv alone
+#   --jobs N             build jobs (all cores)
+# bench/results.csv: date,commit,machine,workload,code,threads,spheres,steps,dt_s,wall_s,
+# ns_per_sphere_step (commit gets "-dirty" when tracked files differ from it).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+spheres=10000
+steps=2000
+threads="1 2"
+codes="talus yade lammps"
+stages="box flow"
+flow_time=0.2
+flow_settle=0.05
+build=build
+do_build=1
+do_install=1
+resettle=0
+append=1
+jobs="$(nproc)"
+
+usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; }
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --spheres) spheres="$2"; shift 2 ;;
+    --steps) steps="$2"; shift 2 ;;
+    --threads) threads="$2"; shift 2 ;;
+    --codes) codes="$2"; shift 2 ;;
+    --stages) stages="$2"; shift 2 ;;
+    --flow-time) flow_time="$2"; shift 2 ;;
+    --flow-settle) flow_settle="$2"; shift 2 ;;
+    --build-dir) build="$2"; shift 2 ;;
+    --no-build) do_build=0; shift ;;
+    --no-install) do_install=0; shift ;;
+    --resettle) resettle=1; shift ;;
+    --no-append) append=0; shift ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "bench-workloads: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+has() { case " $1 " in *" $2 "*) return 0 ;; esac; return 1; }
+note() { echo "bench-workloads: $*" >&2; }
+max_threads=1
+for t in $threads; do [ "$t" -gt "$max_threads" ] && max_threads="$t"; done
+
+out="$build/bench"
+logs="$out/logs"
+mkdir -p "$logs"
+
+# ---- build -------------------------------------------------------------------------------
+if [ "$do_build" = 1 ]; then
+  targets=(box_workload)
+  has "$stages" flow && targets+=(talus)
+  if [ ! -f "$build/CMakeCache.txt" ]; then
+    tools/setup.sh
+    cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > "$logs/cmake.log" 2>&1 ||
+      { cat "$logs/cmake.log"; exit 1; }
+  fi
+  note "building ${targets[*]} in $build"
+  cmake --build "$build" --target "${targets[@]}" -j "$jobs" > "$logs/build.log" 2>&1 ||
+    { tail -40 "$logs/build.log"; exit 1; }
+fi
+box_workload="$build/bench/box_workload"
+
+# ---- the other codes: debian packages, installed when missing (as tools/setup.sh does) ----
+ensure_package() {  # package, binary
+  command -v "$2" > /dev/null 2>&1 && return 0
+  if ! dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; then
+    if [ "$do_install" = 0 ]; then
+      note "$1 is not installed (--no-install): skipped"
+      return 1
+    fi
+    note "installing $1"
+    local sudo_cmd=""
+    [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+    if ! { $sudo_cmd apt-get update -qq &&
+           DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq \
+             --no-install-recommends "$1"; } > "$logs/apt-$1.log" 2>&1; then
+      note "could not install $1 (see $logs/apt-$1.log): skipped"
+      return 1
+    fi
+  fi
+  command -v "$2" > /dev/null 2>&1 || { note "$1 gives no $2 binary: skipped"; return 1; }
+}
+run_codes=""
+for code in $codes; do
+  case "$code" in
+    talus) run_codes+=" talus" ;;
+    yade) has "$stages" box && ensure_package yade yade && run_codes+=" yade" ;;
+    lammps) has "$stages" box && ensure_package lammps lmp && run_codes+=" lammps" ;;
+    *) note "unknown code $code: skipped" ;;
+  esac
+done
+
+# ---- results: one row per run ------------------------------------------------------------
+rows=()  # "workload code threads spheres steps dt_s wall_s ns ke"
+add_row() {  # workload code threads spheres steps dt wall ns|"" ke|""
+  local ns="${8:-}" ke="${9:-}"
+  [ -n "$ns" ] || ns="$(awk -v w="$7" -v n="$4" -v s="$5" 'BEGIN{printf "%.2f", w * 1e9 / (n * s)}')"
+  rows+=("$1 $2 $3 $4 $5 $6 $7 $ns ${ke:--}")
+}
+bench_field() {  # BENCH line, key
+  sed -n 's/.*[ ]'"$2"'=\([^ ]*\).*/\1/p' <<< "$1"
+}
+
+# ---- stage box ---------------------------------------------------------------------------
+if has "$stages" box; then
+  settled="$out/box-settled-$spheres.txt"
+  if [ "$resettle" = 1 ] || [ ! -s "$settled" ]; then
+    note "settling $spheres spheres (once; log $logs/settle-$spheres.log)"
+    OMP_NUM_THREADS="$max_threads" "$box_workload" settle --spheres "$spheres" --out "$settled" \
+      --threads "$max_threads" 2> "$logs/settle-$spheres.log" ||
+      { tail -20 "$logs/settle-$spheres.log"; exit 1; }
+    tail -2 "$logs/settle-$spheres.log" >&2
+  else
+    note "reusing $settled (--resettle to settle again)"
+  fi
+  read -r box_x box_y box_z < <(awk '/^# box /{print $3, $4, $5; exit}' "$settled")
+  # the law's constants for lammps, from talus' own functions: dt, lmp_kn, ... (numbers only).
+  law="$("$box_workload" law --in "$settled")"
+  grep -qvE '^[a-z_]+=[-+0-9.e]+$' <<< "$law" && { note "unexpected law output: $law"; exit 1; }
+  eval "$law"
+
+  lmp_openmp=0
+  if has "$run_codes" lammps; then
+    # threads need the OPENMP package (its /omp styles); its "Installed packages" list says.
+    lmp_help="$(lmp -h 2>/dev/null || true)"
+    awk '/^Installed packages:/ {p = 1; next} p && /^List of/ {exit} p' <<< "$lmp_help" |
+      grep -w OPENMP > /dev/null && lmp_openmp=1
+  fi
+
+  for t in $threads; do
+    if has "$run_codes" talus; then
+      log="$logs/box-talus-t$t.log"
+      note "talus box, $t threads"
+      if OMP_NUM_THREADS="$t" "$box_workload" time --in "$settled" --steps "$steps" \
+           --threads "$t" > "$log" 2>&1; then
+        line="$(grep '^BENCH ' "$log")"
+        add_row box talus "$(bench_field "$line" threads)" "$(bench_field "$line" spheres)" \
+          "$(bench_field "$line" steps)" "$(bench_field "$line" dt_s)" "$(bench_field "$line" wall_s)" \
+          "" "$(bench_field "$line" ke_j)"
+      else
+        note "talus failed, see $log"
+      fi
+    fi
+    if has "$run_codes" yade; then
+      log="$logs/box-yade-t$t.log"
+      note "yade box, $t threads"
+      # -n: no gui, -x: exit when the script ends.
+      if OMP_NUM_THREADS="$t" yade -j "$t" -n -x bench/box.yade.py "$settled" "$steps" \
+           > "$log" 2>&1 && line="$(grep '^BENCH ' "$log")"; then
+        add_row box yade "$(bench_field "$line" threads)" "$(bench_field "$line" spheres)" \
+          "$(bench_field "$line" steps)" "$(bench_field "$line" dt_s)" "$(bench_field "$line" wall_s)" \
+          "" "$(bench_field "$line" ke_j)"
+      else
+        note "yade failed, see $log"
+      fi
+    fi
+    if has "$run_codes" lammps; then
+      data="$out/box-$spheres.lammps-data"
+      if [ ! -s "$data" ] || [ "$data" -ot "$settled" ]; then
+        # atom_style sphere: id type diameter density x y z. the box is 2 cm larger than the
+        # walls on every side (boundary f f f would drop a sphere that pokes out).
+        awk -v rho="$(awk '/^# density /{print $3; exit}' "$settled")" \
+            -v bx="$box_x" -v by="$box_y" -v bz="$box_z" -v margin=0.02 '
+          /^#/ { next }
+          NF == 4 { n++; line[n] = sprintf("%d 1 %.9e %s %s %s %s", n, 2 * $4, rho, $1, $2, $3) }
+          END {
+            print "LAMMPS data file: talus box workload"; print ""
+            print n " atoms"; print "1 atom types"; print ""
+            printf "%g %g xlo xhi\n%g %g ylo yhi\n%g %g zlo zhi\n\n", -margin, bx + margin,
+              -margin, by + margin, -margin, bz + margin
+            print "Atoms # sphere"; print ""
+            for (i = 1; i <= n; i++) print line[i]
+          }' "$settled" > "$data"
+      fi
+      lmp_vars=(-var data "$data" -var steps "$steps" -var dt "$dt"
+                -var kn "$lmp_kn" -var kt "$lmp_kt" -var gamman "$lmp_gamman"
+                -var kn_wall "$lmp_kn_wall" -var kt_wall "$lmp_kt_wall"
+                -var gamman_wall "$lmp_gamman_wall" -var xmu "$friction"
+                -var box_x "$box_x" -var box_y "$box_y" -var box_z "$box_z")
+      log="$logs/box-lammps-t$t.log"
+      if [ "$t" = 1 ]; then
+        name=lammps; launch=(lmp)
+      elif [ "$lmp_openmp" = 1 ]; then
+        name=lammps; launch=(env OMP_NUM_THREADS="$t" lmp -sf omp -pk omp "$t")
+      elif command -v mpirun > /dev/null 2>&1; then
+        name=lammps-mpi
+        launch=(mpirun -np "$t")
+        if mpirun --version 2>&1 | grep "Open MPI" > /dev/null; then
+          # open mpi refuses root without this, and more ranks than cores without the other.
+          [ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)
+          launch+=(--oversubscribe)
+        fi
+        launch+=(lmp)
+      else
+        name=""
+        note "lammps: no OPENMP package and no mpirun: $t threads skipped"
+      fi
+      if [ -n "$name" ]; then
+        note "$name box, $t threads"
+        if OMP_NUM_THREADS=1 "${launch[@]}" -echo none -screen none -log "$log" -in bench/box.lammps \
+             "${lmp_vars[@]}" > "$log.out" 2>&1 &&
+           loop="$(grep '^Loop time of' "$log")"; then
+          # "Loop time of W on P procs for S steps with N atoms"
+          read -r w p s n < <(awk '{print $4, $6, $9, $12}' <<< "$loop")
+          # thermo's last row: step atoms ke.
+          ke="$(awk -v s="$steps" '$1 == s && NF == 3 {printf "%.4e", $3}' "$log")"
+          [ "$name" = lammps-mpi ] || [ "$p" = 1 ] || note "lammps ran on $p procs"
+          add_row box "$name" "$t" "$n" "$s" "$dt" "$w" "" "$ke"
+        else
+          note "$name failed, see $log and $log.out"
+        fi
+      fi
+    fi
+  done
+fi
+
+# ---- stage flow: talus' own run of the paper's test, shortened ---------------------------
+if has "$stages" flow && has "$run_codes" talus; then
+  for t in $threads; do
+    dir="$out/flow-t$t"
+    log="$logs/flow-t$t.log"
+    note "talus flow (L44-H15-a40, settling <= $flow_settle s, flow $flow_time s), $t threads"
+    # --set takes every value after it: it comes last.
+    if OMP_NUM_THREADS="$t" "$build/talus" run scenarios/L44-H15-a40.toml --out "$dir" \
+         --threads "$t" --force --set run.flow_time="$flow_time" settling.max_time="$flow_settle" \
+         > "$log" 2>&1 || [ -s "$dir/timing.json" ]; then
+      # the report after the run may fail without a plotting python; the timing is written first.
+      read -r ft fn fs fdt fw fns < <(python3 - "$dir" <<'EOF'
+import json, sys
+d = sys.argv[1]
+run = json.load(open(d + "/run.json"))
+tim = json.load(open(d + "/timing.json"))
+wall = tim["wall_seconds"]["settling"] + tim["wall_seconds"]["flow"]
+print(tim["threads"], run["spheres"], tim["steps"], run["dt_s"], wall, tim["ns_per_sphere_step"])
+EOF
+      ) && add_row flow-L44-H15-a40 talus "$ft" "$fn" "$fs" "$fdt" "$fw" \
+             "$(awk -v x="$fns" 'BEGIN{printf "%.2f", x}')" ||
+        note "talus flow: cannot read $dir/timing.json"
+    else
+      note "talus flow failed, see $log"
+    fi
+  done
+fi
+
+# ---- table and csv -----------------------------------------------------------------------
+if [ ${#rows[@]} -eq 0 ]; then
+  note "no results"
+  exit 1
+fi
+echo
+printf "%-18s %-11s %7s %8s %6s %10s %14s %10s %11s\n" workload code threads spheres steps \
+  "wall s" "ns/sphere-step" "vs talus 1" "end KE J"
+for r in "${rows[@]}"; do
+  read -r wl code th n s dt w ns ke <<< "$r"
+  # ratio to talus on 1 thread, same workload: > 1 is slower than talus.
+  base=""
+  for q in "${rows[@]}"; do
+    read -r qwl qcode qth _ _ _ _ qns _ <<< "$q"
+    [ "$qwl" = "$wl" ] && [ "$qcode" = talus ] && [ "$qth" = 1 ] && base="$qns"
+  done
+  ratio="-"
+  [ -n "$base" ] && ratio="$(awk -v a="$ns" -v b="$base" 'BEGIN{printf "%.2f", a / b}')"
+  printf "%-18s %-11s %7s %8s %6s %10.3f %14s %10s %11s\n" "$wl" "$code" "$th" "$n" "$s" "$w" \
+    "$ns" "$ratio" "$ke"
+done
+has "$stages" flow && echo "(flow: ns/sphere-step and wall s cover settling + flow of talus run)"
+has "$stages" box && echo "(end KE: translational kinetic energy after the timed steps, a check that the codes agree)"
+echo "$(uname -n), $(nproc) cores; lammps-mpi: threads = mpi ranks"
+
+if [ "$append" = 1 ]; then
+  csv=bench/results.csv
+  [ -s "$csv" ] ||
+    echo "date,commit,machine,workload,code,threads,spheres,steps,dt_s,wall_s,ns_per_sphere_step" > "$csv"
+  when="$(date -u +%Y-%m-%dT%H:%M:%SZ)"
+  if commit="$(git rev-parse --short HEAD 2>/dev/null)"; then
+    # read-only: diff-index compares without refreshing the index.
+    git diff-index --quiet HEAD -- || commit="$commit-dirty"
+  else
+    commit=unknown
+  fi
+  cpu="$(awk -F': ' '/^model name/{print $2; exit}' /proc/cpuinfo)"
+  machine="$(uname -n) $cpu"
+  machine="${machine//,/ }"
+  for r in "${rows[@]}"; do
+    read -r wl code th n s dt w ns _ <<< "$r"
+    echo "$when,$commit,$machine,$wl,$code,$th,$n,$s,$dt,$w,$ns" >> "$csv"
+  done
+  note "appended ${#rows[@]} rows to $csv"
+fi

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# the readme's comparison with the paper, end to end: tools/paper-tables.sh [--run] [RESULTS]
+#   --run   first make every run that RESULTS (default results/) lacks; one core each, about
+#           35 min per full test on the 2-core machine (the commands below are the record of
+#           how each folder was made).
+# then reports every run with its scenario's smoothing, overlays spheres on clumps (the
+# paper's figure 2) and writes the tables into README.md and RESULTS/paper-tables.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+run=0
+if [ "${1:-}" = "--run" ]; then run=1; shift; fi
+results=${1:-results}
+export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
+talus=build/talus
+[ -x "$talus" ] || tools/build.sh
+
+# the calibration and the member run stop at 1.8 s of flow (the total-force peak, where the
+# thickness is read, comes at ~1.3 s) and settle for 0.5 s: six runs in the time of three.
+sweep=(--target flow_state.thickness_m=0.039 --threads 1 --set run.flow_time=1.8
+       --set settling.max_time=0.5)
+make_run() {  # folder, then the talus command that makes it
+  local folder=$1
+  shift
+  if [ -f "$folder/summary.json" ] || [ -f "$folder/calibration.json" ]; then return; fi
+  if [ "$run" = 0 ]; then echo "paper-tables: $folder missing (make it with --run)"; return; fi
+  "$talus" "$@"
+}
+make_run "$results/L44-H15-a40" run scenarios/L44-H15-a40.toml --out "$results/L44-H15-a40" \
+  --threads 1 --force
+make_run "$results/L34-H15-a45" run scenarios/L34-H15-a45.toml --out "$results/L34-H15-a45" \
+  --threads 1 --force
+# the force is steady after 1.5 s of flow on L44-H15-a40 (smoothed F_total 643.9 N/m over
+# 1.5-2.0 s, 642.8 over 3.5-4.0 s): 2.5 s of flow leave a 1 s plateau for the residual.
+make_run "$results/L44-H20-a40" run scenarios/L44-H20-a40.toml --out "$results/L44-H20-a40" \
+  --threads 1 --force --set run.flow_time=2.5
+make_run "$results/L44-H15-a40-spheres" run scenarios/L44-H15-a40.toml \
+  --out "$results/L44-H15-a40-spheres" --threads 1 --force --set grain.shape=sphere
+make_run "$results/calibration" calibrate scenarios/L44-H15-a40.toml \
+  --param contact.restitution --values 0.1,0.3,0.5,0.7,0.9 --out "$results/calibration" \
+  --force "${sweep[@]}"
+make_run "$results/calibration-member" calibrate scenarios/L44-H15-a40.toml \
+  --param contact.restitution --values 0.3 --out "$results/calibration-member" --force \
+  --set contact.damping_mass=member "${sweep[@]}"
+
+# a run made before the scenario carried report.smoothing_lambda gets the paper scenarios'
+# value on the command line, so that every table smooths alike.
+lambda=$(sed -n 's/^smoothing_lambda *= *\([0-9.e+-]*\).*/\1/p' scenarios/L44-H15-a40.toml)
+report() {  # folder [talus report flags]
+  local folder=$1
+  shift
+  [ -f "$folder/run.json" ] || return 0
+  if grep -q '"smoothing_lambda"' "$folder/run.json"; then
+    "$talus" report "$folder" "$@" >/dev/null
+  else
+    "$talus" report "$folder" --lambda "$lambda" "$@" >/dev/null
+  fi
+}
+for test in L34-H15-a45 L44-H20-a40 L44-H15-a40-spheres; do report "$results/$test"; done
+for case in "$results"/calibration*/cases/*/; do report "${case%/}"; done
+# the readme's pictures: the calibration test alone, then spheres against clumps.
+main="$results/L44-H15-a40"
+report "$main"
+if [ -f "$main/figures/segment_forces.png" ]; then
+  cp "$main/figures/segment_forces.png" docs/images/L44-H15-a40-segment-forces.png
+  cp "$main/figures/total_force_moment.png" docs/images/L44-H15-a40-total-force-moment.png
+fi
+if [ -f "$results/L44-H15-a40-spheres/run.json" ]; then
+  report "$main" --compare "$results/L44-H15-a40-spheres"
+  cp "$main/figures/energy_ratio.png" docs/images/L44-H15-a40-spheres-vs-clumps-energy.png
+fi
+"$TALUS_PYTHON" tools/paper_tables.py "$results" --readme README.md --out "$results/paper-tables.md"
+echo "paper-tables: README.md and $results/paper-tables.md written"

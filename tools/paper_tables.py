@@ -1,0 +1,199 @@
+#!/usr/bin/env python3
+"""the readme's comparison with the paper, from the runs' summary.json files.
+
+usage: paper_tables.py RESULTS_DIR [--readme README.md] [--out FILE.md]
+
+reads RESULTS_DIR/<test>/summary.json for the three paper tests, RESULTS_DIR/calibration and
+RESULTS_DIR/calibration-member (talus calibrate folders), and RESULTS_DIR/L44-H15-a40-spheres;
+writes the markdown tables to --out and, with --readme, between the readme's
+<!-- paper-tables:begin --> and <!-- paper-tables:end --> lines. a missing run is named in
+its table's place, never filled in. every number is read from a file talus wrote.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+TESTS = ["L44-H15-a40", "L34-H15-a45", "L44-H20-a40"]
+BEGIN, END = "<!-- paper-tables:begin -->", "<!-- paper-tables:end -->"
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def fmt(x, digits=3):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "–"
+    if abs(x) >= 100:
+        return f"{x:.0f}"
+    return f"{x:.{digits}g}"
+
+
+def pct(x):
+    return "–" if x is None else f"{x:+.0f} %"
+
+
+def run_facts(folder):
+    run = load(os.path.join(folder, "run.json"))
+    summary = load(os.path.join(folder, "summary.json"))
+    flow_time = run["scenario"]["run"]["flow_time"]
+    smoothing = summary["smoothing"]
+    if smoothing["lambda_s3"] is not None:
+        how = f"λ = {smoothing['lambda_s3']:g} s³"
+    elif smoothing["degrees_of_freedom"] is not None:
+        how = f"df = {smoothing['degrees_of_freedom']:g}"
+    else:
+        how = "gcv"
+    return (f"{run['grains']} grains, {run['sample_mass_kg']:.2f} kg, "
+            f"{run['scenario']['contact']['damping_mass']} damping mass, "
+            f"{flow_time:g} s of flow, smoothed with {how}")
+
+
+def test_table(results, test):
+    folder = os.path.join(results, test)
+    title = f"**{test}**"
+    if not os.path.exists(os.path.join(folder, "summary.json")):
+        return [title + f": no run in `{folder}`.", ""]
+    summary = load(os.path.join(folder, "summary.json"))
+    lines = [f"{title} ({run_facts(folder)}):", "",
+             "| quantity | unit | paper model | experiment | talus | vs model |",
+             "|---|---|---:|---:|---:|---:|"]
+    for row in summary["paper_comparison"]["rows"]:
+        if row["model"] is None and row["experiment"] is None:
+            continue
+        mine = row["runs"][0]
+        unit = "ms" if row["kind"] == "lag" else row["unit"]
+        if row["kind"] == "lag":  # a lag is a difference: a relative one says nothing
+            versus = f"{mine['talus'] - row['model']:+.0f} ms" if row["model"] is not None else "–"
+        else:
+            versus = pct(mine["vs_model"]["relative_pct"]) if mine["vs_model"] else "–"
+        lines.append(f"| {row['label']} | {unit} | {fmt(row['model'])} | "
+                     f"{fmt(row['experiment'])} | {fmt(mine['talus'])} | {versus} |")
+    lag = summary["paper_comparison"]["lag_reference"]
+    lines += ["", f"Lags are peak times after the {lag} peak (the paper's time origin is not the "
+              "gate release).", ""]
+    return lines
+
+
+def calibration_cases(folder):
+    cases_dir = os.path.join(folder, "cases")
+    out = []
+    if not os.path.isdir(cases_dir):
+        return out
+    for name in sorted(os.listdir(cases_dir)):
+        case = os.path.join(cases_dir, name)
+        if not os.path.exists(os.path.join(case, "summary.json")):
+            continue
+        run = load(os.path.join(case, "run.json"))
+        summary = load(os.path.join(case, "summary.json"))
+        out.append((run["scenario"]["contact"]["restitution"],
+                    run["scenario"]["contact"]["damping_mass"], case, run, summary))
+    return out
+
+
+def calibration_table(results, paper):
+    target = paper["tests"]["L44-H15-a40"]["calibration"]["flow_thickness_m"]["model"]
+    cases = calibration_cases(os.path.join(results, "calibration")) + \
+        calibration_cases(os.path.join(results, "calibration-member"))
+    if not cases:
+        return ["**calibration**: no `talus calibrate` folder in "
+                f"`{os.path.join(results, 'calibration')}`.", ""]
+    facts = run_facts(cases[0][2]).split(", ", 3)[-1]
+    lines = [f"**calibration of ε on L44-H15-a40** (as the paper's; {facts}; the paper's model "
+             f"and experiment: {target * 100:.1f} cm):", "",
+             "| ε | damping mass | flow thickness (cm) | vs 3.9 cm | velocity (m/s) | "
+             "F_total peak (N/m) | at (s) |",
+             "|---:|---|---:|---:|---:|---:|---:|"]
+    for eps, mass, _, _, s in sorted(cases, key=lambda c: (c[1], c[0])):
+        flow = s.get("flow_state") or {}
+        thick = flow.get("thickness_m")
+        total = s["curves"]["F_total"]
+        lines.append(f"| {eps:g} | {mass} | {fmt(thick * 100 if thick else None)} | "
+                     f"{pct(100 * (thick - target) / target) if thick else '–'} | "
+                     f"{fmt(flow.get('velocity_mps'))} | {fmt(total['peak'])} | "
+                     f"{total['peak_time_s']:.3f} |")
+    body = [c for c in cases if c[1] == "body" and (c[4].get("flow_state") or {}).get("thickness_m")]
+    if body:
+        best = min(body, key=lambda c: abs(c[4]["flow_state"]["thickness_m"] - target))
+        lines += ["", f"Closest to {target * 100:.1f} cm with body damping mass: ε = {best[0]:g}."]
+    lines.append("")
+    return lines
+
+
+def energy_mean(folder, column):
+    with open(os.path.join(folder, "energy.csv")) as f:
+        values = [float(r[column]) for r in csv.DictReader(f)]
+    return sum(values) / len(values)
+
+
+def spheres_table(results, paper):
+    clumps, spheres = os.path.join(results, "L44-H15-a40"), os.path.join(results, "L44-H15-a40-spheres")
+    missing = [d for d in (clumps, spheres) if not os.path.exists(os.path.join(d, "summary.json"))]
+    if missing:
+        return [f"**spheres vs clumps**: no run in {', '.join('`' + d + '`' for d in missing)}.", ""]
+    sc, ss = load(os.path.join(clumps, "summary.json")), load(os.path.join(spheres, "summary.json"))
+    exp = paper["tests"]["L44-H15-a40"]["segment_6_spheres_vs_clumps"]["experiment"]
+    model = paper["tests"]["L44-H15-a40"]["model"]
+    reduction = paper["clumps_vs_spheres"]["rotational_velocity_reduction"]
+    rot_c, rot_s = energy_mean(clumps, "E_rotational"), energy_mean(spheres, "E_rotational")
+    lines = [f"**spheres vs clumps on L44-H15-a40** (the paper's Figure 2; clumps: "
+             f"{run_facts(clumps)}; spheres: {run_facts(spheres)}):", "",
+             "| quantity | clumps | spheres | paper |", "|---|---:|---:|---|",
+             f"| rotational / total kinetic energy, mean over the flow | "
+             f"{sc['energy']['rotational_fraction_mean']:.4f} | "
+             f"{ss['energy']['rotational_fraction_mean']:.4f} | Figure 2a: clumps lower |",
+             f"| rotational energy, mean over the flow (J) | {rot_c:.4g} | {rot_s:.4g} | – |",
+             f"| rotational velocity, clumps against spheres, at equal inertia: 1 − √(E_c/E_s) | "
+             f"−{100 * (1 - math.sqrt(rot_c / rot_s)):.0f} % | | −{100 * reduction:.0f} % |",
+             f"| F6 peak (N/m) | {fmt(sc['curves']['F6']['peak'])} | "
+             f"{fmt(ss['curves']['F6']['peak'])} | experiment {exp['peak']}, model "
+             f"{model['peak']['F6']} |",
+             f"| F6 residual (N/m) | {fmt(sc['curves']['F6']['residual'])} | "
+             f"{fmt(ss['curves']['F6']['residual'])} | experiment {exp['residual']}, model "
+             f"{model['residual']['F6']} |",
+             f"| F_total peak (N/m) | {fmt(sc['curves']['F_total']['peak'])} | "
+             f"{fmt(ss['curves']['F_total']['peak'])} | model {model['total']['peak']} |",
+             ""]
+    return lines
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("results")
+    parser.add_argument("--readme")
+    parser.add_argument("--out")
+    parser.add_argument("--paper", default=os.path.join(os.path.dirname(__file__), "..", "data",
+                                                        "paper-values.json"))
+    args = parser.parse_args()
+    paper = load(args.paper)
+    lines = [BEGIN, "<!-- written by tools/paper-tables.sh: do not edit by hand -->", ""]
+    for test in TESTS:
+        lines += test_table(args.results, test)
+    lines += calibration_table(args.results, paper)
+    lines += spheres_table(args.results, paper)
+    lines.append(END)
+    text = "\n".join(lines) + "\n"
+    if args.out:
+        with open(args.out + ".part", "w") as f:
+            f.write(text)
+        os.replace(args.out + ".part", args.out)
+    if args.readme:
+        with open(args.readme) as f:
+            readme = f.read()
+        if BEGIN not in readme or END not in readme:
+            sys.exit(f"paper_tables.py: {args.readme} has no {BEGIN} ... {END} lines")
+        head, rest = readme.split(BEGIN, 1)
+        tail = rest.split(END, 1)[1]
+        with open(args.readme + ".part", "w") as f:
+            f.write(head + text.rstrip("\n") + tail)
+        os.replace(args.readme + ".part", args.readme)
+    if not args.out and not args.readme:
+        sys.stdout.write(text)
+
+
+if __name__ == "__main__":
+    main()
