@@ -133,6 +133,11 @@ add_row() {  # workload code threads spheres steps dt wall ns|"" ke|""
 bench_field() {  # BENCH line, key
   sed -n 's/.*[ ]'"$2"'=\([^ ]*\).*/\1/p' <<< "$1"
 }
+add_bench_row() {  # workload code "BENCH ..." line that talus' box_workload and yade print
+  add_row "$1" "$2" "$(bench_field "$3" threads)" "$(bench_field "$3" spheres)" \
+    "$(bench_field "$3" steps)" "$(bench_field "$3" dt_s)" "$(bench_field "$3" wall_s)" "" \
+    "$(bench_field "$3" ke_j)"
+}
 
 # ---- stage box ---------------------------------------------------------------------------
 if has "$stages" box; then
@@ -167,9 +172,7 @@ if has "$stages" box; then
       if OMP_NUM_THREADS="$t" "$box_workload" time --in "$settled" --steps "$steps" \
            --threads "$t" > "$log" 2>&1; then
         line="$(grep '^BENCH ' "$log")"
-        add_row box talus "$(bench_field "$line" threads)" "$(bench_field "$line" spheres)" \
-          "$(bench_field "$line" steps)" "$(bench_field "$line" dt_s)" "$(bench_field "$line" wall_s)" \
-          "" "$(bench_field "$line" ke_j)"
+        add_bench_row box talus "$line"
       else
         note "talus failed, see $log"
       fi
@@ -180,9 +183,7 @@ if has "$stages" box; then
       # -n: no gui, -x: exit when the script ends.
       if OMP_NUM_THREADS="$t" yade -j "$t" -n -x bench/box.yade.py "$settled" "$steps" \
            > "$log" 2>&1 && line="$(grep '^BENCH ' "$log")"; then
-        add_row box yade "$(bench_field "$line" threads)" "$(bench_field "$line" spheres)" \
-          "$(bench_field "$line" steps)" "$(bench_field "$line" dt_s)" "$(bench_field "$line" wall_s)" \
-          "" "$(bench_field "$line" ke_j)"
+        add_bench_row box yade "$line"
       else
         note "yade failed, see $log"
       fi
