@@ -569,11 +569,11 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   return a;
 }
 
-// the flags given, else the scenario's report keys as the run resolved them.
+// the flags given, else the scenario's report keys as the run resolved them, else the
+// defaults (gcv, the impact metrics' residual window).
 ReportOptions resolved_options(ReportOptions options, const json& run) {
   const json::json_pointer where("/scenario/report");
-  if (!run.contains(where)) return options;
-  const json& keys = run.at(where);
+  const json keys = run.contains(where) ? run.at(where) : json::object();
   auto number = [&](const char* key) -> std::optional<double> {
     if (keys.contains(key) && keys.at(key).is_number()) return keys.at(key).get<double>();
     return std::nullopt;
@@ -582,13 +582,14 @@ ReportOptions resolved_options(ReportOptions options, const json& run) {
     options.lambda_s3 = number("smoothing_lambda");
     if (!options.lambda_s3) options.degrees_of_freedom = number("smoothing_df");
   }
-  if (!options.residual_window_s) options.residual_window_s = number("residual_window");
+  if (!options.residual_window_s)
+    options.residual_window_s =
+        number("residual_window").value_or(ImpactOptions{}.residual_window_s);
   return options;
 }
 
 void write_report(const fs::path& dir, const ReportOptions& given) {
-  ReportOptions options = resolved_options(given, read_run_json(dir));
-  options.residual_window_s = options.residual_window_s.value_or(ImpactOptions{}.residual_window_s);
+  const ReportOptions options = resolved_options(given, read_run_json(dir));
   RunAnalysis a = analyse_run(dir, options);
   std::optional<RunAnalysis> b;
   if (options.compare_dir) {
