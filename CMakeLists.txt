@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # no -ffast-math: it would let the compiler reorder sums and break byte-identical results.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# -fno-math-errno: sqrt without an errno branch; it changes no result.
+add_compile_options(-fno-math-errno)
 add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
