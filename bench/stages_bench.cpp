@@ -60,7 +60,10 @@ void BM_integrate_second_half(benchmark::State& state) {
 }
 void BM_neighbour_rebuild(benchmark::State& state) {
   World& world = settled_heap();
-  for (auto _ : state) refresh_neighbours(world.state(), world.model());
+  for (auto _ : state) {
+    refresh_neighbours(world.state(), world.model());
+    set_pair_constants(world.state(), world.law());
+  }
   per_sphere(state, world);
 }
 void BM_sphere_sphere(benchmark::State& state) {

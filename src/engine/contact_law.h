@@ -38,23 +38,48 @@ inline ContactParams contact_params(double k_a, double k_b, double effective_mas
   return {kn, tangential_ratio * kn, 2 * damping_ratio * std::sqrt(kn * effective_mass), friction};
 }
 
+// written over components: eigen's 3-vector temporaries go through the stack here (a
+// store-forwarding stall each), which cost the kernel about a third of its time.
 inline ContactForce contact_force(const ContactGeometry& g, const ContactParams& p, Vec3 spring,
                                   double dt) {
-  const Vec3& n = g.normal;
-  const double vn = g.relative_velocity.dot(n);
-  const Vec3 vt = g.relative_velocity - vn * n;
+  const double nx = g.normal.x(), ny = g.normal.y(), nz = g.normal.z();
+  const double ux = g.relative_velocity.x(), uy = g.relative_velocity.y(),
+               uz = g.relative_velocity.z();
+  const double vn = ux * nx + uy * ny + uz * nz;
+  const double tx = ux - vn * nx, ty = uy - vn * ny, tz = uz - vn * nz;
   // no attraction: the dashpot may not pull the bodies together.
   const double fn = std::max(0.0, p.normal_stiffness * g.overlap - p.normal_damping * vn);
-  // rotate the spring into the current tangent plane, keeping its magnitude.
-  const double old_size = spring.norm();
-  spring -= spring.dot(n) * n;
-  const double new_size = spring.norm();
-  if (new_size > 0) spring *= old_size / new_size;
-  spring -= p.tangential_stiffness * dt * vt;
+  // rotate the spring into the current tangent plane, keeping its magnitude. a fresh touch
+  // has none to rotate, and a sticking one needs no square root for its coulomb test: both
+  // shortcuts take sqrt and divide latency off the kernel's chain.
+  double sx = spring.x(), sy = spring.y(), sz = spring.z();
+  const double old_size2 = sx * sx + sy * sy + sz * sz;
+  if (old_size2 > 0) {
+    const double along = sx * nx + sy * ny + sz * nz;
+    sx -= along * nx;
+    sy -= along * ny;
+    sz -= along * nz;
+    const double new_size2 = sx * sx + sy * sy + sz * sz;
+    if (new_size2 > 0) {
+      const double keep = std::sqrt(old_size2 / new_size2);
+      sx *= keep;
+      sy *= keep;
+      sz *= keep;
+    }
+  }
+  const double kt_dt = p.tangential_stiffness * dt;
+  sx -= kt_dt * tx;
+  sy -= kt_dt * ty;
+  sz -= kt_dt * tz;
   const double limit = p.friction * fn;
-  const double size = spring.norm();
-  if (size > limit) spring *= size > 0 ? limit / size : 0.0;  // sliding
-  return {fn * n + spring, spring};
+  const double size2 = sx * sx + sy * sy + sz * sz;
+  if (size2 > limit * limit) {  // sliding
+    const double cap = limit / std::sqrt(size2);
+    sx *= cap;
+    sy *= cap;
+    sz *= cap;
+  }
+  return {Vec3(fn * nx + sx, fn * ny + sy, fn * nz + sz), Vec3(sx, sy, sz)};
 }
 
 }  // namespace talus

@@ -17,6 +17,10 @@ struct LawConstants {
 
 LawConstants law_constants(const Model& model);
 
+// stage "pair constants", after each neighbour build: k_n and gamma_n of every candidate pair,
+// which depend only on the two spheres (or the sphere and the wall).
+void set_pair_constants(State& state, const LawConstants& law);
+
 void sphere_sphere_forces(State& state, const LawConstants& law, double dt);
 void sphere_wall_forces(State& state, const LawConstants& law, double dt);
 

@@ -50,6 +50,9 @@ struct SpherePairs {
   std::vector<Vec3> force;     // unit: N, on b (a gets minus it)
   std::vector<Vec3> torque_a;  // unit: N m, on a about its centre
   std::vector<Vec3> torque_b;  // unit: N m, on b about its centre
+  // the law's per-pair constants, set after each build (a sqrt and divisions a pair).
+  std::vector<double> normal_stiffness;  // unit: N/m, k_n
+  std::vector<double> normal_damping;    // unit: kg/s, gamma_n
   // per sphere s: pairs with a == s are [outgoing_begin[s], outgoing_begin[s+1]);
   // pairs with b == s are incoming[incoming_begin[s] .. incoming_begin[s+1]), in order of a.
   std::vector<Index> outgoing_begin, incoming_begin, incoming;
@@ -59,11 +62,13 @@ struct SpherePairs {
 // candidate sphere-wall pairs within r + skin at the last build, sorted by (sphere, wall).
 struct WallPairs {
   std::vector<Index> sphere, wall;
-  std::vector<Vec3> spring;         // unit: N, on the sphere
-  std::vector<Vec3> force;          // unit: N, on the sphere (the wall gets minus it)
-  std::vector<Vec3> torque;         // unit: N m, on the sphere about its centre
-  std::vector<Vec3> contact_point;  // unit: m
-  std::vector<Index> sphere_begin;  // per sphere s: [sphere_begin[s], sphere_begin[s+1])
+  std::vector<Vec3> spring;              // unit: N, on the sphere
+  std::vector<Vec3> force;               // unit: N, on the sphere (the wall gets minus it)
+  std::vector<Vec3> torque;              // unit: N m, on the sphere about its centre
+  std::vector<Vec3> contact_point;       // unit: m
+  std::vector<double> normal_stiffness;  // unit: N/m, k_n, set after each build
+  std::vector<double> normal_damping;    // unit: kg/s, gamma_n, set after each build
+  std::vector<Index> sphere_begin;       // per sphere s: [sphere_begin[s], sphere_begin[s+1])
   size_t size() const { return sphere.size(); }
 };
 

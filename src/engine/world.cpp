@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "engine/contacts.h"
 #include "engine/gather.h"
 #include "engine/integrate.h"
 #include "engine/neighbours.h"
@@ -105,7 +106,10 @@ void World::restore_state(State saved) {
 void World::compute_forces() {
   {
     StageTimer timer(stage_seconds_, Stage::neighbours);
-    if (neighbours_need_refresh(state_, model_)) refresh_neighbours(state_, model_);
+    if (neighbours_need_refresh(state_, model_)) {
+      refresh_neighbours(state_, model_);
+      set_pair_constants(state_, law_);
+    }
   }
   {
     StageTimer timer(stage_seconds_, Stage::contacts);
