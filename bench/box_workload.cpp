@@ -5,6 +5,7 @@
 //   box_workload time --in build/bench/box-settled.txt --steps 2000 --threads 1
 //   box_workload law --in build/bench/box-settled.txt   (constants for the other codes)
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -43,9 +44,13 @@ constexpr double restitution = 0.3;
 constexpr double kt_over_kn = 2.0 / 7.0;
 constexpr double dt_factor = 0.1;  // the flume runs' C_dt: dt = 0.1 min sqrt(m_eff / k_n)
 
-WallMaterial wall_material() { return {wall_modulus, friction_deg}; }
+WallMaterial wall_material() {
+  return {wall_modulus, friction_deg};
+}
 
-Model box_model() {
+// tiles: the settled box copied tx x ty times side by side (the scaling runs, 10k/40k/160k
+// spheres), in one box that holds them all; a tile's spheres keep clear of its old walls.
+Model box_model(int tx = 1, int ty = 1) {
   Model m;
   m.gravity = Vec3(0, 0, -9.81);
   m.grain.density = density;
@@ -58,7 +63,7 @@ Model box_model() {
   m.skin = 0.001;  // the flume runs' default; lammps and yade get the same 1 mm
   const double margin = 0.05;
   m.domain_lower = Vec3(-margin, -margin, -margin);
-  m.domain_upper = Vec3(box_x + margin, box_y + margin, box_z + margin);
+  m.domain_upper = Vec3(tx * box_x + margin, ty * box_y + margin, box_z + margin);
   return m;
 }
 
@@ -74,8 +79,8 @@ Wall make_wall(const char* name, Vec3 origin, Vec3 u, Vec3 v) {
 
 // six walls, each normal u x v into the box (the lid is never touched once settled, but the
 // other codes have it too).
-std::vector<Wall> box_walls() {
-  const double X = box_x, Y = box_y, Z = box_z;
+std::vector<Wall> box_walls(int tx = 1, int ty = 1) {
+  const double X = tx * box_x, Y = ty * box_y, Z = box_z;
   return {
       make_wall("base", {0, 0, 0}, {X, 0, 0}, {0, Y, 0}),
       make_wall("lid", {0, 0, Z}, {0, Y, 0}, {X, 0, 0}),
@@ -155,7 +160,9 @@ SettledFile read_settled(const std::string& path) {
 
 // a uniform draw in [0, 1) from the top 53 bits: the same numbers on every standard library
 // (std::uniform_real_distribution is not specified bit for bit).
-double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 struct Speeds {
   double fastest = 0, rms = 0;  // unit: m/s
@@ -194,8 +201,12 @@ long touching(const std::vector<Vec3>& forces) {
   for (const Vec3& f : forces) n += f.squaredNorm() > 0;
   return n;
 }
-long touching_pairs(const World& w) { return touching(w.state().pairs.force); }
-long touching_walls(const World& w) { return touching(w.state().wall_pairs.force); }
+long touching_pairs(const World& w) {
+  return touching(w.state().pairs.force);
+}
+long touching_walls(const World& w) {
+  return touching(w.state().wall_pairs.force);
+}
 
 void set_threads(int threads) {
   if (threads > 0) omp_set_num_threads(threads);
@@ -258,7 +269,8 @@ int settle(const SettleOptions& o) {
     v = speeds(w);
     const double t = w.state().time;
     const bool fallen = t > fall_time;
-    std::fprintf(stderr, "  t %.3f s  rms speed %.4f m/s  fastest %.4f m/s  touching %ld  wall %.1f s%s\n",
+    std::fprintf(stderr,
+                 "  t %.3f s  rms speed %.4f m/s  fastest %.4f m/s  touching %ld  wall %.1f s%s\n",
                  t, v.rms, v.fastest, touching_pairs(w),
                  std::chrono::duration<double>(Clock::now() - began).count(),
                  fallen && v.rms >= o.quiet_speed ? "  (to rest)" : "");
@@ -282,44 +294,58 @@ int settle(const SettleOptions& o) {
   return 0;
 }
 
-World world_from(const SettledFile& f, double dt) {
-  World w(box_model());
-  for (const Sphere& s : f.spheres) {
-    BodyPose pose;  // at rest
-    pose.position = s.x;
-    w.add_body(0, 2 * s.r, pose);
+World world_from(const SettledFile& f, double dt, int tiles) {
+  World w(box_model(tiles, tiles));
+  for (int ty = 0; ty < tiles; ++ty) {
+    for (int tx = 0; tx < tiles; ++tx) {
+      for (const Sphere& s : f.spheres) {
+        BodyPose pose;  // at rest
+        pose.position = s.x + Vec3(tx * box_x, ty * box_y, 0);
+        w.add_body(0, 2 * s.r, pose);
+      }
+    }
   }
-  w.set_walls(box_walls());
+  w.set_walls(box_walls(tiles, tiles));
   w.set_time_step(dt);
   w.set_numerical_damping(0);
   return w;
 }
 
-int time_steps(const std::string& in, long steps, int threads) {
+// peak resident set of this process so far.
+long peak_rss_kb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;  // unit: KiB on linux
+}
+
+int time_steps(const std::string& in, long steps, int threads, int tiles) {
   set_threads(threads);
   const SettledFile f = read_settled(in);
-  World w = world_from(f, f.dt);
+  World w = world_from(f, f.dt, tiles);
   // one untimed step builds the neighbour lists and first forces (lammps' setup, yade's first
   // collider pass); then the timed steps.
   w.step();
   const auto began = Clock::now();
   for (long k = 0; k < steps; ++k) w.step();
   const double wall = std::chrono::duration<double>(Clock::now() - began).count();
-  const double n = static_cast<double>(f.spheres.size());
-  std::printf("talus box: %zu spheres, %ld steps of %.6e s, %d threads\n", f.spheres.size(), steps,
-              f.dt, omp_get_max_threads());
+  const size_t count = w.state().spheres.size();
+  const double n = static_cast<double>(count);
+  std::printf("talus box: %zu spheres (%d x %d tiles), %ld steps of %.6e s, %d threads\n", count,
+              tiles, tiles, steps, f.dt, omp_get_max_threads());
   const Speeds v = speeds(w);
-  std::printf("  at the end: %ld touching sphere pairs + %ld sphere-wall, rms speed %.4f m/s, "
-              "fastest %.4f m/s, neighbour builds %lld\n",
-              touching_pairs(w), touching_walls(w), v.rms, v.fastest, w.state().neighbour_builds);
+  std::printf(
+      "  at the end: %ld touching sphere pairs + %ld sphere-wall, rms speed %.4f m/s, "
+      "fastest %.4f m/s, neighbour builds %lld\n",
+      touching_pairs(w), touching_walls(w), v.rms, v.fastest, w.state().neighbour_builds);
   std::printf("  stage seconds:");
   for (size_t s = 0; s < stage_names.size(); ++s)
     std::printf(" %s %.3f", std::string(stage_names[s]).c_str(), w.stage_seconds()[s]);
   std::printf("\n  wall %.4f s, %.2f ns per sphere-step\n", wall, wall * 1e9 / (n * steps));
   // the line tools/bench-workloads.sh reads.
   std::printf(
-      "BENCH code=talus threads=%d spheres=%zu steps=%ld dt_s=%.9e wall_s=%.6f ke_j=%.4e\n",
-      omp_get_max_threads(), f.spheres.size(), steps, f.dt, wall, kinetic_energy(w));
+      "BENCH code=talus threads=%d spheres=%zu steps=%ld dt_s=%.9e wall_s=%.6f ke_j=%.4e "
+      "rss_kb=%ld\n",
+      omp_get_max_threads(), count, steps, f.dt, wall, kinetic_energy(w), peak_rss_kb());
   return 0;
 }
 
@@ -379,6 +405,9 @@ int main(int argc, char** argv) {
   t->add_option("--in", in, "settled state file");
   t->add_option("--steps", steps, "timed steps")->check(CLI::PositiveNumber);
   t->add_option("--threads", threads, "threads (default: OMP_NUM_THREADS or all)");
+  int tiles = 1;
+  t->add_option("--tiles", tiles, "N: time N x N copies of the settled box side by side")
+      ->check(CLI::Range(1, 8));
 
   auto* l = app.add_subcommand("law", "print the contact constants for lammps, as sh");
   l->add_option("--in", in, "settled state file");
@@ -386,7 +415,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (s->parsed()) return settle(so);
-    if (t->parsed()) return time_steps(in, steps, threads);
+    if (t->parsed()) return time_steps(in, steps, threads, tiles);
     if (l->parsed()) return law(in);
   } catch (const std::exception& e) {
     std::cerr << "box_workload: " << e.what() << "\n";

@@ -79,8 +79,7 @@ void BM_sphere_wall(benchmark::State& state) {
 void BM_gather(benchmark::State& state) {
   World& world = settled_heap();
   for (auto _ : state) {
-    gather_sphere_forces(world.state());
-    gather_body_forces(world.state(), world.model().gravity);
+    gather_forces(world.state(), world.model().gravity);
   }
   per_sphere(state, world);
 }

@@ -13,6 +13,9 @@
 # stage "flow": `talus run scenarios/L44-H15-a40.toml` with settling cut to 0.05 s and a short
 # flow (--flow-time); its timing.json's ns_per_sphere_step covers settling + flow together, and
 # the grains (dyads) are the scenario's, not the box's.
+# stage "scaling": talus alone on the settled box copied 1x1, 2x2 and 4x4 times side by side in
+# one box that holds them (10k, 40k and 160k spheres for the default box), on 1 thread; prints
+# ns per sphere-step and peak RSS of each, and the RSS growth per added sphere.
 #
 # options:
 #   --spheres N          box spheres (10000)
@@ -20,7 +23,8 @@
 #   --threads "1 2"      thread counts, for every code. lammps: debian's build has no OPENMP
 #                        package, so N > 1 runs N mpi ranks (code "lammps-mpi")
 #   --codes "talus yade lammps"
-#   --stages "box flow"
+#   --stages "box flow scaling"
+#   --scaling-steps N    stage scaling: timed steps at each size (500)
 #   --flow-time S        stage flow: run.flow_time in s (0.2)
 #   --flow-settle S      stage flow: settling.max_time in s (0.05)
 #   --build-dir DIR      cmake build folder (build)
@@ -38,7 +42,8 @@ spheres=10000
 steps=2000
 threads="1 2"
 codes="talus yade lammps"
-stages="box flow"
+stages="box flow scaling"
+scaling_steps=500
 flow_time=0.2
 flow_settle=0.05
 build=build
@@ -56,6 +61,7 @@ while [ $# -gt 0 ]; do
     --threads) threads="$2"; shift 2 ;;
     --codes) codes="$2"; shift 2 ;;
     --stages) stages="$2"; shift 2 ;;
+    --scaling-steps) scaling_steps="$2"; shift 2 ;;
     --flow-time) flow_time="$2"; shift 2 ;;
     --flow-settle) flow_settle="$2"; shift 2 ;;
     --build-dir) build="$2"; shift 2 ;;
@@ -139,18 +145,24 @@ add_bench_row() {  # workload code "BENCH ..." line that talus' box_workload and
     "$(bench_field "$3" ke_j)"
 }
 
-# ---- stage box ---------------------------------------------------------------------------
-if has "$stages" box; then
-  settled="$out/box-settled-$spheres.txt"
+# ---- the settled box, once -----------------------------------------------------------------
+settled="$out/box-settled-$spheres.txt"
+ensure_settled() {
   if [ "$resettle" = 1 ] || [ ! -s "$settled" ]; then
     note "settling $spheres spheres (once; log $logs/settle-$spheres.log)"
     OMP_NUM_THREADS="$max_threads" "$box_workload" settle --spheres "$spheres" --out "$settled" \
       --threads "$max_threads" 2> "$logs/settle-$spheres.log" ||
       { tail -20 "$logs/settle-$spheres.log"; exit 1; }
     tail -2 "$logs/settle-$spheres.log" >&2
+    resettle=0  # once per invocation, whichever stage asks first
   else
     note "reusing $settled (--resettle to settle again)"
   fi
+}
+
+# ---- stage box ---------------------------------------------------------------------------
+if has "$stages" box; then
+  ensure_settled
   read -r box_x box_y box_z < <(awk '/^# box /{print $3, $4, $5; exit}' "$settled")
   # the law's constants for lammps, from talus' own functions: dt, lmp_kn, ... (numbers only).
   law="$("$box_workload" law --in "$settled")"
@@ -248,6 +260,27 @@ if has "$stages" box; then
   done
 fi
 
+# ---- stage scaling: talus on 1x1, 2x2, 4x4 copies of the settled box ------------------------
+scaling=()  # "spheres ns rss_kb"
+if has "$stages" scaling && has "$run_codes" talus; then
+  ensure_settled
+  for tiles in 1 2 4; do
+    log="$logs/scaling-${tiles}x$tiles.log"
+    note "talus box tiled ${tiles}x$tiles, 1 thread, $scaling_steps steps"
+    if OMP_NUM_THREADS=1 "$box_workload" time --in "$settled" --steps "$scaling_steps" \
+         --tiles "$tiles" --threads 1 > "$log" 2>&1; then
+      line="$(grep '^BENCH ' "$log")"
+      add_bench_row "box-tiled-${tiles}x$tiles" talus "$line"
+      n="$(bench_field "$line" spheres)"
+      ns="$(awk -v w="$(bench_field "$line" wall_s)" -v n="$n" -v s="$scaling_steps" \
+              'BEGIN{printf "%.2f", w * 1e9 / (n * s)}')"
+      scaling+=("$n $ns $(bench_field "$line" rss_kb)")
+    else
+      note "talus scaling ${tiles}x$tiles failed, see $log"
+    fi
+  done
+fi
+
 # ---- stage flow: talus' own run of the paper's test, shortened ---------------------------
 if has "$stages" flow && has "$run_codes" talus; then
   for t in $threads; do
@@ -299,6 +332,21 @@ for r in "${rows[@]}"; do
 done
 has "$stages" flow && echo "(flow: ns/sphere-step and wall s cover settling + flow of talus run)"
 has "$stages" box && echo "(end KE: translational kinetic energy after the timed steps, a check that the codes agree)"
+if [ ${#scaling[@]} -gt 0 ]; then
+  echo
+  echo "scaling, talus on 1 thread (box copied side by side; $scaling_steps steps each):"
+  printf "%9s %14s %12s %16s %20s\n" spheres ns/sphere-step "vs smallest" "peak RSS KiB" \
+    "RSS growth B/sphere"
+  read -r n0 ns0 rss0 <<< "${scaling[0]}"
+  for r in "${scaling[@]}"; do
+    read -r n ns rss <<< "$r"
+    growth="-"
+    [ "$n" != "$n0" ] && growth="$(awk -v a="$rss" -v b="$rss0" -v n="$n" -v m="$n0" \
+                                    'BEGIN{printf "%.0f", (a - b) * 1024 / (n - m)}')"
+    printf "%9s %14s %12s %16s %20s\n" "$n" "$ns" \
+      "$(awk -v a="$ns" -v b="$ns0" 'BEGIN{printf "%.2f", a / b}')" "$rss" "$growth"
+  done
+fi
 echo "$(uname -n), $(nproc) cores; lammps-mpi: threads = mpi ranks"
 
 if [ "$append" = 1 ]; then

@@ -38,21 +38,21 @@ inline ContactParams contact_params(double k_a, double k_b, double effective_mas
   return {kn, tangential_ratio * kn, 2 * damping_ratio * std::sqrt(kn * effective_mass), friction};
 }
 
-// written over components: eigen's 3-vector temporaries go through the stack here (a
-// store-forwarding stall each), which cost the kernel about a third of its time.
-inline ContactForce contact_force(const ContactGeometry& g, const ContactParams& p, Vec3 spring,
-                                  double dt) {
-  const double nx = g.normal.x(), ny = g.normal.y(), nz = g.normal.z();
-  const double ux = g.relative_velocity.x(), uy = g.relative_velocity.y(),
-               uz = g.relative_velocity.z();
-  const double vn = ux * nx + uy * ny + uz * nz;
-  const double tx = ux - vn * nx, ty = uy - vn * ny, tz = uz - vn * nz;
+// the law over components, writing the force and the updated spring in place: the kernels
+// call this one. through eigen 3-vectors and a returned struct, gcc packed the components via
+// the stack (a store-forwarding stall each), about a third of the kernel's time.
+inline void contact_force_in_place(const double n[3], double overlap, const double u[3],
+                                   const ContactParams& p, double dt, double spring[3],
+                                   double force[3]) {
+  const double nx = n[0], ny = n[1], nz = n[2];
+  const double vn = u[0] * nx + u[1] * ny + u[2] * nz;
+  const double tx = u[0] - vn * nx, ty = u[1] - vn * ny, tz = u[2] - vn * nz;
   // no attraction: the dashpot may not pull the bodies together.
-  const double fn = std::max(0.0, p.normal_stiffness * g.overlap - p.normal_damping * vn);
+  const double fn = std::max(0.0, p.normal_stiffness * overlap - p.normal_damping * vn);
   // rotate the spring into the current tangent plane, keeping its magnitude. a fresh touch
   // has none to rotate, and a sticking one needs no square root for its coulomb test: both
   // shortcuts take sqrt and divide latency off the kernel's chain.
-  double sx = spring.x(), sy = spring.y(), sz = spring.z();
+  double sx = spring[0], sy = spring[1], sz = spring[2];
   const double old_size2 = sx * sx + sy * sy + sz * sz;
   if (old_size2 > 0) {
     const double along = sx * nx + sy * ny + sz * nz;
@@ -79,7 +79,21 @@ inline ContactForce contact_force(const ContactGeometry& g, const ContactParams&
     sy *= cap;
     sz *= cap;
   }
-  return {Vec3(fn * nx + sx, fn * ny + sy, fn * nz + sz), Vec3(sx, sy, sz)};
+  spring[0] = sx;
+  spring[1] = sy;
+  spring[2] = sz;
+  force[0] = fn * nx + sx;
+  force[1] = fn * ny + sy;
+  force[2] = fn * nz + sz;
+}
+
+inline ContactForce contact_force(const ContactGeometry& g, const ContactParams& p, Vec3 spring,
+                                  double dt) {
+  ContactForce out;
+  out.spring = spring;
+  contact_force_in_place(g.normal.data(), g.overlap, g.relative_velocity.data(), p, dt,
+                         out.spring.data(), out.force.data());
+  return out;
 }
 
 }  // namespace talus

@@ -44,9 +44,10 @@ void set_pair_constants(State& state, const LawConstants& law) {
 
 namespace {
 
-inline Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
-          a.x() * b.y() - a.y() * b.x()};
+inline void cross(const double a[3], const double b[3], double out[3]) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
 // the wall data a kernel needs, once per call (walls are few): no normalise, division or tan
@@ -68,14 +69,13 @@ std::vector<WallFrame> wall_frames(const std::vector<Wall>& walls) {
 }
 
 // closest_point() of wall.h over components, with the reciprocals taken once.
-inline Vec3 closest_point(const WallFrame& w, const Vec3& x) {
-  const double dx = x.x() - w.origin.x(), dy = x.y() - w.origin.y(), dz = x.z() - w.origin.z();
-  const double s =
-      std::clamp((dx * w.u.x() + dy * w.u.y() + dz * w.u.z()) * w.inverse_u2, 0.0, 1.0);
-  const double t =
-      std::clamp((dx * w.v.x() + dy * w.v.y() + dz * w.v.z()) * w.inverse_v2, 0.0, 1.0);
-  return {w.origin.x() + s * w.u.x() + t * w.v.x(), w.origin.y() + s * w.u.y() + t * w.v.y(),
-          w.origin.z() + s * w.u.z() + t * w.v.z()};
+inline void closest_point(const WallFrame& w, const double x[3], double out[3]) {
+  const double d[3] = {x[0] - w.origin[0], x[1] - w.origin[1], x[2] - w.origin[2]};
+  const double s = std::clamp((d[0] * w.u[0] + d[1] * w.u[1] + d[2] * w.u[2]) * w.inverse_u2,
+                              0.0, 1.0);
+  const double t = std::clamp((d[0] * w.v[0] + d[1] * w.v[1] + d[2] * w.v[2]) * w.inverse_v2,
+                              0.0, 1.0);
+  for (int c = 0; c < 3; ++c) out[c] = w.origin[c] + s * w.u[c] + t * w.v[c];
 }
 
 }  // namespace
@@ -88,41 +88,46 @@ void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < m; ++k) {
     const Index a = p.a[k], b = p.b[k];
-    const Vec3& xa = s.position[a];
-    const Vec3& xb = s.position[b];
-    const double dx = xb.x() - xa.x(), dy = xb.y() - xa.y(), dz = xb.z() - xa.z();
+    const double* xa = s.position[a].data();
+    const double* xb = s.position[b].data();
+    const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
     const double reach = s.radius[a] + s.radius[b];
-    const double dist2 = dx * dx + dy * dy + dz * dz;
+    const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    double* force = p.force[k].data();
+    double* spring = p.spring[k].data();
+    double* torque_a = p.torque_a[k].data();
+    double* torque_b = p.torque_b[k].data();
     if (dist2 >= reach * reach) {
       // apart: the spring is forgotten, a new touch starts from zero.
-      p.force[k].setZero();
-      p.torque_a[k].setZero();
-      p.torque_b[k].setZero();
-      p.spring[k].setZero();
+      for (int c = 0; c < 3; ++c) force[c] = spring[c] = torque_a[c] = torque_b[c] = 0;
       continue;
     }
     const double dist = std::sqrt(dist2);
     const double inverse = 1 / dist;
-    const Vec3 n(dx * inverse, dy * inverse, dz * inverse);
+    const double n[3] = {d[0] * inverse, d[1] * inverse, d[2] * inverse};
     const double overlap = reach - dist;
     const double la = s.radius[a] - 0.5 * overlap;
-    const Vec3 arm_a(la * n.x(), la * n.y(), la * n.z());              // contact - x_a
-    const Vec3 arm_b(arm_a.x() - dx, arm_a.y() - dy, arm_a.z() - dz);  // contact - x_b
-    const Vec3 spin_a = cross(omega[s.body[a]], arm_a), spin_b = cross(omega[s.body[b]], arm_b);
-    const Vec3& va = s.velocity[a];
-    const Vec3& vb = s.velocity[b];
-    const Vec3 v((vb.x() + spin_b.x()) - (va.x() + spin_a.x()),
-                 (vb.y() + spin_b.y()) - (va.y() + spin_a.y()),
-                 (vb.z() + spin_b.z()) - (va.z() + spin_a.z()));
+    double arm_a[3], arm_b[3];  // contact point - x_a, contact point - x_b
+    for (int c = 0; c < 3; ++c) {
+      arm_a[c] = la * n[c];
+      arm_b[c] = arm_a[c] - d[c];
+    }
+    double spin_a[3], spin_b[3];
+    cross(omega[s.body[a]].data(), arm_a, spin_a);
+    cross(omega[s.body[b]].data(), arm_b, spin_b);
+    const double* va = s.velocity[a].data();
+    const double* vb = s.velocity[b].data();
+    double u[3];
+    for (int c = 0; c < 3; ++c) u[c] = (vb[c] + spin_b[c]) - (va[c] + spin_a[c]);
     const double kn = p.normal_stiffness[k];
     const ContactParams params{kn, law.tangential_ratio * kn, p.normal_damping[k],
                                law.grain_friction};
-    const ContactForce f = contact_force({n, overlap, v}, params, p.spring[k], dt);
-    p.spring[k] = f.spring;
-    p.force[k] = f.force;
-    const Vec3 minus(-f.force.x(), -f.force.y(), -f.force.z());
-    p.torque_a[k] = cross(arm_a, minus);
-    p.torque_b[k] = cross(arm_b, f.force);
+    double f[3];
+    contact_force_in_place(n, overlap, u, params, dt, spring, f);
+    const double minus[3] = {-f[0], -f[1], -f[2]};
+    cross(arm_a, minus, torque_a);
+    cross(arm_b, f, torque_b);
+    for (int c = 0; c < 3; ++c) force[c] = f[c];
   }
 }
 
@@ -136,39 +141,48 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
   for (long k = 0; k < m; ++k) {
     const Index b = p.sphere[k];
     const WallFrame& wall = frames[p.wall[k]];
-    const Vec3& x = s.position[b];
-    const Vec3 touch = closest_point(wall, x);
-    const double dx = x.x() - touch.x(), dy = x.y() - touch.y(), dz = x.z() - touch.z();
+    const double* x = s.position[b].data();
+    double touch[3];
+    closest_point(wall, x, touch);
+    const double d[3] = {x[0] - touch[0], x[1] - touch[1], x[2] - touch[2]};
     const double r = s.radius[b];
-    const double dist2 = dx * dx + dy * dy + dz * dz;
+    const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    double* force = p.force[k].data();
+    double* spring = p.spring[k].data();
+    double* torque = p.torque[k].data();
     if (dist2 >= r * r) {
-      p.force[k].setZero();
-      p.torque[k].setZero();
-      p.spring[k].setZero();
+      for (int c = 0; c < 3; ++c) force[c] = spring[c] = torque[c] = 0;
       continue;
     }
     const double dist = std::sqrt(dist2);
     // a centre on the plane itself has no direction to the wall: take the wall's normal.
-    Vec3 n = wall.normal;
+    double n[3] = {wall.normal[0], wall.normal[1], wall.normal[2]};
     if (dist > 0) {
       const double inverse = 1 / dist;
-      n = Vec3(dx * inverse, dy * inverse, dz * inverse);
+      for (int c = 0; c < 3; ++c) n[c] = d[c] * inverse;
     }
     const double overlap = r - dist;
     const double half = 0.5 * overlap;
-    const Vec3 contact(touch.x() - half * n.x(), touch.y() - half * n.y(),
-                       touch.z() - half * n.z());
-    const Vec3 arm(contact.x() - x.x(), contact.y() - x.y(), contact.z() - x.z());
-    const Vec3 spin = cross(omega[s.body[b]], arm);
-    const Vec3& vb = s.velocity[b];
-    const Vec3 v(vb.x() + spin.x(), vb.y() + spin.y(), vb.z() + spin.z());
+    double contact[3], arm[3];
+    for (int c = 0; c < 3; ++c) {
+      contact[c] = touch[c] - half * n[c];
+      arm[c] = contact[c] - x[c];
+    }
+    double spin[3];
+    cross(omega[s.body[b]].data(), arm, spin);
+    const double* vb = s.velocity[b].data();
+    const double u[3] = {vb[0] + spin[0], vb[1] + spin[1], vb[2] + spin[2]};
     const double kn = p.normal_stiffness[k];
-    const ContactParams params{kn, law.tangential_ratio * kn, p.normal_damping[k], wall.friction};
-    const ContactForce f = contact_force({n, overlap, v}, params, p.spring[k], dt);
-    p.spring[k] = f.spring;
-    p.force[k] = f.force;
-    p.torque[k] = cross(arm, f.force);
-    p.contact_point[k] = contact;
+    const ContactParams params{kn, law.tangential_ratio * kn, p.normal_damping[k],
+                               wall.friction};
+    double f[3];
+    contact_force_in_place(n, overlap, u, params, dt, spring, f);
+    cross(arm, f, torque);
+    double* point = p.contact_point[k].data();
+    for (int c = 0; c < 3; ++c) {
+      force[c] = f[c];
+      point[c] = contact[c];
+    }
   }
 }
 

@@ -118,8 +118,7 @@ void World::compute_forces() {
   }
   {
     StageTimer timer(stage_seconds_, Stage::gather);
-    gather_sphere_forces(state_);
-    gather_body_forces(state_, model_.gravity);
+    gather_forces(state_, model_.gravity);
   }
 }
 
