@@ -124,10 +124,12 @@ def calibration_table(results, paper):
     return lines
 
 
-def energy_mean(folder, column):
+def energy_mean(folder, column, in_motion_j):
+    # over the same rows as the summary's ratio mean: those in motion (talus report's rule).
     with open(os.path.join(folder, "energy.csv")) as f:
-        values = [float(r[column]) for r in csv.DictReader(f)]
-    return sum(values) / len(values)
+        rows = [r for r in csv.DictReader(f)
+                if float(r["E_translational"]) + float(r["E_rotational"]) >= in_motion_j]
+    return sum(float(r[column]) for r in rows) / len(rows)
 
 
 def spheres_table(results, paper):
@@ -139,7 +141,8 @@ def spheres_table(results, paper):
     exp = paper["tests"]["L44-H15-a40"]["segment_6_spheres_vs_clumps"]["experiment"]
     model = paper["tests"]["L44-H15-a40"]["model"]
     reduction = paper["clumps_vs_spheres"]["rotational_velocity_reduction"]
-    rot_c, rot_s = energy_mean(clumps, "E_rotational"), energy_mean(spheres, "E_rotational")
+    rot_c = energy_mean(clumps, "E_rotational", sc["energy"]["in_motion_j"])
+    rot_s = energy_mean(spheres, "E_rotational", ss["energy"]["in_motion_j"])
     lines = [f"**spheres vs clumps on L44-H15-a40** (the paper's Figure 2; clumps: "
              f"{run_facts(clumps)}; spheres: {run_facts(spheres)}):", "",
              "| quantity | clumps | spheres | paper |", "|---|---:|---:|---|",

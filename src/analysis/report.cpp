@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -241,7 +242,8 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const Pape
     s["flow_state_note"] = "no flow window record";
   }
   s["energy"] = {{"rotational_fraction_mean", reported(a.energy.mean)},
-                 {"rows_used", a.energy.rows_used}};
+                 {"rows_used", a.energy.rows_used},
+                 {"in_motion_j", a.energy.in_motion_j}};
   s["paper_comparison"] = comparison_json(paper, runs);
   if (b) s["compare"] = compare_json(*b);
   return s;
@@ -504,6 +506,10 @@ EnergyRatio energy_ratio(const CsvTable& energy) {
   out.t_s = energy.column("t");
   const auto& translational = energy.column("E_translational");
   const auto& rotational = energy.column("E_rotational");
+  double largest = 0;
+  for (std::size_t i = 0; i < out.t_s.size(); ++i)
+    largest = std::max(largest, translational[i] + rotational[i]);
+  out.in_motion_j = in_motion_fraction * largest;
   double sum = 0;
   out.rotational_fraction.reserve(out.t_s.size());
   for (std::size_t i = 0; i < out.t_s.size(); ++i) {
@@ -513,6 +519,7 @@ EnergyRatio energy_ratio(const CsvTable& energy) {
       continue;
     }
     out.rotational_fraction.push_back(rotational[i] / total);
+    if (total < out.in_motion_j) continue;
     sum += out.rotational_fraction.back();
     ++out.rows_used;
   }
