@@ -9,8 +9,25 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # no -ffast-math: it would let the compiler reorder sums and break byte-identical results.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-# -fno-math-errno: sqrt without an errno branch; it changes no result.
-add_compile_options(-fno-math-errno)
+# -fno-math-errno: sqrt without an errno branch. -ffp-contract=off: no fused multiply-add, so
+# every instruction set rounds alike and the bytes of a run do not depend on it.
+add_compile_options(-fno-math-errno -ffp-contract=off)
+# the integrator's block loops run 8 bodies an instruction with avx-512 (x86-64-v4) and 2 with
+# the baseline: "auto" builds for v4 when the building cpu has it. one level for every file:
+# eigen's alignment differs between levels, so files built for two levels cannot be linked.
+set(TALUS_ARCH "auto" CACHE STRING "instruction set: auto, baseline or a -march value")
+if(TALUS_ARCH STREQUAL "auto")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v4")
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v4\") ? 0 : 1; }"
+                        TALUS_HOST_HAS_X86_64_V4)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(TALUS_HOST_HAS_X86_64_V4)
+    add_compile_options(-march=x86-64-v4)
+  endif()
+elseif(NOT TALUS_ARCH STREQUAL "baseline")
+  add_compile_options(-march=${TALUS_ARCH})
+endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

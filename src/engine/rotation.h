@@ -2,6 +2,8 @@
 // the rotation arithmetic of the integrator written out in scalars. eigen's quaternion product
 // packs doubles through the stack (a store-forwarding stall a product); by hand a free-rotor
 // drift costs ~20 ns a body instead of ~55.
+#include <cmath>
+
 #include "engine/vec.h"
 
 namespace talus {
@@ -12,12 +14,14 @@ namespace talus {
 struct HalfTurn {
   double cos, sinc;
 };
+constexpr double half_turn_series_limit = 4e-3;  // phi^2 below which the series is exact
+inline HalfTurn half_turn_series(double phi2) {
+  const double x = phi2, x2 = x * x;
+  return {(1 - x * (1.0 / 2)) + x2 * ((1.0 / 24) - x * (1.0 / 720) + x2 * (1.0 / 40320)),
+          (1 - x * (1.0 / 6)) + x2 * ((1.0 / 120) - x * (1.0 / 5040) + x2 * (1.0 / 362880))};
+}
 inline HalfTurn half_turn(double phi2) {
-  if (phi2 < 4e-3) {
-    const double x = phi2, x2 = x * x;
-    return {(1 - x * (1.0 / 2)) + x2 * ((1.0 / 24) - x * (1.0 / 720) + x2 * (1.0 / 40320)),
-            (1 - x * (1.0 / 6)) + x2 * ((1.0 / 120) - x * (1.0 / 5040) + x2 * (1.0 / 362880))};
-  }
+  if (phi2 < half_turn_series_limit) return half_turn_series(phi2);
   const double phi = std::sqrt(phi2);
   return {std::cos(phi), std::sin(phi) / phi};
 }
