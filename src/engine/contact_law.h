@@ -39,8 +39,8 @@ inline ContactParams contact_params(double k_a, double k_b, double effective_mas
 }
 
 // the law over components, writing the force and the updated spring in place: the kernels
-// call this one. through eigen 3-vectors and a returned struct, gcc packed the components via
-// the stack (a store-forwarding stall each), about a third of the kernel's time.
+// call this one. no branches, only selects, so that it runs inside a vectorised loop over
+// pairs; a lane that takes the other side of a select computes both.
 inline void contact_force_in_place(const double n[3], double overlap, const double u[3],
                                    const ContactParams& p, double dt, double spring[3],
                                    double force[3]) {
@@ -49,36 +49,29 @@ inline void contact_force_in_place(const double n[3], double overlap, const doub
   const double tx = u[0] - vn * nx, ty = u[1] - vn * ny, tz = u[2] - vn * nz;
   // no attraction: the dashpot may not pull the bodies together.
   const double fn = std::max(0.0, p.normal_stiffness * overlap - p.normal_damping * vn);
-  // rotate the spring into the current tangent plane, keeping its magnitude. a fresh touch
-  // has none to rotate, and a sticking one needs no square root for its coulomb test: both
-  // shortcuts take sqrt and divide latency off the kernel's chain.
+  // rotate the spring into the current tangent plane, keeping its magnitude (a fresh touch
+  // has none to rotate).
   double sx = spring[0], sy = spring[1], sz = spring[2];
   const double old_size2 = sx * sx + sy * sy + sz * sz;
-  if (old_size2 > 0) {
-    const double along = sx * nx + sy * ny + sz * nz;
-    sx -= along * nx;
-    sy -= along * ny;
-    sz -= along * nz;
-    const double new_size2 = sx * sx + sy * sy + sz * sz;
-    if (new_size2 > 0) {
-      const double keep = std::sqrt(old_size2 / new_size2);
-      sx *= keep;
-      sy *= keep;
-      sz *= keep;
-    }
-  }
+  const double along = sx * nx + sy * ny + sz * nz;
+  const double rx = sx - along * nx, ry = sy - along * ny, rz = sz - along * nz;
+  const double new_size2 = rx * rx + ry * ry + rz * rz;
+  const double keep = new_size2 > 0 ? std::sqrt(old_size2 / new_size2) : 1.0;
+  const bool rotate = old_size2 > 0;
+  sx = rotate ? rx * keep : sx;
+  sy = rotate ? ry * keep : sy;
+  sz = rotate ? rz * keep : sz;
   const double kt_dt = p.tangential_stiffness * dt;
   sx -= kt_dt * tx;
   sy -= kt_dt * ty;
   sz -= kt_dt * tz;
+  // coulomb: a sticking spring (size <= tan(phi) F_n, compared squared) is kept as it is.
   const double limit = p.friction * fn;
   const double size2 = sx * sx + sy * sy + sz * sz;
-  if (size2 > limit * limit) {  // sliding
-    const double cap = limit / std::sqrt(size2);
-    sx *= cap;
-    sy *= cap;
-    sz *= cap;
-  }
+  const double cap = size2 > limit * limit ? limit / std::sqrt(size2) : 1.0;
+  sx *= cap;
+  sy *= cap;
+  sz *= cap;
   spring[0] = sx;
   spring[1] = sy;
   spring[2] = sz;

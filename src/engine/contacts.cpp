@@ -71,63 +71,107 @@ std::vector<WallFrame> wall_frames(const std::vector<Wall>& walls) {
 // closest_point() of wall.h over components, with the reciprocals taken once.
 inline void closest_point(const WallFrame& w, const double x[3], double out[3]) {
   const double d[3] = {x[0] - w.origin[0], x[1] - w.origin[1], x[2] - w.origin[2]};
-  const double s = std::clamp((d[0] * w.u[0] + d[1] * w.u[1] + d[2] * w.u[2]) * w.inverse_u2,
-                              0.0, 1.0);
-  const double t = std::clamp((d[0] * w.v[0] + d[1] * w.v[1] + d[2] * w.v[2]) * w.inverse_v2,
-                              0.0, 1.0);
+  const double s =
+      std::clamp((d[0] * w.u[0] + d[1] * w.u[1] + d[2] * w.u[2]) * w.inverse_u2, 0.0, 1.0);
+  const double t =
+      std::clamp((d[0] * w.v[0] + d[1] * w.v[1] + d[2] * w.v[2]) * w.inverse_v2, 0.0, 1.0);
   for (int c = 0; c < 3; ++c) out[c] = w.origin[c] + s * w.u[c] + t * w.v[c];
 }
 
 }  // namespace
 
-void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
-  const SphereArrays& s = state.spheres;
-  const std::vector<Vec3>& omega = state.bodies.angular_velocity;
-  SpherePairs& p = state.pairs;
-  const long m = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static)
-  for (long k = 0; k < m; ++k) {
+namespace {
+
+// pairs go through the law in blocks, as bodies through the integrator: the inputs of a block
+// are copied into arrays by component, the law runs in one vectorised loop over the block
+// (8 pairs an avx-512 instruction), and the results are copied back to the pair slots.
+constexpr int pair_block = 16;
+
+void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, SpherePairs& p,
+                         const LawConstants& law, double dt, long k0, int count) {
+  constexpr int B = pair_block;
+  alignas(64) double xa[3][B], xb[3][B], va[3][B], vb[3][B], wa[3][B], wb[3][B];
+  alignas(64) double ra[B], rb[B], kn[B], gamma[B], spring[3][B];
+  alignas(64) double force[3][B], torque_a[3][B], torque_b[3][B];
+  for (int j = 0; j < count; ++j) {
+    const long k = k0 + j;
     const Index a = p.a[k], b = p.b[k];
-    const double* xa = s.position[a].data();
-    const double* xb = s.position[b].data();
-    const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
-    const double reach = s.radius[a] + s.radius[b];
-    const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    double* force = p.force[k].data();
-    double* spring = p.spring[k].data();
-    double* torque_a = p.torque_a[k].data();
-    double* torque_b = p.torque_b[k].data();
-    if (dist2 >= reach * reach) {
-      // apart: the spring is forgotten, a new touch starts from zero.
-      for (int c = 0; c < 3; ++c) force[c] = spring[c] = torque_a[c] = torque_b[c] = 0;
-      continue;
+    const Index body_a = s.body[a], body_b = s.body[b];
+    for (int c = 0; c < 3; ++c) {
+      xa[c][j] = s.position[a][c];
+      xb[c][j] = s.position[b][c];
+      va[c][j] = s.velocity[a][c];
+      vb[c][j] = s.velocity[b][c];
+      wa[c][j] = omega[body_a][c];
+      wb[c][j] = omega[body_b][c];
+      spring[c][j] = p.spring[k][c];
     }
+    ra[j] = s.radius[a];
+    rb[j] = s.radius[b];
+    kn[j] = p.normal_stiffness[k];
+    gamma[j] = p.normal_damping[k];
+  }
+  // vectorised by gcc on its own; under `omp simd` it gave up on the lane arrays.
+  for (int j = 0; j < count; ++j) {
+    const double d[3] = {xb[0][j] - xa[0][j], xb[1][j] - xa[1][j], xb[2][j] - xa[2][j]};
+    const double reach = ra[j] + rb[j];
+    const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    // apart: the spring is forgotten, a new touch starts from zero.
+    const bool apart = dist2 >= reach * reach;
     const double dist = std::sqrt(dist2);
     const double inverse = 1 / dist;
     const double n[3] = {d[0] * inverse, d[1] * inverse, d[2] * inverse};
     const double overlap = reach - dist;
-    const double la = s.radius[a] - 0.5 * overlap;
+    const double la = ra[j] - 0.5 * overlap;
     double arm_a[3], arm_b[3];  // contact point - x_a, contact point - x_b
     for (int c = 0; c < 3; ++c) {
       arm_a[c] = la * n[c];
       arm_b[c] = arm_a[c] - d[c];
     }
-    double spin_a[3], spin_b[3];
-    cross(omega[s.body[a]].data(), arm_a, spin_a);
-    cross(omega[s.body[b]].data(), arm_b, spin_b);
-    const double* va = s.velocity[a].data();
-    const double* vb = s.velocity[b].data();
+    const double spin_a[3] = {wa[1][j] * arm_a[2] - wa[2][j] * arm_a[1],
+                              wa[2][j] * arm_a[0] - wa[0][j] * arm_a[2],
+                              wa[0][j] * arm_a[1] - wa[1][j] * arm_a[0]};
+    const double spin_b[3] = {wb[1][j] * arm_b[2] - wb[2][j] * arm_b[1],
+                              wb[2][j] * arm_b[0] - wb[0][j] * arm_b[2],
+                              wb[0][j] * arm_b[1] - wb[1][j] * arm_b[0]};
     double u[3];
-    for (int c = 0; c < 3; ++c) u[c] = (vb[c] + spin_b[c]) - (va[c] + spin_a[c]);
-    const double kn = p.normal_stiffness[k];
-    const ContactParams params{kn, law.tangential_ratio * kn, p.normal_damping[k],
-                               law.grain_friction};
-    double f[3];
-    contact_force_in_place(n, overlap, u, params, dt, spring, f);
-    const double minus[3] = {-f[0], -f[1], -f[2]};
-    cross(arm_a, minus, torque_a);
-    cross(arm_b, f, torque_b);
-    for (int c = 0; c < 3; ++c) force[c] = f[c];
+    for (int c = 0; c < 3; ++c) u[c] = (vb[c][j] + spin_b[c]) - (va[c][j] + spin_a[c]);
+    const ContactParams params{kn[j], law.tangential_ratio * kn[j], gamma[j], law.grain_friction};
+    double f[3], sp[3] = {spring[0][j], spring[1][j], spring[2][j]};
+    contact_force_in_place(n, overlap, u, params, dt, sp, f);
+    const double ta[3] = {arm_a[2] * f[1] - arm_a[1] * f[2], arm_a[0] * f[2] - arm_a[2] * f[0],
+                          arm_a[1] * f[0] - arm_a[0] * f[1]};  // arm_a x (-f)
+    const double tb[3] = {arm_b[1] * f[2] - arm_b[2] * f[1], arm_b[2] * f[0] - arm_b[0] * f[2],
+                          arm_b[0] * f[1] - arm_b[1] * f[0]};
+    for (int c = 0; c < 3; ++c) {
+      force[c][j] = apart ? 0.0 : f[c];
+      spring[c][j] = apart ? 0.0 : sp[c];
+      torque_a[c][j] = apart ? 0.0 : ta[c];
+      torque_b[c][j] = apart ? 0.0 : tb[c];
+    }
+  }
+  for (int j = 0; j < count; ++j) {
+    const long k = k0 + j;
+    for (int c = 0; c < 3; ++c) {
+      p.force[k][c] = force[c][j];
+      p.spring[k][c] = spring[c][j];
+      p.torque_a[k][c] = torque_a[c][j];
+      p.torque_b[k][c] = torque_b[c][j];
+    }
+  }
+}
+
+}  // namespace
+
+void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
+  SpherePairs& p = state.pairs;
+  const long m = static_cast<long>(p.size());
+  const long blocks = (m + pair_block - 1) / pair_block;
+#pragma omp parallel for schedule(static)
+  for (long q = 0; q < blocks; ++q) {
+    const long k0 = q * pair_block;
+    sphere_sphere_block(state.spheres, state.bodies.angular_velocity, p, law, dt, k0,
+                        static_cast<int>(std::min<long>(pair_block, m - k0)));
   }
 }
 
@@ -173,8 +217,7 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
     const double* vb = s.velocity[b].data();
     const double u[3] = {vb[0] + spin[0], vb[1] + spin[1], vb[2] + spin[2]};
     const double kn = p.normal_stiffness[k];
-    const ContactParams params{kn, law.tangential_ratio * kn, p.normal_damping[k],
-                               wall.friction};
+    const ContactParams params{kn, law.tangential_ratio * kn, p.normal_damping[k], wall.friction};
     double f[3];
     contact_force_in_place(n, overlap, u, params, dt, spring, f);
     cross(arm, f, torque);
