@@ -20,7 +20,9 @@ void set_pair_constants(State& state, const LawConstants& law) {
   SpherePairs& p = state.pairs;
   p.normal_stiffness.resize(p.size());
   p.normal_damping.resize(p.size());
-  for (size_t k = 0; k < p.size(); ++k) {
+  const long m = static_cast<long>(p.size());
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < m; ++k) {
     const Index a = p.a[k], b = p.b[k];
     const double ma = s.damping_mass[a], mb = s.damping_mass[b];
     const ContactParams c = contact_params(s.stiffness[a], s.stiffness[b], ma * mb / (ma + mb),

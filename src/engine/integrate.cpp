@@ -199,9 +199,6 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
   }
   for (int j = 0; j < count; ++j) {
     const long i = i0 + j;
-    Rotation rotation;
-    for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < 3; ++c) rotation.m[a][c] = r[a][c][j];
     double qj[4] = {q_out[0][j], q_out[1][j], q_out[2][j], q_out[3][j]};
     if (beyond[j]) {  // the exact turn, by libm, from the pose before the drift
       const double lj[3] = {l[0][j], l[1][j], l[2][j]};
@@ -209,9 +206,11 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
       double wj[3];
       for (int c = 0; c < 4; ++c) qj[c] = q[c][j];
       free_rotor(qj, lj, ij, dt);
-      rotation = rotation_of(qj);
+      const Rotation rotation = rotation_of(qj);
       angular_velocity_from(rotation, ij, lj, wj);
       for (int c = 0; c < 3; ++c) w[c][j] = wj[c];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) r[a][c][j] = rotation.m[a][c];
     }
     for (int c = 0; c < 3; ++c) {
       b.position[i][c] = x[c][j];
@@ -220,7 +219,45 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
       b.angular_velocity[i][c] = w[c][j];
     }
     b.orientation[i] = Quat(qj[0], qj[1], qj[2], qj[3]);
-    place_body_members(state, i, rotation);
+  }
+  // the members. in the usual block every body has as many members as the first, stored one
+  // body after the other: then each member slot is one vector loop over the block's bodies.
+  SphereArrays& s = state.spheres;
+  const Index members = b.sphere_count[i0], first = b.first_sphere[i0];
+  bool uniform = true;
+  for (int j = 0; j < count; ++j)
+    uniform = uniform && b.sphere_count[i0 + j] == members &&
+              b.first_sphere[i0 + j] == first + static_cast<Index>(j) * members;
+  if (!uniform) {
+    for (int j = 0; j < count; ++j) {
+      Rotation rotation;
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) rotation.m[a][c] = r[a][c][j];
+      place_body_members(state, i0 + j, rotation);
+    }
+    return;
+  }
+  for (Index m = 0; m < members; ++m) {
+    alignas(64) double o[3][block], sx[3][block], sv[3][block];
+    for (int j = 0; j < count; ++j)
+      for (int c = 0; c < 3; ++c) o[c][j] = s.offset[first + j * members + m][c];
+#pragma omp simd
+    for (int j = 0; j < count; ++j) {
+      double arm[3];
+      for (int c = 0; c < 3; ++c)
+        arm[c] = r[c][0][j] * o[0][j] + r[c][1][j] * o[1][j] + r[c][2][j] * o[2][j];
+      for (int c = 0; c < 3; ++c) sx[c][j] = x[c][j] + arm[c];
+      sv[0][j] = v[0][j] + (w[1][j] * arm[2] - w[2][j] * arm[1]);
+      sv[1][j] = v[1][j] + (w[2][j] * arm[0] - w[0][j] * arm[2]);
+      sv[2][j] = v[2][j] + (w[0][j] * arm[1] - w[1][j] * arm[0]);
+    }
+    for (int j = 0; j < count; ++j) {
+      const Index k = first + j * members + m;
+      for (int c = 0; c < 3; ++c) {
+        s.position[k][c] = sx[c][j];
+        s.velocity[k][c] = sv[c][j];
+      }
+    }
   }
 }
 

@@ -12,15 +12,25 @@ bool neighbours_need_refresh(const State& state, const Model& model) {
   const auto& s = state.spheres;
   const double limit2 = 0.25 * model.skin * model.skin;
   const long n = static_cast<long>(s.size());
-  bool moved = false;
-#pragma omp parallel for schedule(static) reduction(|| : moved)
+  const double* x = s.position.data()->data();
+  const double* built = s.position_at_build.data()->data();
+  const double lo[3] = {model.domain_lower.x(), model.domain_lower.y(), model.domain_lower.z()};
+  const double hi[3] = {model.domain_upper.x(), model.domain_upper.y(), model.domain_upper.z()};
+  int moved = 0;
+  // every step, so written without branches (| not ||) for the vectoriser.
+#pragma omp parallel for simd schedule(static) reduction(| : moved)
   for (long i = 0; i < n; ++i) {
+    const double* p = x + 3 * i;
+    const double* q = built + 3 * i;
+    const bool was_inside = (q[0] >= lo[0]) & (q[1] >= lo[1]) & (q[2] >= lo[2]) & (q[0] <= hi[0]) &
+                            (q[1] <= hi[1]) & (q[2] <= hi[2]);
+    const bool inside = (p[0] >= lo[0]) & (p[1] >= lo[1]) & (p[2] >= lo[2]) & (p[0] <= hi[0]) &
+                        (p[1] <= hi[1]) & (p[2] <= hi[2]);
+    const double d0 = p[0] - q[0], d1 = p[1] - q[1], d2 = p[2] - q[2];
     // a sphere outside the domain at the build counts only when it comes back in.
-    const bool was_inside = in_domain(model, s.position_at_build[i]);
-    moved = moved || (was_inside ? (s.position[i] - s.position_at_build[i]).squaredNorm() > limit2
-                                 : in_domain(model, s.position[i]));
+    moved |= was_inside ? (d0 * d0 + d1 * d1 + d2 * d2 > limit2) : inside;
   }
-  return moved;
+  return moved != 0;
 }
 
 namespace {
