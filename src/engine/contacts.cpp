@@ -90,7 +90,8 @@ namespace {
 constexpr int pair_block = 16;
 
 void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, SpherePairs& p,
-                         const LawConstants& law, double dt, long k0, int count) {
+                         ContactLoads& loads, const LawConstants& law, double dt, long k0,
+                         int count) {
   constexpr int B = pair_block;
   alignas(64) double xa[3][B], xb[3][B], va[3][B], vb[3][B], wa[3][B], wb[3][B];
   alignas(64) double ra[B], rb[B], kn[B], gamma[B], spring[3][B];
@@ -154,11 +155,14 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
   }
   for (int j = 0; j < count; ++j) {
     const long k = k0 + j;
+    const Index on_a = p.slot_a[k], on_b = p.slot_b[k];
     for (int c = 0; c < 3; ++c) {
       p.force[k][c] = force[c][j];
       p.spring[k][c] = spring[c][j];
-      p.torque_a[k][c] = torque_a[c][j];
-      p.torque_b[k][c] = torque_b[c][j];
+      loads.force[on_b][c] = force[c][j];
+      loads.torque[on_b][c] = torque_b[c][j];
+      loads.force[on_a][c] = -force[c][j];  // the gather adds it: a - f is a + (-f) exactly
+      loads.torque[on_a][c] = torque_a[c][j];
     }
   }
 }
@@ -172,7 +176,7 @@ void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
 #pragma omp parallel for schedule(static)
   for (long q = 0; q < blocks; ++q) {
     const long k0 = q * pair_block;
-    sphere_sphere_block(state.spheres, state.bodies.angular_velocity, p, law, dt, k0,
+    sphere_sphere_block(state.spheres, state.bodies.angular_velocity, p, state.loads, law, dt, k0,
                         static_cast<int>(std::min<long>(pair_block, m - k0)));
   }
 }
@@ -195,8 +199,10 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
     const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     double* force = p.force[k].data();
     double* spring = p.spring[k].data();
-    double* torque = p.torque[k].data();
+    double* torque = state.loads.torque[p.slot[k]].data();
+    double* share = state.loads.force[p.slot[k]].data();
     if (dist2 >= r * r) {
+      for (int c = 0; c < 3; ++c) share[c] = 0;
       for (int c = 0; c < 3; ++c) force[c] = spring[c] = torque[c] = 0;
       continue;
     }
@@ -225,7 +231,7 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
     cross(arm, f, torque);
     double* point = p.contact_point[k].data();
     for (int c = 0; c < 3; ++c) {
-      force[c] = f[c];
+      force[c] = share[c] = f[c];
       point[c] = contact[c];
     }
   }

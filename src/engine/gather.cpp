@@ -6,20 +6,15 @@ namespace {
 inline void add(double sum[3], const Vec3& x) {
   for (int c = 0; c < 3; ++c) sum[c] += x[c];
 }
-inline void subtract(double sum[3], const Vec3& x) {
-  for (int c = 0; c < 3; ++c) sum[c] -= x[c];
-}
 
 }  // namespace
 
 // one pass: the member sums go to the body from registers, and one parallel region less a
-// step. its cost is the random reads of the incoming pairs (~10 ns a sphere-step on the
-// bench heap, with or without the second pass).
+// step. every read is in sequence: the kernels stored the shares in the gather's order.
 void gather_forces(State& state, const Vec3& gravity) {
   BodyArrays& b = state.bodies;
   SphereArrays& s = state.spheres;
-  const SpherePairs& p = state.pairs;
-  const WallPairs& w = state.wall_pairs;
+  const ContactLoads& loads = state.loads;
   const long n = static_cast<long>(b.size());
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
@@ -29,19 +24,11 @@ void gather_forces(State& state, const Vec3& gravity) {
     const Index end = b.first_sphere[i] + b.sphere_count[i];
     for (Index k = b.first_sphere[i]; k < end; ++k) {
       double force[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
-      // partners with smaller ids (this sphere is b), then larger ones (it is a), then walls.
-      for (Index q = p.incoming_begin[k]; q < p.incoming_begin[k + 1]; ++q) {
-        const Index pair = p.incoming[q];
-        add(force, p.force[pair]);
-        add(torque, p.torque_b[pair]);
-      }
-      for (Index pair = p.outgoing_begin[k]; pair < p.outgoing_begin[k + 1]; ++pair) {
-        subtract(force, p.force[pair]);
-        add(torque, p.torque_a[pair]);
-      }
-      for (Index pair = w.sphere_begin[k]; pair < w.sphere_begin[k + 1]; ++pair) {
-        add(force, w.force[pair]);
-        add(torque, w.torque[pair]);
+      // the sphere's slots in order: partners with smaller ids (this sphere is b), then larger
+      // ones (it is a), then walls.
+      for (Index q = loads.begin[k]; q < loads.begin[k + 1]; ++q) {
+        add(force, loads.force[q]);
+        add(torque, loads.torque[q]);
       }
       const double* x = s.position[k].data();
       const double arm[3] = {x[0] - centre[0], x[1] - centre[1], x[2] - centre[2]};

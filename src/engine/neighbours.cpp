@@ -173,8 +173,6 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
   fresh.spring = carry_springs(old.a, old.b, old.spring, fresh.a, fresh.b);
   const size_t m = fresh.size();
   fresh.force.assign(m, Vec3::Zero());
-  fresh.torque_a.assign(m, Vec3::Zero());
-  fresh.torque_b.assign(m, Vec3::Zero());
   fresh.outgoing_begin.assign(n + 1, 0);
   for (Index i = 0; i < n; ++i)
     fresh.outgoing_begin[i + 1] = fresh.outgoing_begin[i] + count[i + 1];
@@ -208,9 +206,34 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
   fresh.spring = carry_springs(old.sphere, old.wall, old.spring, fresh.sphere, fresh.wall);
   const size_t m = fresh.size();
   fresh.force.assign(m, Vec3::Zero());
-  fresh.torque.assign(m, Vec3::Zero());
   fresh.contact_point.assign(m, Vec3::Zero());
   state.wall_pairs = std::move(fresh);
+}
+
+// each sphere's slots in ContactLoads, in the gather's order: incoming pairs, outgoing, walls.
+void assign_load_slots(State& state) {
+  const Index n = static_cast<Index>(state.spheres.size());
+  SpherePairs& p = state.pairs;
+  WallPairs& w = state.wall_pairs;
+  ContactLoads& loads = state.loads;
+  loads.begin.assign(n + 1, 0);
+  for (Index s = 0; s < n; ++s) {
+    loads.begin[s + 1] = loads.begin[s] + (p.incoming_begin[s + 1] - p.incoming_begin[s]) +
+                         (p.outgoing_begin[s + 1] - p.outgoing_begin[s]) +
+                         (w.sphere_begin[s + 1] - w.sphere_begin[s]);
+  }
+  p.slot_a.resize(p.size());
+  p.slot_b.resize(p.size());
+  w.slot.resize(w.size());
+  for (Index s = 0; s < n; ++s) {
+    Index next = loads.begin[s];
+    for (Index q = p.incoming_begin[s]; q < p.incoming_begin[s + 1]; ++q)
+      p.slot_b[p.incoming[q]] = next++;
+    for (Index k = p.outgoing_begin[s]; k < p.outgoing_begin[s + 1]; ++k) p.slot_a[k] = next++;
+    for (Index k = w.sphere_begin[s]; k < w.sphere_begin[s + 1]; ++k) w.slot[k] = next++;
+  }
+  loads.force.assign(loads.begin[n], Vec3::Zero());
+  loads.torque.assign(loads.begin[n], Vec3::Zero());
 }
 
 }  // namespace
@@ -222,6 +245,7 @@ void refresh_neighbours(State& state, const Model& model) {
   for (size_t i = 0; i < s.size(); ++i) tracked[i] = in_domain(model, s.position[i]);
   build_sphere_pairs(state, tracked, model.skin);
   build_wall_pairs(state, tracked, model.skin);
+  assign_load_slots(state);
   state.spheres.position_at_build = state.spheres.position;
   state.neighbours_stale = false;
   ++state.neighbour_builds;

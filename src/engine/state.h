@@ -46,10 +46,9 @@ struct SphereArrays {  // shape: (n_spheres)
 // candidate sphere pairs a < b within r_a + r_b + skin at the last build, sorted by (a, b).
 struct SpherePairs {
   std::vector<Index> a, b;
-  std::vector<Vec3> spring;    // unit: N, tangential spring force on b, carried across builds
-  std::vector<Vec3> force;     // unit: N, on b (a gets minus it)
-  std::vector<Vec3> torque_a;  // unit: N m, on a about its centre
-  std::vector<Vec3> torque_b;  // unit: N m, on b about its centre
+  std::vector<Vec3> spring;  // unit: N, tangential spring force on b, carried across builds
+  std::vector<Vec3> force;   // unit: N, on b (a gets minus it)
+  std::vector<Index> slot_a, slot_b;  // where a's and b's shares go in ContactLoads
   // the law's per-pair constants, set after each build (a sqrt and divisions a pair).
   std::vector<double> normal_stiffness;  // unit: N/m, k_n
   std::vector<double> normal_damping;    // unit: kg/s, gamma_n
@@ -64,7 +63,7 @@ struct WallPairs {
   std::vector<Index> sphere, wall;
   std::vector<Vec3> spring;              // unit: N, on the sphere
   std::vector<Vec3> force;               // unit: N, on the sphere (the wall gets minus it)
-  std::vector<Vec3> torque;              // unit: N m, on the sphere about its centre
+  std::vector<Index> slot;               // where the sphere's share goes in ContactLoads
   std::vector<Vec3> contact_point;       // unit: m
   std::vector<double> normal_stiffness;  // unit: N/m, k_n, set after each build
   std::vector<double> normal_damping;    // unit: kg/s, gamma_n, set after each build
@@ -72,11 +71,22 @@ struct WallPairs {
   size_t size() const { return sphere.size(); }
 };
 
+// what each sphere receives from its contacts, one slot a contact, in the order the gather
+// sums them: pairs where it is b (by a), pairs where it is a (by b), then its walls. the
+// kernels store into the slots and the gather reads each sphere's slots in sequence: scattered
+// stores in the kernels cost less than the scattered loads of a gather over pair indices.
+struct ContactLoads {
+  std::vector<Index> begin;  // per sphere s: slots [begin[s], begin[s+1])
+  std::vector<Vec3> force;   // unit: N, on the sphere
+  std::vector<Vec3> torque;  // unit: N m, on the sphere about its centre
+};
+
 struct State {
   BodyArrays bodies;
   SphereArrays spheres;
   SpherePairs pairs;
   WallPairs wall_pairs;
+  ContactLoads loads;
   std::vector<Wall> walls;  // change only between phases (gate removal), forcing a rebuild
   double time = 0;          // unit: s
   long long step = 0;
