@@ -1,5 +1,7 @@
 #include "engine/contacts.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -89,15 +91,16 @@ namespace {
 // (8 pairs an avx-512 instruction), and the results are copied back to the pair slots.
 constexpr int pair_block = 16;
 
+// the block's pairs are listed in `pairs` (touching ones: pairs apart never reach the law).
 void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, SpherePairs& p,
-                         ContactLoads& loads, const LawConstants& law, double dt, long k0,
+                         ContactLoads& loads, const LawConstants& law, double dt, const long* pairs,
                          int count) {
   constexpr int B = pair_block;
   alignas(64) double xa[3][B], xb[3][B], va[3][B], vb[3][B], wa[3][B], wb[3][B];
   alignas(64) double ra[B], rb[B], kn[B], gamma[B], spring[3][B];
   alignas(64) double force[3][B], torque_a[3][B], torque_b[3][B];
   for (int j = 0; j < count; ++j) {
-    const long k = k0 + j;
+    const long k = pairs[j];
     const Index a = p.a[k], b = p.b[k];
     const Index body_a = s.body[a], body_b = s.body[b];
     for (int c = 0; c < 3; ++c) {
@@ -154,7 +157,7 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
     }
   }
   for (int j = 0; j < count; ++j) {
-    const long k = k0 + j;
+    const long k = pairs[j];
     const Index on_a = p.slot_a[k], on_b = p.slot_b[k];
     for (int c = 0; c < 3; ++c) {
       p.force[k][c] = force[c][j];
@@ -167,17 +170,65 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
   }
 }
 
+// whether pair k is apart: the test of the law's kernel, in scalars.
+inline bool apart(const SphereArrays& s, const SpherePairs& p, long k) {
+  const Index a = p.a[k], b = p.b[k];
+  const double d[3] = {s.position[b][0] - s.position[a][0], s.position[b][1] - s.position[a][1],
+                       s.position[b][2] - s.position[a][2]};
+  const double reach = s.radius[a] + s.radius[b];
+  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] >= reach * reach;
+}
+
+// a pair apart: its spring is forgotten and it passes nothing on. one that was apart the step
+// before holds zeros already (a zero force and spring make zero shares): no stores.
+inline void forget(SpherePairs& p, ContactLoads& loads, long k) {
+  const Vec3& f = p.force[k];
+  const Vec3& spring = p.spring[k];
+  if (f[0] == 0 && f[1] == 0 && f[2] == 0 && spring[0] == 0 && spring[1] == 0 && spring[2] == 0)
+    return;
+  p.force[k].setZero();
+  p.spring[k].setZero();
+  for (const Index slot : {p.slot_a[k], p.slot_b[k]}) {
+    loads.force[slot].setZero();
+    loads.torque[slot].setZero();
+  }
+}
+
 }  // namespace
 
+// each thread takes a contiguous range of pairs and fills blocks with its touching ones: in a
+// flow most candidate pairs are apart, and the law's vector loop then runs on full blocks.
 void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
   SpherePairs& p = state.pairs;
   const long m = static_cast<long>(p.size());
-  const long blocks = (m + pair_block - 1) / pair_block;
-#pragma omp parallel for schedule(static)
-  for (long q = 0; q < blocks; ++q) {
-    const long k0 = q * pair_block;
-    sphere_sphere_block(state.spheres, state.bodies.angular_velocity, p, state.loads, law, dt, k0,
-                        static_cast<int>(std::min<long>(pair_block, m - k0)));
+#pragma omp parallel
+  {
+    const long t = omp_get_thread_num(), used = omp_get_num_threads();
+    const long begin = m * t / used, end = m * (t + 1) / used;
+    // both lists filled without a branch (a pair goes to one, the index is written to both):
+    // about half the candidates of a dense heap are apart, a branch on it mispredicts.
+    long touching[pair_block], away[pair_block];
+    int count = 0, count_away = 0;
+    for (long k = begin; k < end; ++k) {
+      const bool off = apart(state.spheres, p, k);
+      touching[count] = k;
+      away[count_away] = k;
+      count += !off;
+      count_away += off;
+      if (count == pair_block) {
+        sphere_sphere_block(state.spheres, state.bodies.angular_velocity, p, state.loads, law,
+                            dt, touching, count);
+        count = 0;
+      }
+      if (count_away == pair_block) {
+        for (int j = 0; j < count_away; ++j) forget(p, state.loads, away[j]);
+        count_away = 0;
+      }
+    }
+    for (int j = 0; j < count_away; ++j) forget(p, state.loads, away[j]);
+    if (count > 0)
+      sphere_sphere_block(state.spheres, state.bodies.angular_velocity, p, state.loads, law, dt,
+                          touching, count);
   }
 }
 
