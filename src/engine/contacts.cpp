@@ -216,8 +216,8 @@ void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
       count += !off;
       count_away += off;
       if (count == pair_block) {
-        sphere_sphere_block(state.spheres, state.bodies.angular_velocity, p, state.loads, law,
-                            dt, touching, count);
+        sphere_sphere_block(state.spheres, state.bodies.angular_velocity, p, state.loads, law, dt,
+                            touching, count);
         count = 0;
       }
       if (count_away == pair_block) {

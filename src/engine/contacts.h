@@ -1,7 +1,9 @@
 #pragma once
 // stage "contacts": geometry and law for every candidate pair; each pair writes only its own
-// slot (force, torques, spring), so the kernels run in parallel without races.
-// reads sphere positions, velocities, body angular velocities; writes pair and wall-pair slots.
+// slots (force, spring, and its two shares in ContactLoads), so the kernels run in parallel
+// without races.
+// reads sphere positions, velocities, body angular velocities; writes pair and wall-pair
+// slots and the contact loads.
 #include "engine/model.h"
 #include "engine/state.h"
 

@@ -3,7 +3,7 @@
 // gravity), in one pass over bodies. each sphere sums its pairs in the order of its partners'
 // ids, each body its members in order, so the sums do not depend on threads or on the
 // neighbour-build history.
-// reads pair and wall-pair slots; writes sphere and body forces and torques.
+// reads the contact loads (ContactLoads); writes sphere and body forces and torques.
 #include "engine/state.h"
 
 namespace talus {

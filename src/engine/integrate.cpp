@@ -8,31 +8,15 @@
 namespace talus {
 namespace {
 
-// the loops below are written in scalars over the components: eigen's 3-vector temporaries
-// went through the stack (a store-forwarding stall each), which made a body cost ~90 ns.
+// the scalar helpers (a body beyond the series, mixed blocks, place_members) are written over
+// components: eigen's 3-vector temporaries went through the stack, a store-forwarding stall
+// each.
 
 // yade's numerical damping of one component: f (1 - d sign(f v)).
 inline double damped(double f, double v, double damping) {
   const double fv = f * v;
   const double sign = fv > 0 ? 1.0 : (fv < 0 ? -1.0 : 0.0);
   return f * (1 - damping * sign);
-}
-
-// a kick by h = dt/2 of the velocity and the angular momentum, from body i's force and torque.
-template <bool Damped>
-inline void kick(BodyArrays& b, long i, double h, double damping) {
-  double* v = b.velocity[i].data();
-  double* l = b.angular_momentum[i].data();
-  const double* f = b.force[i].data();
-  const double* t = b.torque[i].data();
-  const double* w = b.angular_velocity[i].data();
-  const double h_over_m = h / b.mass[i];
-  for (int c = 0; c < 3; ++c) {
-    const double fc = Damped ? damped(f[c], v[c], damping) : f[c];
-    const double tc = Damped ? damped(t[c], w[c], damping) : t[c];
-    v[c] += h_over_m * fc;
-    l[c] += h * tc;
-  }
 }
 
 // every template is a symmetric top about body z (members on one axis): the exact flow is a
