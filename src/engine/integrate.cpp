@@ -104,39 +104,56 @@ inline void load(const Quat& q, double out[4]) {
 // only, so blocks and threads change no result.
 constexpr int block = 16;
 
-template <bool Damped>
-void first_half_block(State& state, long i0, int count, double dt, double damping) {
-  BodyArrays& b = state.bodies;
+// a block's bodies by component, (component, lane), as both halves read them.
+struct BodyBlock {
   alignas(64) double x[3][block], v[3][block], l[3][block], f[3][block], t[3][block];
   alignas(64) double w[3][block], q[4][block], inverse_inertia[3][block], h_over_m[block];
-  alignas(64) double q_out[4][block], r[3][3][block];
-  alignas(64) long beyond[block];
+};
+
+void load_block(const BodyArrays& b, long i0, int count, double dt, BodyBlock& k) {
   for (int j = 0; j < count; ++j) {
     const long i = i0 + j;
     for (int c = 0; c < 3; ++c) {
-      x[c][j] = b.position[i][c];
-      v[c][j] = b.velocity[i][c];
-      l[c][j] = b.angular_momentum[i][c];
-      f[c][j] = b.force[i][c];
-      t[c][j] = b.torque[i][c];
-      w[c][j] = b.angular_velocity[i][c];
-      inverse_inertia[c][j] = 1 / b.inertia[i][c];
+      k.x[c][j] = b.position[i][c];
+      k.v[c][j] = b.velocity[i][c];
+      k.l[c][j] = b.angular_momentum[i][c];
+      k.f[c][j] = b.force[i][c];
+      k.t[c][j] = b.torque[i][c];
+      k.w[c][j] = b.angular_velocity[i][c];
+      k.inverse_inertia[c][j] = 1 / b.inertia[i][c];
     }
     const Quat& o = b.orientation[i];
-    q[0][j] = o.w();
-    q[1][j] = o.x();
-    q[2][j] = o.y();
-    q[3][j] = o.z();
-    h_over_m[j] = 0.5 * dt / b.mass[i];
+    k.q[0][j] = o.w();
+    k.q[1][j] = o.x();
+    k.q[2][j] = o.y();
+    k.q[3][j] = o.z();
+    k.h_over_m[j] = 0.5 * dt / b.mass[i];
   }
+}
+
+// the kick by h = dt/2 of lane j's velocity and angular momentum.
+template <bool Damped>
+inline void kick(BodyBlock& k, int j, double h, double damping) {
+  for (int c = 0; c < 3; ++c) {
+    k.v[c][j] += k.h_over_m[j] * (Damped ? damped(k.f[c][j], k.v[c][j], damping) : k.f[c][j]);
+    k.l[c][j] += h * (Damped ? damped(k.t[c][j], k.w[c][j], damping) : k.t[c][j]);
+  }
+}
+
+template <bool Damped>
+void first_half_block(State& state, long i0, int count, double dt, double damping) {
+  BodyArrays& b = state.bodies;
+  BodyBlock k;
+  auto &x = k.x, &v = k.v, &l = k.l, &w = k.w, &inverse_inertia = k.inverse_inertia;
+  auto& q = k.q;
+  alignas(64) double q_out[4][block], r[3][3][block];
+  alignas(64) long beyond[block];
+  load_block(b, i0, count, dt, k);
   const double h = 0.5 * dt;
 #pragma omp simd
   for (int j = 0; j < count; ++j) {
-    for (int c = 0; c < 3; ++c) {
-      v[c][j] += h_over_m[j] * (Damped ? damped(f[c][j], v[c][j], damping) : f[c][j]);
-      l[c][j] += h * (Damped ? damped(t[c][j], w[c][j], damping) : t[c][j]);
-      x[c][j] += dt * v[c][j];
-    }
+    kick<Damped>(k, j, h, damping);
+    for (int c = 0; c < 3; ++c) x[c][j] += dt * v[c][j];
     const double l0 = l[0][j], l1 = l[1][j], l2 = l[2][j];
     const double qw = q[0][j], qx = q[1][j], qy = q[2][j], qz = q[3][j];
     const double scale = 0.5 * dt * inverse_inertia[0][j];  // phi / |L|
@@ -260,32 +277,14 @@ void first_half(State& state, double dt, double damping) {
 // the second half in blocks, as the first.
 template <bool Damped>
 void second_half_block(BodyArrays& b, long i0, int count, double dt, double damping) {
-  alignas(64) double v[3][block], l[3][block], f[3][block], t[3][block], w[3][block];
-  alignas(64) double q[4][block], inverse_inertia[3][block], h_over_m[block];
-  for (int j = 0; j < count; ++j) {
-    const long i = i0 + j;
-    for (int c = 0; c < 3; ++c) {
-      v[c][j] = b.velocity[i][c];
-      l[c][j] = b.angular_momentum[i][c];
-      f[c][j] = b.force[i][c];
-      t[c][j] = b.torque[i][c];
-      w[c][j] = b.angular_velocity[i][c];
-      inverse_inertia[c][j] = 1 / b.inertia[i][c];
-    }
-    const Quat& o = b.orientation[i];
-    q[0][j] = o.w();
-    q[1][j] = o.x();
-    q[2][j] = o.y();
-    q[3][j] = o.z();
-    h_over_m[j] = 0.5 * dt / b.mass[i];
-  }
+  BodyBlock k;
+  auto &v = k.v, &l = k.l, &w = k.w, &inverse_inertia = k.inverse_inertia;
+  auto& q = k.q;
+  load_block(b, i0, count, dt, k);
   const double h = 0.5 * dt;
 #pragma omp simd
   for (int j = 0; j < count; ++j) {
-    for (int c = 0; c < 3; ++c) {
-      v[c][j] += h_over_m[j] * (Damped ? damped(f[c][j], v[c][j], damping) : f[c][j]);
-      l[c][j] += h * (Damped ? damped(t[c][j], w[c][j], damping) : t[c][j]);
-    }
+    kick<Damped>(k, j, h, damping);
     const double W = q[0][j], X = q[1][j], Y = q[2][j], Z = q[3][j];
     const double r[3][3] = {{1 - 2 * (Y * Y + Z * Z), 2 * (X * Y - W * Z), 2 * (X * Z + W * Y)},
                             {2 * (X * Y + W * Z), 1 - 2 * (X * X + Z * Z), 2 * (Y * Z - W * X)},
