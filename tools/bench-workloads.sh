@@ -35,6 +35,8 @@
 #   --jobs N             build jobs (all cores)
 # bench/results.csv: date,commit,machine,workload,code,threads,spheres,steps,dt_s,wall_s,
 # ns_per_sphere_step (commit gets "-dirty" when tracked files differ from it).
+# after the tables it prints issue 4's targets against this run's figures, met or not (linear
+# in N is read as: the cost per sphere-step at the largest size within 20 % of the smallest).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -348,6 +350,43 @@ if [ ${#scaling[@]} -gt 0 ]; then
   done
 fi
 echo "$(uname -n), $(nproc) cores; lammps-mpi: threads = mpi ranks"
+
+# ---- the issue's targets against this run's figures ---------------------------------------
+ns_of() {  # workload code threads -> ns, or empty
+  for r in "${rows[@]}"; do
+    read -r wl code th _ _ _ _ ns _ <<< "$r"
+    if [ "$wl" = "$1" ] && [ "$code" = "$2" ] && [ "$th" = "$3" ]; then
+      echo "$ns"
+      return 0
+    fi
+  done
+  return 0
+}
+target() {  # text measured-figure verdict-expression (awk, on x)
+  [ -n "$2" ] || return 0
+  printf "  %-56s %10s  %s\n" "$1" "$2" \
+    "$(awk -v x="$2" "BEGIN{print ($3) ? \"met\" : \"not met\"}")"
+}
+echo
+echo "targets (the full paper test, <= 3 min on 2 threads, is timed by tools/run-paper-test.sh):"
+f1="$(ns_of flow-L44-H15-a40 talus 1)"; f2="$(ns_of flow-L44-H15-a40 talus 2)"
+b1="$(ns_of box talus 1)"; l1="$(ns_of box lammps 1)"; y1="$(ns_of box yade 1)"
+ratio() {  # a / b, or empty when either is missing
+  if [ -n "$1" ] && [ -n "$2" ]; then awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a / b}'; fi
+  return 0
+}
+target "flow, ns per sphere-step, 1 thread (<= 20)" "$f1" "x <= 20"
+target "flow, speed-up on 2 threads (>= 1.8)" "$(ratio "$f1" "$f2")" "x >= 1.8"
+target "box, LAMMPS / talus, 1 thread (>= 2)" "$(ratio "$l1" "$b1")" "x >= 2"
+target "box, YADE / talus, 1 thread (>= 100)" "$(ratio "$y1" "$b1")" "x >= 100"
+if [ ${#scaling[@]} -gt 1 ]; then
+  read -r n0 ns0 rss0 <<< "${scaling[0]}"
+  read -r nl nsl rssl <<< "${scaling[${#scaling[@]}-1]}"
+  target "scaling, cost per sphere-step at $nl / at $n0 (<= 1.2)" "$(ratio "$nsl" "$ns0")" "x <= 1.2"
+  target "scaling, RSS growth, bytes per sphere (<= 1024)" \
+    "$(awk -v a="$rssl" -v b="$rss0" -v n="$nl" -v m="$n0" 'BEGIN{printf "%.0f", (a - b) * 1024 / (n - m)}')" \
+    "x <= 1024"
+fi
 
 if [ "$append" = 1 ]; then
   csv=bench/results.csv
