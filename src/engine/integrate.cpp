@@ -262,18 +262,6 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
   }
 }
 
-template <bool Damped>
-void first_half(State& state, double dt, double damping) {
-  const long n = static_cast<long>(state.bodies.size());
-  const long blocks = (n + block - 1) / block;
-#pragma omp parallel for schedule(static)
-  for (long k = 0; k < blocks; ++k) {
-    const long i0 = k * block;
-    first_half_block<Damped>(state, i0, static_cast<int>(std::min<long>(block, n - i0)), dt,
-                             damping);
-  }
-}
-
 // the second half in blocks, as the first.
 template <bool Damped>
 void second_half_block(BodyArrays& b, long i0, int count, double dt, double damping) {
@@ -304,16 +292,29 @@ void second_half_block(BodyArrays& b, long i0, int count, double dt, double damp
   }
 }
 
-template <bool Damped>
-void second_half(State& state, double dt, double damping) {
-  const long n = static_cast<long>(state.bodies.size());
+// whole blocks of bodies in parallel, in order; every body's arithmetic is its own, so the
+// split changes no result.
+template <class Block>
+void over_blocks(long n, const Block& run_block) {
   const long blocks = (n + block - 1) / block;
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < blocks; ++k) {
     const long i0 = k * block;
-    second_half_block<Damped>(state.bodies, i0, static_cast<int>(std::min<long>(block, n - i0)), dt,
-                              damping);
+    run_block(i0, static_cast<int>(std::min<long>(block, n - i0)));
   }
+}
+
+template <bool Damped>
+void first_half(State& state, double dt, double damping) {
+  over_blocks(static_cast<long>(state.bodies.size()),
+              [&](long i0, int count) { first_half_block<Damped>(state, i0, count, dt, damping); });
+}
+
+template <bool Damped>
+void second_half(State& state, double dt, double damping) {
+  over_blocks(static_cast<long>(state.bodies.size()), [&](long i0, int count) {
+    second_half_block<Damped>(state.bodies, i0, count, dt, damping);
+  });
 }
 
 }  // namespace
