@@ -33,6 +33,8 @@ void set_pair_constants(State& state, const LawConstants& law) {
     p.normal_damping[k] = c.normal_damping;
   }
   WallPairs& w = state.wall_pairs;
+  w.frames.clear();
+  for (const Wall& wall : state.walls) w.frames.push_back(wall_frame(wall));
   w.normal_stiffness.resize(w.size());
   w.normal_damping.resize(w.size());
   for (size_t k = 0; k < w.size(); ++k) {
@@ -53,38 +55,6 @@ inline void cross(const double a[3], const double b[3], double out[3]) {
   out[1] = a[2] * b[0] - a[0] * b[2];
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
-
-// the wall data a kernel needs, once per call (walls are few): no normalise, division or tan
-// per pair.
-struct WallFrame {
-  Vec3 origin, u, v, normal;
-  double inverse_u2, inverse_v2;  // unit: 1/m^2
-  double friction;                // tan(phi_wall)
-};
-
-std::vector<WallFrame> wall_frames(const std::vector<Wall>& walls) {
-  std::vector<WallFrame> out;
-  out.reserve(walls.size());
-  for (const Wall& w : walls)
-    out.push_back({w.origin, w.edge_u, w.edge_v, w.normal(), 1 / w.edge_u.squaredNorm(),
-                   1 / w.edge_v.squaredNorm(),
-                   std::tan(w.material.friction_deg * std::numbers::pi / 180)});
-  return out;
-}
-
-// closest_point() of wall.h over components, with the reciprocals taken once.
-inline void closest_point(const WallFrame& w, const double x[3], double out[3]) {
-  const double d[3] = {x[0] - w.origin[0], x[1] - w.origin[1], x[2] - w.origin[2]};
-  const double s =
-      std::clamp((d[0] * w.u[0] + d[1] * w.u[1] + d[2] * w.u[2]) * w.inverse_u2, 0.0, 1.0);
-  const double t =
-      std::clamp((d[0] * w.v[0] + d[1] * w.v[1] + d[2] * w.v[2]) * w.inverse_v2, 0.0, 1.0);
-  for (int c = 0; c < 3; ++c) out[c] = w.origin[c] + s * w.u[c] + t * w.v[c];
-}
-
-}  // namespace
-
-namespace {
 
 // pairs go through the law in blocks, as bodies through the integrator: the inputs of a block
 // are copied into arrays by component, the law runs in one vectorised loop over the block
@@ -121,10 +91,7 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
   for (int j = 0; j < count; ++j) {
     const double d[3] = {xb[0][j] - xa[0][j], xb[1][j] - xa[1][j], xb[2][j] - xa[2][j]};
     const double reach = ra[j] + rb[j];
-    const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    // apart: the spring is forgotten, a new touch starts from zero.
-    const bool apart = dist2 >= reach * reach;
-    const double dist = std::sqrt(dist2);
+    const double dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     const double inverse = 1 / dist;
     const double n[3] = {d[0] * inverse, d[1] * inverse, d[2] * inverse};
     const double overlap = reach - dist;
@@ -150,10 +117,10 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
     const double tb[3] = {arm_b[1] * f[2] - arm_b[2] * f[1], arm_b[2] * f[0] - arm_b[0] * f[2],
                           arm_b[0] * f[1] - arm_b[1] * f[0]};
     for (int c = 0; c < 3; ++c) {
-      force[c][j] = apart ? 0.0 : f[c];
-      spring[c][j] = apart ? 0.0 : sp[c];
-      torque_a[c][j] = apart ? 0.0 : ta[c];
-      torque_b[c][j] = apart ? 0.0 : tb[c];
+      force[c][j] = f[c];
+      spring[c][j] = sp[c];
+      torque_a[c][j] = ta[c];
+      torque_b[c][j] = tb[c];
     }
   }
   for (int j = 0; j < count; ++j) {
@@ -236,12 +203,11 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
   const SphereArrays& s = state.spheres;
   const std::vector<Vec3>& omega = state.bodies.angular_velocity;
   WallPairs& p = state.wall_pairs;
-  const std::vector<WallFrame> frames = wall_frames(state.walls);
   const long m = static_cast<long>(p.size());
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < m; ++k) {
     const Index b = p.sphere[k];
-    const WallFrame& wall = frames[p.wall[k]];
+    const WallFrame& wall = p.frames[p.wall[k]];
     const double* x = s.position[b].data();
     double touch[3];
     closest_point(wall, x, touch);

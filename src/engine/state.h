@@ -68,6 +68,7 @@ struct WallPairs {
   std::vector<double> normal_stiffness;  // unit: N/m, k_n, set after each build
   std::vector<double> normal_damping;    // unit: kg/s, gamma_n, set after each build
   std::vector<Index> sphere_begin;       // per sphere s: [sphere_begin[s], sphere_begin[s+1])
+  std::vector<WallFrame> frames;         // per wall, set after each build
   size_t size() const { return sphere.size(); }
 };
 

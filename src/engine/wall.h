@@ -2,6 +2,8 @@
 // a fixed wall: one plane bounded to a rectangle (face, edge and corner contact), with its own
 // material and, optionally, force-sensor bins along one of its edges.
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string>
 
 #include "engine/vec.h"
@@ -33,6 +35,34 @@ inline Vec3 closest_point(const Wall& wall, const Vec3& x) {
   const double s = std::clamp(d.dot(wall.edge_u) / lu, 0.0, 1.0);
   const double t = std::clamp(d.dot(wall.edge_v) / lv, 0.0, 1.0);
   return wall.origin + s * wall.edge_u + t * wall.edge_v;
+}
+
+// what the contact kernel needs of a wall, set once per neighbour build (walls change only
+// then): no normalise, division or tan per wall pair and step.
+struct WallFrame {
+  Vec3 origin, u, v, normal;
+  double inverse_u2, inverse_v2;  // unit: 1/m^2
+  double friction;                // tan(phi_wall)
+};
+
+inline WallFrame wall_frame(const Wall& w) {
+  return {w.origin,
+          w.edge_u,
+          w.edge_v,
+          w.normal(),
+          1 / w.edge_u.squaredNorm(),
+          1 / w.edge_v.squaredNorm(),
+          std::tan(w.material.friction_deg * std::numbers::pi / 180)};
+}
+
+// closest_point() over components with the frame's reciprocals, for the kernel.
+inline void closest_point(const WallFrame& w, const double x[3], double out[3]) {
+  const double d[3] = {x[0] - w.origin[0], x[1] - w.origin[1], x[2] - w.origin[2]};
+  const double s =
+      std::clamp((d[0] * w.u[0] + d[1] * w.u[1] + d[2] * w.u[2]) * w.inverse_u2, 0.0, 1.0);
+  const double t =
+      std::clamp((d[0] * w.v[0] + d[1] * w.v[1] + d[2] * w.v[2]) * w.inverse_v2, 0.0, 1.0);
+  for (int c = 0; c < 3; ++c) out[c] = w.origin[c] + s * w.u[c] + t * w.v[c];
 }
 
 // the sensor bin that a contact point falls in, or -1 when outside every bin.
