@@ -7,6 +7,16 @@
 
 namespace talus {
 
+namespace {
+
+// in_domain() of model.h over components and without branches (& not &&), for the vectoriser.
+inline bool inside_box(const double x[3], const double lo[3], const double hi[3]) {
+  return (x[0] >= lo[0]) & (x[1] >= lo[1]) & (x[2] >= lo[2]) & (x[0] <= hi[0]) & (x[1] <= hi[1]) &
+         (x[2] <= hi[2]);
+}
+
+}  // namespace
+
 bool neighbours_need_refresh(const State& state, const Model& model) {
   if (state.neighbours_stale) return true;
   const auto& s = state.spheres;
@@ -22,10 +32,7 @@ bool neighbours_need_refresh(const State& state, const Model& model) {
   for (long i = 0; i < n; ++i) {
     const double* p = x + 3 * i;
     const double* q = built + 3 * i;
-    const bool was_inside = (q[0] >= lo[0]) & (q[1] >= lo[1]) & (q[2] >= lo[2]) & (q[0] <= hi[0]) &
-                            (q[1] <= hi[1]) & (q[2] <= hi[2]);
-    const bool inside = (p[0] >= lo[0]) & (p[1] >= lo[1]) & (p[2] >= lo[2]) & (p[0] <= hi[0]) &
-                        (p[1] <= hi[1]) & (p[2] <= hi[2]);
+    const bool was_inside = inside_box(q, lo, hi), inside = inside_box(p, lo, hi);
     const double d0 = p[0] - q[0], d1 = p[1] - q[1], d2 = p[2] - q[2];
     // a sphere outside the domain at the build counts only when it comes back in.
     moved |= was_inside ? (d0 * d0 + d1 * d1 + d2 * d2 > limit2) : inside;
