@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -27,7 +28,17 @@ Outcome talus(const std::string& arguments) {
   return {WEXITSTATUS(status), output};
 }
 
-const fs::path work = fs::temp_directory_path() / "talus-bad-input";
+// a folder of the running test's own: under ctest -j, cases run side by side and a shared
+// case.toml would be overwritten under another case's feet.
+fs::path work_folder() {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(test->test_suite_name()) + "." + test->name();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  const fs::path folder = fs::temp_directory_path() / "talus-bad-input" / name;
+  fs::create_directories(folder);
+  return folder;
+}
 
 struct BadScenario {
   const char* text;
@@ -80,6 +91,7 @@ const BadScenario bad_scenarios[] = {
 class BadScenarioFile : public ::testing::TestWithParam<BadScenario> {};
 
 TEST_P(BadScenarioFile, IsRefusedNamingTheKeyAndWritesNothing) {
+  const fs::path work = work_folder();
   fs::create_directories(work);
   const fs::path file = work / "case.toml";
   std::ofstream(file) << GetParam().text;
@@ -110,6 +122,7 @@ const BadCommand bad_commands[] = {
 class BadCommandLine : public ::testing::TestWithParam<BadCommand> {};
 
 TEST_P(BadCommandLine, IsRefusedNamingTheFlagOrKey) {
+  const fs::path work = work_folder();
   fs::create_directories(work);
   const fs::path file = work / "good.toml";
   std::ofstream(file) << "[sample]\nlength = 0.1\n";
@@ -125,6 +138,7 @@ TEST_P(BadCommandLine, IsRefusedNamingTheFlagOrKey) {
 INSTANTIATE_TEST_SUITE_P(Cases, BadCommandLine, ::testing::ValuesIn(bad_commands));
 
 TEST(BadOutputFolder, ForeignFolderIsRefusedEvenWithForce) {
+  const fs::path work = work_folder();
   const fs::path out = work / "foreign";
   fs::create_directories(out);
   std::ofstream(out / "thesis.tex") << "mine";
@@ -137,6 +151,7 @@ TEST(BadOutputFolder, ForeignFolderIsRefusedEvenWithForce) {
 }
 
 TEST(BadOutputFolder, UnwritableFolderIsRefused) {
+  const fs::path work = work_folder();
   std::ofstream(work / "good.toml") << "[sample]\nlength = 0.1\n";
   const Outcome r = talus("run " + (work / "good.toml").string() + " --out /proc/talus-out");
   EXPECT_EQ(r.exit_code, 2);
@@ -144,6 +159,7 @@ TEST(BadOutputFolder, UnwritableFolderIsRefused) {
 }
 
 TEST(BadOutputFolder, MissingScenarioFileIsNamed) {
+  const fs::path work = work_folder();
   const Outcome r =
       talus("run " + (work / "absent.toml").string() + " --out " + (work / "o").string());
   EXPECT_EQ(r.exit_code, 2);
@@ -155,6 +171,7 @@ TEST(BadOutputFolder, MissingScenarioFileIsNamed) {
 namespace {
 
 TEST(DivergenceGuard, StopsWithExitCode3NamingTheBodyAndASafeStep) {
+  const fs::path work = work_folder();
   // grains a million times softer: overlaps grow far beyond a fifth of a radius while settling.
   fs::create_directories(work);
   std::ofstream(work / "soft.toml")
