@@ -48,6 +48,7 @@ add_library(talus_engine
   src/engine/gather.cpp
   src/engine/integrate.cpp
   src/engine/sensors.cpp
+  src/engine/spatial_sort.cpp
   src/engine/time_step.cpp
   src/engine/world.cpp)
 target_include_directories(talus_engine PUBLIC src)

@@ -60,7 +60,8 @@ Model box_model(int tx = 1, int ty = 1) {
   m.contact.tangential_ratio = kt_over_kn;
   m.contact.damping_mass = DampingMass::body;  // a sphere's body is itself
   m.shapes = {sphere_template()};
-  m.skin = 0.001;  // the flume runs' default; lammps and yade get the same 1 mm
+  m.skin = 0.001;          // the flume runs' default; lammps and yade get the same 1 mm
+  m.sort_interval = 1000;  // the flume runs' default: the timed steps begin with a sort
   const double margin = 0.05;
   m.domain_lower = Vec3(-margin, -margin, -margin);
   m.domain_upper = Vec3(tx * box_x + margin, ty * box_y + margin, box_z + margin);

@@ -18,8 +18,8 @@ Divergence check_divergence(const State& state, double overlap_limit) {
   for (size_t i = 0; i < b.size(); ++i) {
     if (!finite(b.position[i]) || !finite(b.velocity[i]) || !finite(b.angular_momentum[i])) {
       d.found = true;
-      d.body = static_cast<Index>(i);
-      d.what = "body " + std::to_string(i) + " has a non-finite position or velocity";
+      d.body = b.id[i];
+      d.what = "body " + std::to_string(b.id[i]) + " has a non-finite position or velocity";
       return d;
     }
   }
@@ -31,10 +31,10 @@ Divergence check_divergence(const State& state, double overlap_limit) {
     const double ratio = overlap / std::min(s.radius[a], s.radius[c]);
     if (ratio > overlap_limit && ratio > d.overlap_ratio) {
       d.found = true;
-      d.body = s.body[a];
+      d.body = b.id[s.body[a]];
       d.overlap_ratio = ratio;
       std::ostringstream what;
-      what << "body " << s.body[a] << " overlaps body " << s.body[c] << " by "
+      what << "body " << b.id[s.body[a]] << " overlaps body " << b.id[s.body[c]] << " by "
            << std::lround(100 * ratio) << " % of the smaller radius (limit "
            << std::lround(100 * overlap_limit) << " %)";
       d.what = what.str();

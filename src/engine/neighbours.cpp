@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace talus {
 
@@ -101,7 +102,7 @@ Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double 
   return g;
 }
 
-// partners b > a of sphere a, ascending.
+// partners of sphere a with a larger stable id, by storage index.
 void collect_partners(const Grid& g, const SphereArrays& s, Index a, double skin,
                       std::vector<Index>& out) {
   out.clear();
@@ -113,7 +114,8 @@ void collect_partners(const Grid& g, const SphereArrays& s, Index a, double skin
         const int c = (z * g.ny + y) * g.nx + x;
         for (Index k = g.cell_begin[c]; k < g.cell_begin[c + 1]; ++k) {
           const Index b = g.members[k];
-          if (b <= a || s.body[b] == s.body[a]) continue;  // one clump's members never touch
+          // one clump's members never touch.
+          if (s.id[b] <= s.id[a] || s.body[b] == s.body[a]) continue;
           const double reach = s.radius[a] + s.radius[b] + skin;
           if ((s.position[b] - s.position[a]).squaredNorm() < reach * reach) out.push_back(b);
         }
@@ -217,9 +219,19 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
   state.wall_pairs = std::move(fresh);
 }
 
-// each sphere's slots in ContactLoads, in the gather's order: incoming pairs, outgoing, walls.
+// pairs from..to of `list` by the stable id of their other sphere: the gather's order. after a
+// spatial sort, storage order and id order differ.
+void sort_by_partner_id(std::vector<Index>& list, size_t from, size_t to,
+                        const std::vector<Index>& partner, const std::vector<Index>& id) {
+  std::sort(list.begin() + from, list.begin() + to,
+            [&](Index x, Index y) { return id[partner[x]] < id[partner[y]]; });
+}
+
+// each sphere's slots in ContactLoads, in the gather's order: incoming pairs, outgoing, walls,
+// each by the partner's id.
 void assign_load_slots(State& state) {
   const Index n = static_cast<Index>(state.spheres.size());
+  const std::vector<Index>& id = state.spheres.id;
   SpherePairs& p = state.pairs;
   WallPairs& w = state.wall_pairs;
   ContactLoads& loads = state.loads;
@@ -232,13 +244,25 @@ void assign_load_slots(State& state) {
   p.slot_a.resize(p.size());
   p.slot_b.resize(p.size());
   w.slot.resize(w.size());
+  std::vector<Index> outgoing;
   for (Index s = 0; s < n; ++s) {
     Index next = loads.begin[s];
+    sort_by_partner_id(p.incoming, p.incoming_begin[s], p.incoming_begin[s + 1], p.a, id);
     for (Index q = p.incoming_begin[s]; q < p.incoming_begin[s + 1]; ++q)
       p.slot_b[p.incoming[q]] = next++;
-    for (Index k = p.outgoing_begin[s]; k < p.outgoing_begin[s + 1]; ++k) p.slot_a[k] = next++;
+    outgoing.resize(p.outgoing_begin[s + 1] - p.outgoing_begin[s]);
+    std::iota(outgoing.begin(), outgoing.end(), p.outgoing_begin[s]);
+    sort_by_partner_id(outgoing, 0, outgoing.size(), p.b, id);
+    for (Index k : outgoing) p.slot_a[k] = next++;
     for (Index k = w.sphere_begin[s]; k < w.sphere_begin[s + 1]; ++k) w.slot[k] = next++;
   }
+  // the sensors sum wall pairs by (sphere id, wall).
+  w.by_id.resize(w.size());
+  std::iota(w.by_id.begin(), w.by_id.end(), Index{0});
+  std::sort(w.by_id.begin(), w.by_id.end(), [&](Index x, Index y) {
+    return id[w.sphere[x]] != id[w.sphere[y]] ? id[w.sphere[x]] < id[w.sphere[y]]
+                                              : w.wall[x] < w.wall[y];
+  });
   loads.force.assign(loads.begin[n], Vec3::Zero());
   loads.torque.assign(loads.begin[n], Vec3::Zero());
 }

@@ -1,5 +1,7 @@
 #include "engine/sensors.h"
 
+#include "engine/spatial_sort.h"
+
 namespace talus {
 
 void SensorSums::reset(const std::vector<Wall>& walls) {
@@ -11,7 +13,7 @@ void SensorSums::reset(const std::vector<Wall>& walls) {
 
 void accumulate_sensors(const State& state, SensorSums& sums) {
   const WallPairs& p = state.wall_pairs;
-  for (size_t k = 0; k < p.size(); ++k) {
+  for (const Index k : p.by_id) {
     const Vec3& force = p.force[k];
     if (force.x() == 0 && force.y() == 0 && force.z() == 0) continue;
     const Wall& wall = state.walls[p.wall[k]];
@@ -25,7 +27,7 @@ void accumulate_sensors(const State& state, SensorSums& sums) {
 KineticEnergy kinetic_energy(const State& state) {
   const BodyArrays& b = state.bodies;
   KineticEnergy e;
-  for (size_t i = 0; i < b.size(); ++i) {
+  for (const Index i : index_by_id(b.id)) {
     e.translational += 0.5 * b.mass[i] * b.velocity[i].squaredNorm();
     e.rotational += 0.5 * b.angular_velocity[i].dot(b.angular_momentum[i]);
   }

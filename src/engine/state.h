@@ -1,7 +1,8 @@
 #pragma once
-// the mutable arrays of a simulation (mujoco's mjData), structure of arrays. a body's storage
-// index is its stable id today (no spatial sort yet); members of a body are contiguous.
-// every sum over bodies or contacts runs in id order, so results do not depend on threads.
+// the mutable arrays of a simulation (mujoco's mjData), structure of arrays. bodies have a
+// stable id (the order they were added in) apart from their storage index, which a spatial
+// sort changes; members of a body are contiguous. every sum over bodies or contacts runs in
+// id order, so results depend neither on threads nor on the storage order.
 #include <cstdint>
 #include <vector>
 
@@ -13,6 +14,7 @@ namespace talus {
 using Index = std::uint32_t;
 
 struct BodyArrays {                    // shape: (n_bodies)
+  std::vector<Index> id;               // stable id: the body's index when it was added
   std::vector<Vec3> position;          // unit: m, centre of mass
   std::vector<Vec3> velocity;          // unit: m/s
   std::vector<Quat> orientation;       // body (principal) frame -> flume frame
@@ -29,7 +31,16 @@ struct BodyArrays {                    // shape: (n_bodies)
   size_t size() const { return mass.size(); }
 };
 
-struct SphereArrays {  // shape: (n_spheres)
+// every per-body array, for code that treats them all alike (the sort, the checkpoint).
+template <class Bodies, class F>
+void for_each_body_array(Bodies& b, F&& f) {
+  f(b.id), f(b.position), f(b.velocity), f(b.orientation), f(b.angular_momentum);
+  f(b.angular_velocity), f(b.force), f(b.torque), f(b.mass), f(b.inertia), f(b.diameter);
+  f(b.shape), f(b.first_sphere), f(b.sphere_count);
+}
+
+struct SphereArrays {     // shape: (n_spheres)
+  std::vector<Index> id;  // stable id: the sphere's index when it was added
   std::vector<Index> body;
   std::vector<Vec3> offset;             // unit: m, from the body centre, body frame
   std::vector<double> radius;           // unit: m
@@ -43,7 +54,15 @@ struct SphereArrays {  // shape: (n_spheres)
   size_t size() const { return radius.size(); }
 };
 
-// candidate sphere pairs a < b within r_a + r_b + skin at the last build, sorted by (a, b).
+// every per-sphere array, as for_each_body_array.
+template <class Spheres, class F>
+void for_each_sphere_array(Spheres& s, F&& f) {
+  f(s.id), f(s.body), f(s.offset), f(s.radius), f(s.stiffness), f(s.damping_mass);
+  f(s.position), f(s.velocity), f(s.force), f(s.torque), f(s.position_at_build);
+}
+
+// candidate sphere pairs within r_a + r_b + skin at the last build, sorted by storage (a, b);
+// a is the sphere with the smaller stable id, so a pair keeps its sense across sorts.
 struct SpherePairs {
   std::vector<Index> a, b;
   std::vector<Vec3> spring;  // unit: N, tangential spring force on b, carried across builds
@@ -53,12 +72,13 @@ struct SpherePairs {
   std::vector<double> normal_stiffness;  // unit: N/m, k_n
   std::vector<double> normal_damping;    // unit: kg/s, gamma_n
   // per sphere s: pairs with a == s are [outgoing_begin[s], outgoing_begin[s+1]);
-  // pairs with b == s are incoming[incoming_begin[s] .. incoming_begin[s+1]), in order of a.
+  // pairs with b == s are incoming[incoming_begin[s] .. incoming_begin[s+1]), by storage a.
   std::vector<Index> outgoing_begin, incoming_begin, incoming;
   size_t size() const { return a.size(); }
 };
 
-// candidate sphere-wall pairs within r + skin at the last build, sorted by (sphere, wall).
+// candidate sphere-wall pairs within r + skin at the last build, sorted by storage (sphere,
+// wall).
 struct WallPairs {
   std::vector<Index> sphere, wall;
   std::vector<Vec3> spring;              // unit: N, on the sphere
@@ -69,11 +89,12 @@ struct WallPairs {
   std::vector<double> normal_damping;    // unit: kg/s, gamma_n, set after each build
   std::vector<Index> sphere_begin;       // per sphere s: [sphere_begin[s], sphere_begin[s+1])
   std::vector<WallFrame> frames;         // per wall, set after each build
+  std::vector<Index> by_id;              // the pairs in (sphere id, wall) order, for sums
   size_t size() const { return sphere.size(); }
 };
 
 // what each sphere receives from its contacts, one slot a contact, in the order the gather
-// sums them: pairs where it is b (by a), pairs where it is a (by b), then its walls. the
+// sums them: pairs where it is b (by a's id), pairs where it is a (by b's id), then its walls. the
 // kernels store into the slots and the gather reads each sphere's slots in sequence: scattered
 // stores in the kernels cost less than the scattered loads of a gather over pair indices.
 struct ContactLoads {

@@ -8,13 +8,14 @@
 #include "engine/gather.h"
 #include "engine/integrate.h"
 #include "engine/neighbours.h"
+#include "engine/spatial_sort.h"
 
 namespace talus {
 namespace {
 
 class StageTimer {
  public:
-  StageTimer(std::array<double, 5>& seconds, Stage stage)
+  StageTimer(std::array<double, stage_names.size()>& seconds, Stage stage)
       : seconds_(seconds), stage_(stage), start_(std::chrono::steady_clock::now()) {}
   ~StageTimer() {
     seconds_[static_cast<int>(stage_)] +=
@@ -22,7 +23,7 @@ class StageTimer {
   }
 
  private:
-  std::array<double, 5>& seconds_;
+  std::array<double, stage_names.size()>& seconds_;
   Stage stage_;
   std::chrono::steady_clock::time_point start_;
 };
@@ -50,6 +51,7 @@ Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) 
   const double mass = rho * shape.volume * d3;
   const Vec3 inertia = rho * shape.inertia_per_density * d5;
   const Quat q = pose.orientation.normalized();
+  append(b.id, id);
   append(b.position, pose.position);
   append(b.velocity, pose.velocity);
   append(b.orientation, q);
@@ -68,6 +70,7 @@ Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) 
   for (size_t k = 0; k < shape.member_radius.size(); ++k) {
     const double r = shape.member_radius[k] * diameter;
     const Vec3 offset = shape.member_offset[k] * diameter;
+    append(s.id, static_cast<Index>(s.size()));
     append(s.body, id);
     append(s.offset, offset);
     append(s.radius, r);
@@ -124,6 +127,10 @@ void World::compute_forces() {
 
 void World::step() {
   if (!(dt_ > 0)) throw std::logic_error("time step not set");
+  if (sort_due(state_, model_)) {
+    StageTimer timer(stage_seconds_, Stage::sort);
+    reorder_bodies(state_, spatial_order(state_, model_));
+  }
   if (!forces_current_) {
     // forces of the initial state, without advancing springs: a zero-dt contact pass.
     const double dt = dt_;

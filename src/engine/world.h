@@ -1,7 +1,8 @@
 #pragma once
 // a simulation: the model, the state, and the step as a fixed list of named, timed stages:
-//   integrate (first half) -> refresh neighbours (if a member moved > skin/2) -> contacts ->
-//   gather -> integrate (second half) -> sensors
+//   spatial sort (every Model::sort_interval steps) -> integrate (first half) ->
+//   refresh neighbours (if a member moved > skin/2) -> contacts -> gather ->
+//   integrate (second half) -> sensors
 // output triggers belong to the caller (the runner), which steps the world.
 #include <array>
 #include <string_view>
@@ -13,9 +14,9 @@
 
 namespace talus {
 
-enum class Stage { integrate, neighbours, contacts, gather, sensors, count };
-constexpr std::array<std::string_view, 5> stage_names{"integrate", "neighbours", "contacts",
-                                                      "gather", "sensors"};
+enum class Stage { sort, integrate, neighbours, contacts, gather, sensors, count };
+constexpr std::array<std::string_view, 6> stage_names{"sort",     "integrate", "neighbours",
+                                                      "contacts", "gather",    "sensors"};
 
 struct BodyPose {
   Vec3 position{0, 0, 0};               // unit: m
@@ -48,7 +49,7 @@ class World {
   double time_step() const { return dt_; }
   const LawConstants& law() const { return law_; }
   // wall-clock seconds spent in each stage since construction.
-  const std::array<double, 5>& stage_seconds() const { return stage_seconds_; }
+  const std::array<double, stage_names.size()>& stage_seconds() const { return stage_seconds_; }
 
  private:
   Model model_;
@@ -58,7 +59,7 @@ class World {
   double dt_ = 1e-6;
   double numerical_damping_ = 0;
   bool forces_current_ = false;
-  std::array<double, 5> stage_seconds_{};
+  std::array<double, stage_names.size()> stage_seconds_{};
   void compute_forces();
 };
 

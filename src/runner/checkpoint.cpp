@@ -10,7 +10,7 @@ namespace talus::runner {
 namespace {
 
 constexpr char magic[8] = {'T', 'A', 'L', 'U', 'S', 'C', 'K', 'P'};
-constexpr std::uint32_t version = 1;
+constexpr std::uint32_t version = 2;  // 2: stable ids of bodies and spheres
 
 // fnv-1a, 64 bit: enough to catch truncation and flipped bytes.
 std::uint64_t checksum(const std::string& bytes) {
@@ -96,15 +96,8 @@ class Reader {
 // one list of field pointers, so that writing and reading cannot drift apart.
 template <class Io, class S>
 void state_fields(Io& io, S& s) {
-  auto& b = s.bodies;
-  io.list(b.position), io.list(b.velocity), io.list(b.orientation), io.list(b.angular_momentum);
-  io.list(b.angular_velocity), io.list(b.force), io.list(b.torque), io.list(b.mass);
-  io.list(b.inertia), io.list(b.diameter), io.list(b.shape), io.list(b.first_sphere);
-  io.list(b.sphere_count);
-  auto& p = s.spheres;
-  io.list(p.body), io.list(p.offset), io.list(p.radius), io.list(p.stiffness);
-  io.list(p.damping_mass), io.list(p.position), io.list(p.velocity), io.list(p.force);
-  io.list(p.torque), io.list(p.position_at_build);
+  for_each_body_array(s.bodies, [&](auto& v) { io.list(v); });
+  for_each_sphere_array(s.spheres, [&](auto& v) { io.list(v); });
   io.list(s.pairs.a), io.list(s.pairs.b), io.list(s.pairs.spring);
   io.list(s.wall_pairs.sphere), io.list(s.wall_pairs.wall), io.list(s.wall_pairs.spring);
 }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/divergence.h"
+#include "engine/spatial_sort.h"
 #include "engine/time_step.h"
 #include "engine/world.h"
 #include "runner/checkpoint.h"
@@ -52,8 +53,8 @@ double fastest_speed(const State& s) {
 }
 
 double momentum_x(const State& s) {
-  double p = 0;
-  for (size_t i = 0; i < s.bodies.size(); ++i) p += s.bodies.mass[i] * s.bodies.velocity[i].x();
+  double p = 0;  // in id order
+  for (const Index i : index_by_id(s.bodies.id)) p += s.bodies.mass[i] * s.bodies.velocity[i].x();
   return p;
 }
 
@@ -375,11 +376,11 @@ class FlumeRun {
       const KineticEnergy e = kinetic_energy(state);
       parts_[1]->stream() << row(t, {e.translational, e.rotational});
       if (k % window_every == 0) {
-        for (size_t i = 0; i < state.bodies.size(); ++i) {
+        for (const Index i : index_by_id(state.bodies.id)) {
           const Vec3& x = state.bodies.position[i];
           if (x.x() >= window_far && x.x() <= window_near)
-            parts_[2]->stream() << fmt::format("{:.9g},{},{:.6g},{:.6g}\n", t, i, x.z(),
-                                               state.bodies.velocity[i].x());
+            parts_[2]->stream() << fmt::format("{:.9g},{},{:.6g},{:.6g}\n", t, state.bodies.id[i],
+                                               x.z(), state.bodies.velocity[i].x());
         }
       }
       c_.peak_total = std::max(c_.peak_total, total);

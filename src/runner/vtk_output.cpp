@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <utility>
 
+#include "engine/spatial_sort.h"
 #include "runner/output_files.h"
 
 namespace talus::runner {
@@ -71,24 +72,31 @@ void write_particles_vtu(const std::filesystem::path& file, const State& state) 
   const SphereArrays& s = state.spheres;
   const BodyArrays& b = state.bodies;
   const std::size_t n = s.size();
+  // spheres in id order, so that a point keeps its index from frame to frame.
   std::vector<std::int64_t> body(n);
-  std::vector<Vec3> omega(n);
+  std::vector<double> radius(n);
+  std::vector<Vec3> position(n), velocity(n), omega(n);
   std::vector<double> orientation;
   orientation.reserve(4 * n);
-  for (std::size_t k = 0; k < n; ++k) {
-    body[k] = s.body[k];
-    omega[k] = b.angular_velocity[s.body[k]];
-    const Quat& q = b.orientation[s.body[k]];
+  const std::vector<Index> order = index_by_id(s.id);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Index k = order[j], owner = s.body[k];
+    body[j] = b.id[owner];
+    radius[j] = s.radius[k];
+    position[j] = s.position[k];
+    velocity[j] = s.velocity[k];
+    omega[j] = b.angular_velocity[owner];
+    const Quat& q = b.orientation[owner];
     orientation.insert(orientation.end(), {q.w(), q.x(), q.y(), q.z()});
   }
   AppendedArrays a;
-  a.add("radius", "Float64", 1, s.radius);
+  a.add("radius", "Float64", 1, radius);
   a.add("body_id", "Int64", 1, body);
-  a.add("velocity", "Float64", 3, flat(s.velocity));
+  a.add("velocity", "Float64", 3, flat(velocity));
   a.add("angular_velocity", "Float64", 3, flat(omega));
   a.add("orientation", "Float64", 4, orientation);
   const std::string point_data = a.take_xml();
-  a.add("Points", "Float64", 3, flat(s.position));
+  a.add("Points", "Float64", 3, flat(position));
   const std::string points = a.take_xml();
   cells_of(a, n, 1, 1);  // VTK_VERTEX
   const std::string cells = a.take_xml();

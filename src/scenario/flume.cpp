@@ -68,6 +68,7 @@ Model flume_model(const ScenarioSpec& s) {
       s.contact.damping_mass == "member" ? DampingMass::member : DampingMass::body;
   m.shapes = {s.grain.shape == "sphere" ? sphere_template() : dyad_template()};
   m.skin = s.run.skin;
+  m.sort_interval = s.run.sort_interval;
   // contacts are sought over the flume and well above it; a grain thrown out over a side or
   // the end wall flies on alone.
   const double margin = 0.05;  // m, more than a grain

@@ -69,11 +69,12 @@ struct SettlingSpec {
 };
 
 struct RunSpec {
-  double flow_time = 4.0;            // run.flow_time, s after gate removal
-  double sampling_interval = 0.001;  // run.sampling_interval, s: force means and output rows
-  double dt_factor = 0.1;            // run.dt_factor: C_dt
-  std::int64_t seed = 1;             // run.seed
-  double skin = 0.001;               // run.skin, m: verlet skin (speed only, not physics)
+  double flow_time = 4.0;             // run.flow_time, s after gate removal
+  double sampling_interval = 0.001;   // run.sampling_interval, s: force means and output rows
+  double dt_factor = 0.1;             // run.dt_factor: C_dt
+  std::int64_t seed = 1;              // run.seed
+  double skin = 0.001;                // run.skin, m: verlet skin (speed only, not physics)
+  std::int64_t sort_interval = 1000;  // run.sort_interval, steps between spatial sorts (speed)
 };
 
 // the paper's data treatment of the run's records (talus report's flags win over these).
