@@ -50,7 +50,7 @@ WallMaterial wall_material() {
 
 // tiles: the settled box copied tx x ty times side by side (the scaling runs, 10k/40k/160k
 // spheres), in one box that holds them all; a tile's spheres keep clear of its old walls.
-Model box_model(int tx = 1, int ty = 1) {
+Model box_model(int tx = 1, int ty = 1, long long sort_interval = 1000) {
   Model m;
   m.gravity = Vec3(0, 0, -9.81);
   m.grain.density = density;
@@ -60,8 +60,8 @@ Model box_model(int tx = 1, int ty = 1) {
   m.contact.tangential_ratio = kt_over_kn;
   m.contact.damping_mass = DampingMass::body;  // a sphere's body is itself
   m.shapes = {sphere_template()};
-  m.skin = 0.001;          // the flume runs' default; lammps and yade get the same 1 mm
-  m.sort_interval = 1000;  // the flume runs' default: the timed steps begin with a sort
+  m.skin = 0.001;                   // the flume runs' default; lammps and yade get the same 1 mm
+  m.sort_interval = sort_interval;  // 1000, the flume runs' default: a sort at the first step
   const double margin = 0.05;
   m.domain_lower = Vec3(-margin, -margin, -margin);
   m.domain_upper = Vec3(tx * box_x + margin, ty * box_y + margin, box_z + margin);
@@ -295,8 +295,8 @@ int settle(const SettleOptions& o) {
   return 0;
 }
 
-World world_from(const SettledFile& f, double dt, int tiles) {
-  World w(box_model(tiles, tiles));
+World world_from(const SettledFile& f, double dt, int tiles, long long sort_interval) {
+  World w(box_model(tiles, tiles, sort_interval));
   for (int ty = 0; ty < tiles; ++ty) {
     for (int tx = 0; tx < tiles; ++tx) {
       for (const Sphere& s : f.spheres) {
@@ -319,10 +319,10 @@ long peak_rss_kb() {
   return u.ru_maxrss;  // unit: KiB on linux
 }
 
-int time_steps(const std::string& in, long steps, int threads, int tiles) {
+int time_steps(const std::string& in, long steps, int threads, int tiles, long long sort_interval) {
   set_threads(threads);
   const SettledFile f = read_settled(in);
-  World w = world_from(f, f.dt, tiles);
+  World w = world_from(f, f.dt, tiles, sort_interval);
   // one untimed step builds the neighbour lists and first forces (lammps' setup, yade's first
   // collider pass); then the timed steps.
   w.step();
@@ -409,6 +409,9 @@ int main(int argc, char** argv) {
   int tiles = 1;
   t->add_option("--tiles", tiles, "N: time N x N copies of the settled box side by side")
       ->check(CLI::Range(1, 8));
+  long long sort_interval = 1000;
+  t->add_option("--sort-interval", sort_interval, "steps between spatial sorts (0: never)")
+      ->check(CLI::NonNegativeNumber);
 
   auto* l = app.add_subcommand("law", "print the contact constants for lammps, as sh");
   l->add_option("--in", in, "settled state file");
@@ -416,7 +419,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (s->parsed()) return settle(so);
-    if (t->parsed()) return time_steps(in, steps, threads, tiles);
+    if (t->parsed()) return time_steps(in, steps, threads, tiles, sort_interval);
     if (l->parsed()) return law(in);
   } catch (const std::exception& e) {
     std::cerr << "box_workload: " << e.what() << "\n";
