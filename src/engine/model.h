@@ -32,8 +32,9 @@ struct Model {
   ContactSettings contact;
   std::vector<ClumpTemplate> shapes;  // per unit grain diameter; bodies index into this
   double skin = 0.001;                // unit: m; verlet skin: a rebuild when a member moved skin/2
-  // steps between spatial sorts of the bodies (0: never). speed only: results do not depend
-  // on the storage order. off by default, so that a library user's index is the body's id.
+  // least steps between spatial sorts of the bodies, each at a neighbour rebuild (0: never).
+  // speed only: results do not depend on the storage order. off by default, so that a library
+  // user's storage index stays the body's id.
   long long sort_interval = 0;
   // unit: m; the region where contacts are sought. a sphere outside it (a grain thrown out of
   // the flume) flies on without contacts and neither stretches the cell grid nor triggers

@@ -113,6 +113,7 @@ struct State {
   double time = 0;          // unit: s
   long long step = 0;
   long long neighbour_builds = 0;
+  long long sorted_at_step = -1;  // the last spatial sort's step (-1: none since the start)
   bool neighbours_stale = true;
 };
 

@@ -107,12 +107,21 @@ void World::restore_state(State saved) {
 }
 
 void World::compute_forces() {
+  bool refresh;
   {
     StageTimer timer(stage_seconds_, Stage::neighbours);
-    if (neighbours_need_refresh(state_, model_)) {
-      refresh_neighbours(state_, model_);
-      set_pair_constants(state_, law_);
-    }
+    refresh = neighbours_need_refresh(state_, model_);
+  }
+  if (refresh && sort_due(state_, model_)) {
+    // a sort rides on a rebuild that is due anyway, so it adds no build of its own.
+    StageTimer timer(stage_seconds_, Stage::sort);
+    reorder_bodies(state_, spatial_order(state_, model_));
+    state_.sorted_at_step = state_.step;
+  }
+  if (refresh) {
+    StageTimer timer(stage_seconds_, Stage::neighbours);
+    refresh_neighbours(state_, model_);
+    set_pair_constants(state_, law_);
   }
   {
     StageTimer timer(stage_seconds_, Stage::contacts);
@@ -127,10 +136,6 @@ void World::compute_forces() {
 
 void World::step() {
   if (!(dt_ > 0)) throw std::logic_error("time step not set");
-  if (sort_due(state_, model_)) {
-    StageTimer timer(stage_seconds_, Stage::sort);
-    reorder_bodies(state_, spatial_order(state_, model_));
-  }
   if (!forces_current_) {
     // forces of the initial state, without advancing springs: a zero-dt contact pass.
     const double dt = dt_;

@@ -1,7 +1,7 @@
 #pragma once
 // a simulation: the model, the state, and the step as a fixed list of named, timed stages:
-//   spatial sort (every Model::sort_interval steps) -> integrate (first half) ->
-//   refresh neighbours (if a member moved > skin/2) -> contacts -> gather ->
+//   integrate (first half) -> refresh neighbours (if a member moved > skin/2; first a
+//   spatial sort when Model::sort_interval steps have passed) -> contacts -> gather ->
 //   integrate (second half) -> sensors
 // output triggers belong to the caller (the runner), which steps the world.
 #include <array>

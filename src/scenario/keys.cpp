@@ -143,8 +143,8 @@ std::vector<Key> build_keys() {
       positive("run.skin", "m, verlet skin: lists are rebuilt when a sphere moved skin/2",
                [](S& s) -> double& { return s.run.skin; }),
       integer("run.sort_interval",
-              "steps between spatial sorts of the grains in memory (0: never; speed only)", 0, 1e9,
-              [](S& s) -> std::int64_t& { return s.run.sort_interval; }),
+              "least steps between spatial sorts of the grains in memory (0: never; speed only)", 0,
+              1e9, [](S& s) -> std::int64_t& { return s.run.sort_interval; }),
       optional_positive(
           "report.smoothing_lambda",
           "s^3, smoothing spline lambda for every curve (unset: smoothing_df, else gcv)",

@@ -74,7 +74,7 @@ struct RunSpec {
   double dt_factor = 0.1;             // run.dt_factor: C_dt
   std::int64_t seed = 1;              // run.seed
   double skin = 0.001;                // run.skin, m: verlet skin (speed only, not physics)
-  std::int64_t sort_interval = 1000;  // run.sort_interval, steps between spatial sorts (speed)
+  std::int64_t sort_interval = 1000;  // run.sort_interval, least steps between sorts (speed)
 };
 
 // the paper's data treatment of the run's records (talus report's flags win over these).
