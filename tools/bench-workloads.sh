@@ -25,6 +25,8 @@
 #   --codes "talus yade lammps"
 #   --stages "box flow scaling"
 #   --scaling-steps N    stage scaling: timed steps at each size (500)
+#   --repeat N           runs of every figure; the table, the targets and the csv take the
+#                        run of median wall time (3: this VM drifts by up to 25 % run to run)
 #   --flow-time S        stage flow: run.flow_time in s (0.2)
 #   --flow-settle S      stage flow: settling.max_time in s (0.05)
 #   --build-dir DIR      cmake build folder (build)
@@ -46,6 +48,7 @@ threads="1 2"
 codes="talus yade lammps"
 stages="box flow scaling"
 scaling_steps=500
+repeat=3
 flow_time=0.2
 flow_settle=0.05
 build=build
@@ -64,6 +67,7 @@ while [ $# -gt 0 ]; do
     --codes) codes="$2"; shift 2 ;;
     --stages) stages="$2"; shift 2 ;;
     --scaling-steps) scaling_steps="$2"; shift 2 ;;
+    --repeat) repeat="$2"; shift 2 ;;
     --flow-time) flow_time="$2"; shift 2 ;;
     --flow-settle) flow_settle="$2"; shift 2 ;;
     --build-dir) build="$2"; shift 2 ;;
@@ -77,6 +81,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 
+case "$repeat" in
+  '' | *[!0-9]* | 0) echo "bench-workloads: --repeat $repeat: expected a whole number >= 1" >&2; exit 2 ;;
+esac
 has() { case " $1 " in *" $2 "*) return 0 ;; esac; return 1; }
 note() { echo "bench-workloads: $*" >&2; }
 max_threads=1
@@ -179,6 +186,7 @@ if has "$stages" box; then
       grep -w OPENMP > /dev/null && lmp_openmp=1
   fi
 
+  for rep in $(seq "$repeat"); do
   for t in $threads; do
     if has "$run_codes" talus; then
       log="$logs/box-talus-t$t.log"
@@ -260,12 +268,14 @@ if has "$stages" box; then
       fi
     fi
   done
+  done
 fi
 
 # ---- stage scaling: talus on 1x1, 2x2, 4x4 copies of the settled box ------------------------
 scaling=()  # "spheres ns rss_kb"
 if has "$stages" scaling && has "$run_codes" talus; then
   ensure_settled
+  for rep in $(seq "$repeat"); do
   for tiles in 1 2 4; do
     log="$logs/scaling-${tiles}x$tiles.log"
     note "talus box tiled ${tiles}x$tiles, 1 thread, $scaling_steps steps"
@@ -281,10 +291,12 @@ if has "$stages" scaling && has "$run_codes" talus; then
       note "talus scaling ${tiles}x$tiles failed, see $log"
     fi
   done
+  done
 fi
 
 # ---- stage flow: talus' own run of the paper's test, shortened ---------------------------
 if has "$stages" flow && has "$run_codes" talus; then
+  for rep in $(seq "$repeat"); do
   for t in $threads; do
     dir="$out/flow-t$t"
     log="$logs/flow-t$t.log"
@@ -309,7 +321,30 @@ EOF
       note "talus flow failed, see $log"
     fi
   done
+  done
 fi
+
+# ---- medians: of each figure's repeats, the run of median wall time -------------------------
+median_of() {  # key-field-count value-field; rows on stdin, one out per key, in first order
+  awk -v keys="$1" -v f="$2" '
+    { key = $1; for (i = 2; i <= keys; i++) key = key " " $i
+      if (!(key in n)) order[++k] = key
+      m = ++n[key]; row[key, m] = $0; value[key, m] = $f }
+    END {
+      for (o = 1; o <= k; o++) {
+        key = order[o]; m = n[key]
+        for (a = 1; a <= m; a++) idx[a] = a
+        for (a = 2; a <= m; a++) {  # insertion sort of the repeats by value
+          v = idx[a]; b = a - 1
+          while (b >= 1 && value[key, idx[b]] + 0 > value[key, v] + 0) { idx[b + 1] = idx[b]; b-- }
+          idx[b + 1] = v
+        }
+        print row[key, idx[int((m + 1) / 2)]]
+      }
+    }'
+}
+[ ${#rows[@]} -gt 0 ] && mapfile -t rows < <(printf '%s\n' "${rows[@]}" | median_of 3 7)
+[ ${#scaling[@]} -gt 0 ] && mapfile -t scaling < <(printf '%s\n' "${scaling[@]}" | median_of 1 2)
 
 # ---- table and csv -----------------------------------------------------------------------
 if [ ${#rows[@]} -eq 0 ]; then
@@ -332,6 +367,7 @@ for r in "${rows[@]}"; do
   printf "%-18s %-11s %7s %8s %6s %10.3f %14s %10s %11s\n" "$wl" "$code" "$th" "$n" "$s" "$w" \
     "$ns" "$ratio" "$ke"
 done
+echo "(each row: the run of median wall time of $repeat)"
 has "$stages" flow && echo "(flow: ns/sphere-step and wall s cover settling + flow of talus run)"
 has "$stages" box && echo "(end KE: translational kinetic energy after the timed steps, a check that the codes agree)"
 if [ ${#scaling[@]} -gt 0 ]; then
