@@ -295,17 +295,27 @@ int settle(const SettleOptions& o) {
   return 0;
 }
 
-World world_from(const SettledFile& f, double dt, int tiles, long long sort_interval) {
+// shuffle: the spheres added in a random order (seeded), as grains end up after mixing in a
+// flow without a sort; 0 keeps the file's order.
+World world_from(const SettledFile& f, double dt, int tiles, long long sort_interval,
+                 unsigned shuffle) {
   World w(box_model(tiles, tiles, sort_interval));
+  std::vector<BodyPose> poses;
+  std::vector<double> diameters;
   for (int ty = 0; ty < tiles; ++ty) {
     for (int tx = 0; tx < tiles; ++tx) {
       for (const Sphere& s : f.spheres) {
         BodyPose pose;  // at rest
         pose.position = s.x + Vec3(tx * box_x, ty * box_y, 0);
-        w.add_body(0, 2 * s.r, pose);
+        poses.push_back(pose);
+        diameters.push_back(2 * s.r);
       }
     }
   }
+  std::vector<size_t> order(poses.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (shuffle != 0) std::shuffle(order.begin(), order.end(), std::mt19937_64(shuffle));
+  for (size_t i : order) w.add_body(0, diameters[i], poses[i]);
   w.set_walls(box_walls(tiles, tiles));
   w.set_time_step(dt);
   w.set_numerical_damping(0);
@@ -319,10 +329,11 @@ long peak_rss_kb() {
   return u.ru_maxrss;  // unit: KiB on linux
 }
 
-int time_steps(const std::string& in, long steps, int threads, int tiles, long long sort_interval) {
+int time_steps(const std::string& in, long steps, int threads, int tiles, long long sort_interval,
+               unsigned shuffle) {
   set_threads(threads);
   const SettledFile f = read_settled(in);
-  World w = world_from(f, f.dt, tiles, sort_interval);
+  World w = world_from(f, f.dt, tiles, sort_interval, shuffle);
   // one untimed step builds the neighbour lists and first forces (lammps' setup, yade's first
   // collider pass); then the timed steps.
   w.step();
@@ -412,6 +423,8 @@ int main(int argc, char** argv) {
   long long sort_interval = 1000;
   t->add_option("--sort-interval", sort_interval, "steps between spatial sorts (0: never)")
       ->check(CLI::NonNegativeNumber);
+  unsigned shuffle = 0;
+  t->add_option("--shuffle", shuffle, "seed: add the spheres in a random order (0: file order)");
 
   auto* l = app.add_subcommand("law", "print the contact constants for lammps, as sh");
   l->add_option("--in", in, "settled state file");
@@ -419,7 +432,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (s->parsed()) return settle(so);
-    if (t->parsed()) return time_steps(in, steps, threads, tiles, sort_interval);
+    if (t->parsed()) return time_steps(in, steps, threads, tiles, sort_interval, shuffle);
     if (l->parsed()) return law(in);
   } catch (const std::exception& e) {
     std::cerr << "box_workload: " << e.what() << "\n";
