@@ -132,13 +132,29 @@ std::vector<Vec3> carry_springs(const std::vector<Index>& old_first,
                                 const std::vector<Vec3>& old_spring, const KeyA& new_first,
                                 const KeyB& new_second) {
   std::vector<Vec3> spring(new_first.size(), Vec3::Zero());
-  size_t o = 0;
-  for (size_t k = 0; k < new_first.size(); ++k) {
-    while (o < old_first.size() && (old_first[o] < new_first[k] || (old_first[o] == new_first[k] &&
-                                                                    old_second[o] < new_second[k])))
-      ++o;
-    if (o < old_first.size() && old_first[o] == new_first[k] && old_second[o] == new_second[k]) {
-      spring[k] = old_spring[o];
+  const long m = static_cast<long>(new_first.size()), old_m = static_cast<long>(old_first.size());
+  auto before = [&](long o, long k) {  // old pair o sorts before new pair k
+    return old_first[o] < new_first[k] ||
+           (old_first[o] == new_first[k] && old_second[o] < new_second[k]);
+  };
+  // each thread walks its own range of new pairs, from the first old pair not before it.
+#pragma omp parallel
+  {
+    const long t = omp_get_thread_num(), used = omp_get_num_threads();
+    const long begin = m * t / used, end = m * (t + 1) / used;
+    long lo = 0, hi = old_m;
+    while (begin < end && lo < hi) {
+      const long mid = (lo + hi) / 2;
+      if (before(mid, begin))
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    long o = lo;
+    for (long k = begin; k < end; ++k) {
+      while (o < old_m && before(o, k)) ++o;
+      if (o < old_m && old_first[o] == new_first[k] && old_second[o] == new_second[k])
+        spring[k] = old_spring[o];
     }
   }
   return spring;
@@ -174,9 +190,14 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
     }
   }
   SpherePairs fresh;
+  std::vector<size_t> offset(threads + 1, 0);
+  for (int t = 0; t < threads; ++t) offset[t + 1] = offset[t] + local_a[t].size();
+  fresh.a.resize(offset[threads]);
+  fresh.b.resize(offset[threads]);
+#pragma omp parallel for schedule(static, 1) num_threads(threads)
   for (int t = 0; t < threads; ++t) {
-    fresh.a.insert(fresh.a.end(), local_a[t].begin(), local_a[t].end());
-    fresh.b.insert(fresh.b.end(), local_b[t].begin(), local_b[t].end());
+    std::copy(local_a[t].begin(), local_a[t].end(), fresh.a.begin() + offset[t]);
+    std::copy(local_b[t].begin(), local_b[t].end(), fresh.b.begin() + offset[t]);
   }
   const SpherePairs& old = state.pairs;
   fresh.spring = carry_springs(old.a, old.b, old.spring, fresh.a, fresh.b);
@@ -200,16 +221,30 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
   const Index n = static_cast<Index>(s.size());
   WallPairs fresh;
   fresh.sphere_begin.assign(n + 1, 0);
-  for (Index i = 0; i < n; ++i) {
-    for (Index w = 0; tracked[i] && w < state.walls.size(); ++w) {
-      const double reach = s.radius[i] + skin;
-      if ((s.position[i] - closest_point(state.walls[w], s.position[i])).squaredNorm() <
-          reach * reach) {
-        fresh.sphere.push_back(i);
-        fresh.wall.push_back(w);
+  // contiguous sphere ranges per thread, joined in thread order: sorted by (sphere, wall).
+  const int threads = omp_get_max_threads();
+  std::vector<std::vector<Index>> local_sphere(threads), local_wall(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), used = omp_get_num_threads();
+    const Index begin = static_cast<Index>(static_cast<size_t>(n) * t / used);
+    const Index end = static_cast<Index>(static_cast<size_t>(n) * (t + 1) / used);
+    for (Index i = begin; i < end; ++i) {
+      for (Index w = 0; tracked[i] && w < state.walls.size(); ++w) {
+        const double reach = s.radius[i] + skin;
+        if ((s.position[i] - closest_point(state.walls[w], s.position[i])).squaredNorm() <
+            reach * reach) {
+          local_sphere[t].push_back(i);
+          local_wall[t].push_back(w);
+          ++fresh.sphere_begin[i + 1];
+        }
       }
     }
-    fresh.sphere_begin[i + 1] = static_cast<Index>(fresh.sphere.size());
+  }
+  for (Index i = 0; i < n; ++i) fresh.sphere_begin[i + 1] += fresh.sphere_begin[i];
+  for (int t = 0; t < threads; ++t) {
+    fresh.sphere.insert(fresh.sphere.end(), local_sphere[t].begin(), local_sphere[t].end());
+    fresh.wall.insert(fresh.wall.end(), local_wall[t].begin(), local_wall[t].end());
   }
   const WallPairs& old = state.wall_pairs;
   fresh.spring = carry_springs(old.sphere, old.wall, old.spring, fresh.sphere, fresh.wall);
@@ -244,7 +279,9 @@ void assign_load_slots(State& state) {
   p.slot_a.resize(p.size());
   p.slot_b.resize(p.size());
   w.slot.resize(w.size());
+  // each sphere's slots and lists are its own: spheres in parallel.
   std::vector<Index> outgoing;
+#pragma omp parallel for schedule(static) firstprivate(outgoing)
   for (Index s = 0; s < n; ++s) {
     Index next = loads.begin[s];
     sort_by_partner_id(p.incoming, p.incoming_begin[s], p.incoming_begin[s + 1], p.a, id);
