@@ -215,6 +215,7 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
     double* spring = p.spring[k].data();
     double* torque = state.loads.torque[p.slot[k]].data();
     double* share = state.loads.force[p.slot[k]].data();
+    p.touching[k] = dist2 < r * r;
     if (dist2 >= r * r) {
       for (int c = 0; c < 3; ++c) share[c] = 0;
       for (int c = 0; c < 3; ++c) force[c] = spring[c] = torque[c] = 0;

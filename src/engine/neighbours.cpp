@@ -250,6 +250,7 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
   fresh.spring = carry_springs(old.sphere, old.wall, old.spring, fresh.sphere, fresh.wall);
   const size_t m = fresh.size();
   fresh.force.assign(m, Vec3::Zero());
+  fresh.touching.assign(m, 0);
   fresh.contact_point.assign(m, Vec3::Zero());
   state.wall_pairs = std::move(fresh);
 }

@@ -14,6 +14,7 @@ void SensorSums::reset(const std::vector<Wall>& walls) {
 void accumulate_sensors(const State& state, SensorSums& sums) {
   const WallPairs& p = state.wall_pairs;
   for (const Index k : p.by_id) {
+    if (!p.touching[k]) continue;  // a byte: the walk in id order is scattered
     const Vec3& force = p.force[k];
     if (force.x() == 0 && force.y() == 0 && force.z() == 0) continue;
     const Wall& wall = state.walls[p.wall[k]];

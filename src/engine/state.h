@@ -85,6 +85,7 @@ struct WallPairs {
   std::vector<Index> sphere, wall;
   std::vector<Vec3> spring;              // unit: N, on the sphere
   std::vector<Vec3> force;               // unit: N, on the sphere (the wall gets minus it)
+  std::vector<std::uint8_t> touching;    // 1 when in contact at the last step
   std::vector<Index> slot;               // where the sphere's share goes in ContactLoads
   std::vector<Vec3> contact_point;       // unit: m
   std::vector<double> normal_stiffness;  // unit: N/m, k_n, set after each build
