@@ -203,9 +203,7 @@ long touching(const std::vector<Vec3>& forces) {
   return n;
 }
 long touching_pairs(const World& w) {
-  long n = 0;
-  for (const std::uint8_t t : w.state().pairs.touching) n += t;
-  return n;
+  return touching(w.state().pairs.force);
 }
 long touching_walls(const World& w) {
   return touching(w.state().wall_pairs.force);

@@ -202,7 +202,7 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
   const SpherePairs& old = state.pairs;
   fresh.spring = carry_springs(old.a, old.b, old.spring, fresh.a, fresh.b);
   const size_t m = fresh.size();
-  fresh.touching.assign(m, 0);  // the slots start at zero
+  fresh.force.assign(m, Vec3::Zero());
   fresh.outgoing_begin.assign(n + 1, 0);
   for (Index i = 0; i < n; ++i)
     fresh.outgoing_begin[i + 1] = fresh.outgoing_begin[i] + count[i + 1];

@@ -66,9 +66,7 @@ void for_each_sphere_array(Spheres& s, F&& f) {
 struct SpherePairs {
   std::vector<Index> a, b;
   std::vector<Vec3> spring;  // unit: N, tangential spring force on b, carried across builds
-  // 1 when the pair went through the law at the last step; its force on b is then
-  // loads.force[slot_b] (a gets minus it). a byte, not the force: a pair apart is told from it.
-  std::vector<std::uint8_t> touching;
+  std::vector<Vec3> force;   // unit: N, on b (a gets minus it)
   std::vector<Index> slot_a, slot_b;  // where a's and b's shares go in ContactLoads
   // the law's per-pair constants, set after each build (a sqrt and divisions a pair).
   std::vector<double> normal_stiffness;  // unit: N/m, k_n
