@@ -76,6 +76,40 @@ TEST(Neighbours, TangentialHistorySurvivesRebuilds) {
   }
 }
 
+// columns of dyads collapsing against an end wall, soft (E = 1e7 Pa) for a long step; with
+// `rebuild_each_step` the lists are rebuilt before every step, with a wide skin: a pair that
+// parts is then still listed at a fresh build, holding the spring carried into it.
+std::vector<Vec3> collapse_positions(bool rebuild_each_step) {
+  Model model = test_model(0.3);
+  model.gravity = Vec3(3.0, 0, -9.0);
+  model.grain.young_modulus = 1e7;
+  model.skin = 0.004;
+  World world(model);
+  Wall end;  // x = 0.1, facing -x
+  end.name = "end";
+  end.origin = Vec3(0.1, -0.5, 0);
+  end.edge_u = Vec3(0, 0, 0.5);
+  end.edge_v = Vec3(0, 1, 0);
+  end.material = {1e9, 25};
+  world.set_walls({floor_wall(0.5, 25), end});
+  for (int i = 0; i < 60; ++i) {
+    BodyPose pose;
+    pose.position = Vec3(0.02 * (i % 5), 0.02 * ((i / 5) % 2), 0.011 + 0.02 * (i / 10));
+    pose.orientation = Quat(Eigen::AngleAxisd(0.3 * i, Vec3(1, 0.5, 0.2).normalized()));
+    world.add_body(dyad_shape, 0.015, pose);
+  }
+  world.set_time_step(1.2e-5);
+  for (int i = 0; i < 15000; ++i) {
+    if (rebuild_each_step) world.state().neighbours_stale = true;
+    world.step();
+  }
+  return world.state().bodies.position;
+}
+
+TEST(Neighbours, APairThatPartsJustAfterARebuildForgetsItsSpring) {
+  EXPECT_EQ(collapse_positions(true), collapse_positions(false));
+}
+
 TEST(Neighbours, SpinningClumpTriggersARebuildWithoutMovingItsCentre) {
   World world(test_model());
   BodyPose pose;
