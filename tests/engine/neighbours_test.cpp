@@ -10,6 +10,7 @@ namespace talus {
 namespace {
 
 using testing::dyad_shape;
+using testing::end_wall;
 using testing::floor_wall;
 using testing::sphere_shape;
 using testing::test_model;
@@ -85,13 +86,7 @@ std::vector<Vec3> collapse_positions(bool rebuild_each_step) {
   model.grain.young_modulus = 1e7;
   model.skin = 0.004;
   World world(model);
-  Wall end;  // x = 0.1, facing -x
-  end.name = "end";
-  end.origin = Vec3(0.1, -0.5, 0);
-  end.edge_u = Vec3(0, 0, 0.5);
-  end.edge_v = Vec3(0, 1, 0);
-  end.material = {1e9, 25};
-  world.set_walls({floor_wall(0.5, 25), end});
+  world.set_walls({floor_wall(0.5, 25), end_wall(0.1)});
   for (int i = 0; i < 60; ++i) {
     BodyPose pose;
     pose.position = Vec3(0.02 * (i % 5), 0.02 * ((i / 5) % 2), 0.011 + 0.02 * (i / 10));

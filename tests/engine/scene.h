@@ -28,6 +28,17 @@ inline Wall floor_wall(double half = 1.0, double friction_deg = 21, double modul
   return w;
 }
 
+// an end wall x = at, facing -x, half a metre high over y in [-half, half], as the flume's.
+inline Wall end_wall(double at, double half = 0.5, double friction_deg = 25, double modulus = 1e9) {
+  Wall w;
+  w.name = "end";
+  w.origin = Vec3(at, -half, 0);
+  w.edge_u = Vec3(0, 0, 0.5);
+  w.edge_v = Vec3(0, 2 * half, 0);
+  w.material = {modulus, friction_deg};
+  return w;
+}
+
 inline double degrees(double radians) {
   return radians * 180 / std::numbers::pi;
 }

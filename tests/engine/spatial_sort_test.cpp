@@ -13,6 +13,7 @@ namespace talus {
 namespace {
 
 using testing::dyad_shape;
+using testing::end_wall;
 using testing::floor_wall;
 using testing::sphere_shape;
 using testing::test_model;
@@ -76,13 +77,7 @@ HeapRun run_heap(long long sort_interval) {
   model.grain.young_modulus = 1e7;
   model.sort_interval = sort_interval;
   World world(model);
-  Wall end;  // x = 0.1, facing -x
-  end.name = "end";
-  end.origin = Vec3(0.1, -0.5, 0);
-  end.edge_u = Vec3(0, 0, 0.5);
-  end.edge_v = Vec3(0, 1, 0);
-  end.material = {1e9, 25};
-  world.set_walls({floor_wall(0.5, 25), end});
+  world.set_walls({floor_wall(0.5, 25), end_wall(0.1)});
   std::vector<int> slot(80);
   std::iota(slot.begin(), slot.end(), 0);
   std::shuffle(slot.begin(), slot.end(), std::mt19937_64(3));
