@@ -26,6 +26,18 @@ void permute(std::vector<T>& v, const std::vector<Index>& from) {
   v = std::move(out);
 }
 
+// a pair list's keys and springs re-sorted by (first, second), as the rebuild's merge walk
+// reads them.
+void sort_by_keys(std::vector<Index>& first, std::vector<Index>& second,
+                  std::vector<Vec3>& spring) {
+  std::vector<Index> order(first.size());
+  std::iota(order.begin(), order.end(), Index{0});
+  std::sort(order.begin(), order.end(), [&](Index x, Index y) {
+    return first[x] != first[y] ? first[x] < first[y] : second[x] < second[y];
+  });
+  permute(first, order), permute(second, order), permute(spring, order);
+}
+
 }  // namespace
 
 std::vector<Index> spatial_order(const State& state, const Model& model) {
@@ -84,29 +96,21 @@ void reorder_bodies(State& state, const std::vector<Index>& order) {
 
   // the springs go with their pairs, re-sorted by the new storage indices for the rebuild's
   // merge walk; the rest of the lists is made anew by the rebuild.
-  SpherePairs& p = state.pairs;
-  std::vector<Index> by_new(p.size());
-  std::iota(by_new.begin(), by_new.end(), Index{0});
-  for (Index& a : p.a) a = sphere_new[a];
-  for (Index& c : p.b) c = sphere_new[c];
-  std::sort(by_new.begin(), by_new.end(),
-            [&](Index x, Index y) { return p.a[x] != p.a[y] ? p.a[x] < p.a[y] : p.b[x] < p.b[y]; });
-  SpherePairs moved;
-  moved.a = p.a, moved.b = p.b, moved.spring = p.spring;
-  permute(moved.a, by_new), permute(moved.b, by_new), permute(moved.spring, by_new);
-  p = std::move(moved);
-
-  WallPairs& w = state.wall_pairs;
-  std::vector<Index> wall_new(w.size());
-  std::iota(wall_new.begin(), wall_new.end(), Index{0});
-  for (Index& sphere : w.sphere) sphere = sphere_new[sphere];
-  std::sort(wall_new.begin(), wall_new.end(), [&](Index x, Index y) {
-    return w.sphere[x] != w.sphere[y] ? w.sphere[x] < w.sphere[y] : w.wall[x] < w.wall[y];
-  });
+  SpherePairs pairs;
+  pairs.a = std::move(state.pairs.a);
+  pairs.b = std::move(state.pairs.b);
+  pairs.spring = std::move(state.pairs.spring);
+  for (Index& a : pairs.a) a = sphere_new[a];
+  for (Index& c : pairs.b) c = sphere_new[c];
+  sort_by_keys(pairs.a, pairs.b, pairs.spring);
+  state.pairs = std::move(pairs);
   WallPairs walls;
-  walls.sphere = w.sphere, walls.wall = w.wall, walls.spring = w.spring;
-  permute(walls.sphere, wall_new), permute(walls.wall, wall_new), permute(walls.spring, wall_new);
-  w = std::move(walls);
+  walls.sphere = std::move(state.wall_pairs.sphere);
+  walls.wall = std::move(state.wall_pairs.wall);
+  walls.spring = std::move(state.wall_pairs.spring);
+  for (Index& sphere : walls.sphere) sphere = sphere_new[sphere];
+  sort_by_keys(walls.sphere, walls.wall, walls.spring);
+  state.wall_pairs = std::move(walls);
   state.loads = {};
   state.neighbours_stale = true;
 }
