@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <ranges>
 
 namespace talus {
 
@@ -142,15 +143,10 @@ std::vector<Vec3> carry_springs(const std::vector<Index>& old_first,
   {
     const long t = omp_get_thread_num(), used = omp_get_num_threads();
     const long begin = m * t / used, end = m * (t + 1) / used;
-    long lo = 0, hi = old_m;
-    while (begin < end && lo < hi) {
-      const long mid = (lo + hi) / 2;
-      if (before(mid, begin))
-        lo = mid + 1;
-      else
-        hi = mid;
-    }
-    long o = lo;
+    // an empty range reads no key (begin may be past the end).
+    const auto olds = std::views::iota(0L, begin < end ? old_m : 0L);
+    long o =
+        std::ranges::partition_point(olds, [&](long x) { return before(x, begin); }) - olds.begin();
     for (long k = begin; k < end; ++k) {
       while (o < old_m && before(o, k)) ++o;
       if (o < old_m && old_first[o] == new_first[k] && old_second[o] == new_second[k])
