@@ -203,7 +203,9 @@ long touching(const std::vector<Vec3>& forces) {
   return n;
 }
 long touching_pairs(const World& w) {
-  return touching(w.state().pairs.force);
+  long n = 0;
+  for (const std::uint8_t t : w.state().pairs.touching) n += t;
+  return n;
 }
 long touching_walls(const World& w) {
   return touching(w.state().wall_pairs.force);

@@ -126,8 +126,8 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
   for (int j = 0; j < count; ++j) {
     const long k = pairs[j];
     const Index on_a = p.slot_a[k], on_b = p.slot_b[k];
+    p.touching[k] = 1;
     for (int c = 0; c < 3; ++c) {
-      p.force[k][c] = force[c][j];
       p.spring[k][c] = spring[c][j];
       loads.force[on_b][c] = force[c][j];
       loads.torque[on_b][c] = torque_b[c][j];
@@ -147,13 +147,10 @@ inline bool apart(const SphereArrays& s, const SpherePairs& p, long k) {
 }
 
 // a pair apart: its spring is forgotten and it passes nothing on. one that was apart the step
-// before holds zeros already (a zero force and spring make zero shares): no stores.
+// before holds zeros already: a byte read and no stores.
 inline void forget(SpherePairs& p, ContactLoads& loads, long k) {
-  const Vec3& f = p.force[k];
-  const Vec3& spring = p.spring[k];
-  if (f[0] == 0 && f[1] == 0 && f[2] == 0 && spring[0] == 0 && spring[1] == 0 && spring[2] == 0)
-    return;
-  p.force[k].setZero();
+  if (!p.touching[k]) return;
+  p.touching[k] = 0;
   p.spring[k].setZero();
   for (const Index slot : {p.slot_a[k], p.slot_b[k]}) {
     loads.force[slot].setZero();

@@ -198,7 +198,10 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
   const SpherePairs& old = state.pairs;
   fresh.spring = carry_springs(old.a, old.b, old.spring, fresh.a, fresh.b);
   const size_t m = fresh.size();
-  fresh.force.assign(m, Vec3::Zero());
+  // a pair with a carried spring counts as touching until the law or `forget` sees it: one that
+  // is apart just after the build must still lose its spring (its slots start at zero).
+  fresh.touching.resize(m);
+  for (size_t k = 0; k < m; ++k) fresh.touching[k] = fresh.spring[k] != Vec3::Zero();
   fresh.outgoing_begin.assign(n + 1, 0);
   for (Index i = 0; i < n; ++i)
     fresh.outgoing_begin[i + 1] = fresh.outgoing_begin[i] + count[i + 1];

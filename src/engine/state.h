@@ -66,7 +66,10 @@ void for_each_sphere_array(Spheres& s, F&& f) {
 struct SpherePairs {
   std::vector<Index> a, b;
   std::vector<Vec3> spring;  // unit: N, tangential spring force on b, carried across builds
-  std::vector<Vec3> force;   // unit: N, on b (a gets minus it)
+  // 1 when the pair went through the law at the last step (its force on b is then
+  // loads.force[slot_b], a gets minus it), or carries a spring from the build and has not been
+  // seen since. a byte, not the force: a pair apart is told from it.
+  std::vector<std::uint8_t> touching;
   std::vector<Index> slot_a, slot_b;  // where a's and b's shares go in ContactLoads
   // the law's per-pair constants, set after each build (a sqrt and divisions a pair).
   std::vector<double> normal_stiffness;  // unit: N/m, k_n

@@ -91,7 +91,7 @@ HeapRun run_heap(long long sort_interval) {
   for (int i = 0; i < 25000; ++i) world.step();
   const State& state = world.state();
   HeapRun r;
-  for (const Vec3& f : state.pairs.force) r.touching += f.squaredNorm() > 0;
+  for (const std::uint8_t t : state.pairs.touching) r.touching += t;
   for (const Index i : index_by_id(state.bodies.id)) {
     r.position.push_back(state.bodies.position[i]);
     r.velocity.push_back(state.bodies.velocity[i]);
