@@ -125,14 +125,15 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
   }
   for (int j = 0; j < count; ++j) {
     const long k = pairs[j];
-    const Index on_a = p.slot_a[k], on_b = p.slot_b[k];
+    Load& on_a = loads.slot[p.slot_a[k]];
+    Load& on_b = loads.slot[p.slot_b[k]];
     p.touching[k] = 1;
     for (int c = 0; c < 3; ++c) {
       p.spring[k][c] = spring[c][j];
-      loads.force[on_b][c] = force[c][j];
-      loads.torque[on_b][c] = torque_b[c][j];
-      loads.force[on_a][c] = -force[c][j];  // the gather adds it: a - f is a + (-f) exactly
-      loads.torque[on_a][c] = torque_a[c][j];
+      on_b.force[c] = force[c][j];
+      on_b.torque[c] = torque_b[c][j];
+      on_a.force[c] = -force[c][j];  // the gather adds it: a - f is a + (-f) exactly
+      on_a.torque[c] = torque_a[c][j];
     }
   }
 }
@@ -153,8 +154,8 @@ inline void forget(SpherePairs& p, ContactLoads& loads, long k) {
   p.touching[k] = 0;
   p.spring[k].setZero();
   for (const Index slot : {p.slot_a[k], p.slot_b[k]}) {
-    loads.force[slot].setZero();
-    loads.torque[slot].setZero();
+    loads.slot[slot].force.setZero();
+    loads.slot[slot].torque.setZero();
   }
 }
 
@@ -211,11 +212,12 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
     const double d[3] = {x[0] - touch[0], x[1] - touch[1], x[2] - touch[2]};
     const double r = s.radius[b];
     const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    double* force = p.force[k].data();
+    const Index rank = p.rank[k];
+    double* force = p.force[rank].data();
     double* spring = p.spring[k].data();
-    double* torque = state.loads.torque[p.slot[k]].data();
-    double* share = state.loads.force[p.slot[k]].data();
-    p.touching[k] = dist2 < r * r;
+    double* torque = state.loads.slot[p.slot[k]].torque.data();
+    double* share = state.loads.slot[p.slot[k]].force.data();
+    p.touching[rank] = dist2 < r * r;
     if (dist2 >= r * r) {
       for (int c = 0; c < 3; ++c) share[c] = 0;
       for (int c = 0; c < 3; ++c) force[c] = spring[c] = torque[c] = 0;
@@ -244,7 +246,7 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
     double f[3];
     contact_force_in_place(n, overlap, u, params, dt, spring, f);
     cross(arm, f, torque);
-    double* point = p.contact_point[k].data();
+    double* point = p.contact_point[rank].data();
     for (int c = 0; c < 3; ++c) {
       force[c] = share[c] = f[c];
       point[c] = contact[c];

@@ -27,8 +27,8 @@ void gather_forces(State& state, const Vec3& gravity) {
       // the sphere's slots in order: partners with smaller ids (this sphere is b), then larger
       // ones (it is a), then walls.
       for (Index q = loads.begin[k]; q < loads.begin[k + 1]; ++q) {
-        add(force, loads.force[q]);
-        add(torque, loads.torque[q]);
+        add(force, loads.slot[q].force);
+        add(torque, loads.slot[q].torque);
       }
       const double* x = s.position[k].data();
       const double arm[3] = {x[0] - centre[0], x[1] - centre[1], x[2] - centre[2]};

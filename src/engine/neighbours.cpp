@@ -7,6 +7,8 @@
 #include <numeric>
 #include <ranges>
 
+#include "engine/spatial_sort.h"
+
 namespace talus {
 
 namespace {
@@ -293,15 +295,18 @@ void assign_load_slots(State& state) {
     for (Index k : outgoing) p.slot_a[k] = next++;
     for (Index k = w.sphere_begin[s]; k < w.sphere_begin[s + 1]; ++k) w.slot[k] = next++;
   }
-  // the sensors sum wall pairs by (sphere id, wall).
-  w.by_id.resize(w.size());
-  std::iota(w.by_id.begin(), w.by_id.end(), Index{0});
-  std::sort(w.by_id.begin(), w.by_id.end(), [&](Index x, Index y) {
-    return id[w.sphere[x]] != id[w.sphere[y]] ? id[w.sphere[x]] < id[w.sphere[y]]
-                                              : w.wall[x] < w.wall[y];
-  });
-  loads.force.assign(loads.begin[n], Vec3::Zero());
-  loads.torque.assign(loads.begin[n], Vec3::Zero());
+  // the sensors' order, (sphere id, wall): spheres by id, each one's pairs already by wall.
+  // ids are a permutation of the storage indices, so no sort.
+  w.rank.resize(w.size());
+  w.ranked_wall.resize(w.size());
+  Index r = 0;
+  for (const Index s : index_by_id(id)) {
+    for (Index k = w.sphere_begin[s]; k < w.sphere_begin[s + 1]; ++k, ++r) {
+      w.rank[k] = r;
+      w.ranked_wall[r] = w.wall[k];
+    }
+  }
+  loads.slot.assign(loads.begin[n], Load{Vec3::Zero(), Vec3::Zero()});
 }
 
 }  // namespace

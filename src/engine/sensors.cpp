@@ -8,19 +8,21 @@ void SensorSums::reset(const std::vector<Wall>& walls) {
   bin_load.assign(walls.size(), {});
   for (size_t w = 0; w < walls.size(); ++w) bin_load[w].assign(walls[w].sensor_bins, 0.0);
   wall_force.assign(walls.size(), Vec3::Zero());
+  normal.clear();
+  for (const Wall& w : walls) normal.push_back(w.normal());
   steps = 0;
 }
 
 void accumulate_sensors(const State& state, SensorSums& sums) {
   const WallPairs& p = state.wall_pairs;
-  for (const Index k : p.by_id) {
-    if (!p.touching[k]) continue;  // a byte: the walk in id order is scattered
-    const Vec3& force = p.force[k];
+  for (size_t r = 0; r < p.size(); ++r) {  // in (sphere id, wall) order, read in sequence
+    if (!p.touching[r]) continue;
+    const Vec3& force = p.force[r];
     if (force.x() == 0 && force.y() == 0 && force.z() == 0) continue;
-    const Wall& wall = state.walls[p.wall[k]];
-    sums.wall_force[p.wall[k]] -= force;
-    const int bin = sensor_bin(wall, p.contact_point[k]);
-    if (bin >= 0) sums.bin_load[p.wall[k]][bin] += force.dot(wall.normal());
+    const Index w = p.ranked_wall[r];
+    sums.wall_force[w] -= force;
+    const int bin = sensor_bin(state.walls[w], p.contact_point[r]);
+    if (bin >= 0) sums.bin_load[w][bin] += force.dot(sums.normal[w]);
   }
   ++sums.steps;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // stage "sensors": per step, the load of the grains on each wall's sensor bins (credited whole
 // to the bin holding the contact point) and each wall's total force, summed in the order of
-// the wall pairs (sphere id, then wall), serially: a few hundred contacts. energies on demand.
+// the wall pairs (sphere id, then wall), serially, over arrays the kernel keeps in that order.
+// energies on demand.
 #include <vector>
 
 #include "engine/state.h"
@@ -13,6 +14,7 @@ struct SensorSums {
   std::vector<std::vector<double>> bin_load;
   std::vector<Vec3> wall_force;  // per wall: sum over steps of the grains' force on it, N
   long long steps = 0;           // steps summed since the last reset
+  std::vector<Vec3> normal;      // per wall, its unit normal: once, not once a contact
 
   void reset(const std::vector<Wall>& walls);
 };

@@ -67,7 +67,7 @@ struct SpherePairs {
   std::vector<Index> a, b;
   std::vector<Vec3> spring;  // unit: N, tangential spring force on b, carried across builds
   // 1 when the pair went through the law at the last step (its force on b is then
-  // loads.force[slot_b], a gets minus it), or carries a spring from the build and has not been
+  // loads.slot[slot_b].force, a gets minus it), or carries a spring from the build and has not been
   // seen since. a byte, not the force: a pair apart is told from it.
   std::vector<std::uint8_t> touching;
   std::vector<Index> slot_a, slot_b;  // where a's and b's shares go in ContactLoads
@@ -85,15 +85,18 @@ struct SpherePairs {
 struct WallPairs {
   std::vector<Index> sphere, wall;
   std::vector<Vec3> spring;              // unit: N, on the sphere
-  std::vector<Vec3> force;               // unit: N, on the sphere (the wall gets minus it)
-  std::vector<std::uint8_t> touching;    // 1 when in contact at the last step
   std::vector<Index> slot;               // where the sphere's share goes in ContactLoads
-  std::vector<Vec3> contact_point;       // unit: m
   std::vector<double> normal_stiffness;  // unit: N/m, k_n, set after each build
   std::vector<double> normal_damping;    // unit: kg/s, gamma_n, set after each build
   std::vector<Index> sphere_begin;       // per sphere s: [sphere_begin[s], sphere_begin[s+1])
   std::vector<WallFrame> frames;         // per wall, set after each build
-  std::vector<Index> by_id;              // the pairs in (sphere id, wall) order, for sums
+  // what the sensors sum, kept in their order, (sphere id, wall), not in storage order: the
+  // kernel stores pair k's at rank[k] (scattered stores) and the sensors read in sequence.
+  std::vector<Index> rank;             // pair k's place in (sphere id, wall) order
+  std::vector<Index> ranked_wall;      // by rank: the pair's wall
+  std::vector<std::uint8_t> touching;  // by rank: 1 when in contact at the last step
+  std::vector<Vec3> force;             // by rank, unit: N, on the sphere (the wall gets minus it)
+  std::vector<Vec3> contact_point;     // by rank, unit: m
   size_t size() const { return sphere.size(); }
 };
 
@@ -101,10 +104,16 @@ struct WallPairs {
 // sums them: pairs where it is b (by a's id), pairs where it is a (by b's id), then its walls. the
 // kernels store into the slots and the gather reads each sphere's slots in sequence: scattered
 // stores in the kernels cost less than the scattered loads of a gather over pair indices.
+// a slot's force and torque side by side: a kernel's store of a share touches 1.5 cache lines
+// on average, against 2.75 for two separate arrays.
+struct Load {
+  Vec3 force;   // unit: N, on the sphere
+  Vec3 torque;  // unit: N m, on the sphere about its centre
+};
+
 struct ContactLoads {
   std::vector<Index> begin;  // per sphere s: slots [begin[s], begin[s+1])
-  std::vector<Vec3> force;   // unit: N, on the sphere
-  std::vector<Vec3> torque;  // unit: N m, on the sphere about its centre
+  std::vector<Load> slot;
 };
 
 struct State {
