@@ -47,6 +47,16 @@ TEST(Neighbours, VerletListEqualsBruteForceAndSkipsMembersOfOneClump) {
   EXPECT_GT(brute.size(), 100u);  // the scene is dense enough to mean something
 }
 
+// `count` dyads in columns of ten, 5 x 2 across, each turned its own way.
+void add_dyad_columns(World& world, int count) {
+  for (int i = 0; i < count; ++i) {
+    BodyPose pose;
+    pose.position = Vec3(0.02 * (i % 5), 0.02 * ((i / 5) % 2), 0.011 + 0.02 * (i / 10));
+    pose.orientation = Quat(Eigen::AngleAxisd(0.3 * i, Vec3(1, 0.5, 0.2).normalized()));
+    world.add_body(dyad_shape, 0.015, pose);
+  }
+}
+
 // a heap of dyads on a rough floor under gravity; rebuilding the lists every step or rarely
 // must give the same bytes: springs survive rebuilds and non-touching pairs add nothing.
 std::vector<Vec3> heap_positions(double skin) {
@@ -55,12 +65,7 @@ std::vector<Vec3> heap_positions(double skin) {
   model.skin = skin;
   World world(model);
   world.set_walls({floor_wall(0.5, 25)});
-  for (int i = 0; i < 40; ++i) {
-    BodyPose pose;
-    pose.position = Vec3(0.02 * (i % 5), 0.02 * ((i / 5) % 2), 0.011 + 0.02 * (i / 10));
-    pose.orientation = Quat(Eigen::AngleAxisd(0.3 * i, Vec3(1, 0.5, 0.2).normalized()));
-    world.add_body(dyad_shape, 0.015, pose);
-  }
+  add_dyad_columns(world, 40);
   world.set_time_step(4e-6);
   for (int i = 0; i < 20000; ++i) world.step();
   EXPECT_GT(world.state().neighbour_builds, skin < 1e-4 ? 1000 : 0);
@@ -87,12 +92,7 @@ std::vector<Vec3> collapse_positions(bool rebuild_each_step) {
   model.skin = 0.004;
   World world(model);
   world.set_walls({floor_wall(0.5, 25), end_wall(0.1)});
-  for (int i = 0; i < 60; ++i) {
-    BodyPose pose;
-    pose.position = Vec3(0.02 * (i % 5), 0.02 * ((i / 5) % 2), 0.011 + 0.02 * (i / 10));
-    pose.orientation = Quat(Eigen::AngleAxisd(0.3 * i, Vec3(1, 0.5, 0.2).normalized()));
-    world.add_body(dyad_shape, 0.015, pose);
-  }
+  add_dyad_columns(world, 60);
   world.set_time_step(1.2e-5);
   for (int i = 0; i < 15000; ++i) {
     if (rebuild_each_step) world.state().neighbours_stale = true;
