@@ -77,11 +77,13 @@ target_link_libraries(talus_analysis PUBLIC fmt::fmt nlohmann_json::nlohmann_jso
 # where tools/plot_report.py and data/paper-values.json live (TALUS_SHARE_DIR overrides).
 target_compile_definitions(talus_analysis PUBLIC TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# runner: the phases of a flume test and the files they write.
+# runner: the run driver, the scenario kinds it runs, and the files they write.
 add_library(talus_runner
   src/runner/calibration.cpp
   src/runner/checkpoint.cpp
-  src/runner/flume_run.cpp
+  src/runner/flume_kind.cpp
+  src/runner/kinds.cpp
+  src/runner/run_driver.cpp
   src/runner/output_files.cpp
   src/runner/progress.cpp
   src/runner/vtk_output.cpp)

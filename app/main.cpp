@@ -10,7 +10,7 @@
 #include "analysis/report.h"
 #include "runner/calibration.h"
 #include "runner/checkpoint.h"
-#include "runner/flume_run.h"
+#include "runner/run_driver.h"
 #include "runner/output_files.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
@@ -83,7 +83,7 @@ int run_command(const std::string& scenario_file, const std::vector<std::string>
     return bad_input;
   }
   return guarded(scenario_file, [&] {
-    talus::runner::run_flume(spec, options);
+    talus::runner::run_scenario(spec, options);
     report_after_run(options.out);
   });
 }
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   talus::runner::RunOptions options;
   std::string out;
-  auto* run = app.add_subcommand("run", "run a flume test and write its results folder");
+  auto* run = app.add_subcommand("run", "run a scenario (a flume test, ...) and write its results folder");
   run->add_option("scenario", scenario_file, "scenario file (toml)")->required();
   run->add_option("--out", out, "results folder")->required();
   run->add_option("--threads", options.threads, "threads (default: all cores)")
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("resume")) {
       options.out = resume_dir;
       return guarded(resume_dir, [&] {
-        talus::runner::resume_flume(options);
+        talus::runner::resume_run(options);
         report_after_run(options.out);
       });
     }

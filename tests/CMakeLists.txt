@@ -34,7 +34,7 @@ talus_test(scenario_tests
 target_compile_definitions(scenario_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 set(TALUS_TEST_LIBS talus_runner)
-talus_suite(runner_tests runner/flume_run_test.cpp)
+talus_suite(runner_tests runner/flume_kind_test.cpp)
 talus_suite(determinism_tests runner/determinism_test.cpp)
 talus_suite(calibration_tests runner/calibration_test.cpp)
 

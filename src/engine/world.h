@@ -46,6 +46,7 @@ class World {
   const State& state() const { return state_; }
   State& state() { return state_; }
   SensorSums& sensors() { return sensors_; }
+  const SensorSums& sensors() const { return sensors_; }
   double time_step() const { return dt_; }
   const LawConstants& law() const { return law_; }
   // wall-clock seconds spent in each stage since construction.

@@ -11,7 +11,7 @@
 
 #include "analysis/python.h"
 #include "analysis/report.h"
-#include "runner/flume_run.h"
+#include "runner/run_driver.h"
 #include "runner/output_files.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
@@ -72,7 +72,7 @@ CalibrationResult calibrate(const CalibrationOptions& o) {
         RunOptions run;
         run.out = cases[i].dir;
         run.threads = 1;
-        run_flume(cases[i].spec, run);
+        run_scenario(cases[i].spec, run);
         try {
           analysis::write_report(cases[i].dir);
         } catch (const analysis::PythonError&) {

@@ -74,6 +74,8 @@ std::vector<Key> surface_keys(const std::string& surface, SurfaceSpec WallsSpec:
 std::vector<Key> build_keys() {
   using S = ScenarioSpec;
   std::vector<Key> k = {
+      text("scenario.kind", "which scenario kind runs it: \"flume\" (DESIGN 2)", {"flume"},
+           [](S& s) -> std::string& { return s.scenario.kind; }),
       positive("flume.length", "m, base 0 <= x <= length; the end wall stands at x = length",
                [](S& s) -> double& { return s.flume.length; }),
       positive("flume.width", "m, between the side walls",

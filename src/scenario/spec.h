@@ -9,6 +9,12 @@
 
 namespace talus::scenario {
 
+// which scenario kind runs it; the kind's own keys live under its sections (the flume's:
+// flume, walls, sample, settling), the others (grain, contact, run, report) are shared.
+struct KindSpec {
+  std::string kind = "flume";  // scenario.kind: "flume"
+};
+
 struct FlumeSpec {
   double length = 2.19;            // flume.length, m: base 0 <= x <= length, end wall at x = length
   double width = 0.30;             // flume.width, m
@@ -85,6 +91,7 @@ struct ReportSpec {
 };
 
 struct ScenarioSpec {
+  KindSpec scenario;
   FlumeSpec flume;
   WallsSpec walls;
   SampleSpec sample;

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "runner/flume_run.h"
+#include "runner/run_driver.h"
 #include "scenario/scenario_file.h"
 #include "support/file_bytes.h"
 #include "support/small_flume.h"
@@ -26,7 +26,7 @@ fs::path run_with(int threads, const std::string& name) {
   options.out = fs::temp_directory_path() / ("talus-determinism-" + name);
   options.force = true;
   options.threads = threads;
-  run_flume(spec, options);
+  run_scenario(spec, options);
   return options.out;
 }
 

@@ -1,7 +1,7 @@
 // a reduced flume run end to end: the files it writes, and the wall impulse recorded in
 // wall_forces.csv against the grains' x-momentum balance, which catches sampling, binning and
 // time-stamp errors.
-#include "runner/flume_run.h"
+#include "runner/run_driver.h"
 
 #include <gtest/gtest.h>
 
@@ -58,7 +58,7 @@ class ReducedFlume : public ::testing::Test {
     fs::remove_all(out_);
     RunOptions options;
     options.out = out_;
-    result_ = new RunResult(run_flume(reduced_flume(), options));
+    result_ = new RunResult(run_scenario(reduced_flume(), options));
   }
   static void TearDownTestSuite() {
     delete result_;

@@ -1,0 +1,271 @@
+#include "runner/flume_kind.h"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/spatial_sort.h"
+#include "engine/time_step.h"
+#include "runner/output_files.h"
+#include "scenario/flume.h"
+#include "scenario/sample.h"
+#include "scenario/test_name.h"
+
+namespace talus::runner {
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MomentumAccount, momentum_start, momentum_end, gravity_impulse,
+                                   wall_impulse, wall_names)
+
+namespace {
+
+using scenario::ScenarioSpec;
+
+// the flow-thickness window of the paper: grains 0.40-0.50 m upstream of the wall, every 5 ms.
+constexpr double window_upstream_far = 0.50, window_upstream_near = 0.40;  // m
+constexpr double window_interval = 0.005;                                  // s
+
+enum Part { wall_forces_part, energy_part, window_part };
+
+double fastest_speed(const State& s) {
+  double fastest2 = 0;
+  for (const Vec3& v : s.bodies.velocity) fastest2 = std::max(fastest2, v.squaredNorm());
+  return std::sqrt(fastest2);
+}
+
+double momentum_x(const State& s) {
+  double p = 0;  // in id order
+  for (const Index i : index_by_id(s.bodies.id)) p += s.bodies.mass[i] * s.bodies.velocity[i].x();
+  return p;
+}
+
+// the highest grain top in 1 cm bins of x behind the gate.
+nlohmann::json surface_profile(const State& s, double gate) {
+  const double bin = 0.01;
+  const int bins = static_cast<int>(std::ceil(gate / bin - 1e-9));
+  std::vector<double> top(bins, 0.0);
+  for (size_t k = 0; k < s.spheres.size(); ++k) {
+    const Vec3& x = s.spheres.position[k];
+    const int b = std::clamp(static_cast<int>(std::floor(x.x() / bin)), 0, bins - 1);
+    top[b] = std::max(top[b], x.z() + s.spheres.radius[k]);
+  }
+  std::vector<double> centre;
+  for (int b = 0; b < bins; ++b) centre.push_back((b + 0.5) * bin);
+  return {{"bin_width_m", bin},
+          {"x_m", centre},
+          {"top_m", top},
+          {"max_m", *std::max_element(top.begin(), top.end())}};
+}
+
+std::string row(double t, const std::vector<double>& values) {
+  std::string out = fmt::format("{:.9g}", t);
+  for (double v : values) out += fmt::format(",{:.9g}", v);
+  return out + "\n";
+}
+
+// the counters a resumed run continues from.
+struct FlumeCounters {
+  double holding_height = 0;  // m, of the settling walls
+  double fall_time = 0;       // s, before the settling speed test counts
+  double settle_speed = 0;    // m/s, the fastest grain at the last settling interval
+  long long settle_intervals = 0, settle_steps = 0, flow_intervals = 0;
+  nlohmann::json profile;  // the settled surface
+  MomentumAccount account;
+  double peak_total = 0, final_total = 0;  // N/m, raw F_total rows
+
+  NLOHMANN_DEFINE_TYPE_INTRUSIVE(FlumeCounters, holding_height, fall_time, settle_speed,
+                                 settle_intervals, settle_steps, flow_intervals, profile, account,
+                                 peak_total, final_total)
+};
+
+class FlumeKind : public ScenarioKind {
+ public:
+  explicit FlumeKind(ScenarioSpec spec) : spec_(std::move(spec)) {}
+
+  Model model() const override { return scenario::flume_model(spec_); }
+  std::string test_name() const override { return scenario::test_name(spec_); }
+
+  std::vector<Phase> phases() const override {
+    const double dt_sample = spec_.run.sampling_interval;
+    return {{"settling", std::llround(std::ceil(spec_.settling.max_time / dt_sample)), false},
+            {"flow", std::llround(spec_.run.flow_time / dt_sample), true}};
+  }
+
+  nlohmann::json build(World& world, std::ostream* log) override {
+    const ClumpTemplate& shape = world.model().shapes[0];
+    const scenario::Sample sample = scenario::build_sample(spec_, shape.bounding_radius);
+    double smallest = sample.grains.front().diameter, mass = 0;
+    for (const scenario::Grain& g : sample.grains) {
+      BodyPose pose;  // at rest
+      pose.position = g.position;
+      pose.orientation = g.orientation;
+      world.add_body(0, g.diameter, pose);
+      smallest = std::min(smallest, g.diameter);
+    }
+    for (double m : world.state().bodies.mass) mass += m;
+    // the time step from the smallest grain actually drawn, against every wall material.
+    std::vector<WallMaterial> materials;
+    for (const Wall& w : scenario::flow_walls(spec_)) materials.push_back(w.material);
+    const TimeStep step =
+        choose_time_step(contact_time_scale(world.model(), shape, smallest, materials),
+                         spec_.run.dt_factor, spec_.run.sampling_interval);
+    const double eq6_mass = spec_.sample.length * spec_.sample.height * spec_.flume.width *
+                            spec_.sample.unit_weight / scenario::standard_gravity;
+    c_.holding_height = sample.cloud_top + 0.05;
+    c_.fall_time = std::sqrt(2 * sample.cloud_top / std::abs(world.model().gravity.z()));
+    if (log) {
+      *log << fmt::format(
+          "talus {}: {} grains ({}), {} spheres; sample mass {:.3f} kg = {:.3f} x V_t gamma_t / g\n"
+          "  dt = {:.4g} s ({} steps per {:g} s sample), {:.1f}x below the stability limit; {} "
+          "threads\n",
+          test_name(), world.state().bodies.size(), spec_.grain.shape, world.state().spheres.size(),
+          mass, mass / eq6_mass, step.dt, step.steps_per_interval, spec_.run.sampling_interval,
+          step.margin(), omp_get_max_threads());
+    }
+    return {{"grains", world.state().bodies.size()},
+            {"spheres", world.state().spheres.size()},
+            {"sample_mass_kg", mass},
+            {"sample_mass_over_eq6", mass / eq6_mass},
+            {"dt_s", step.dt},
+            {"dt_margin", step.margin()},
+            {"steps_per_interval", step.steps_per_interval}};
+  }
+
+  std::vector<std::pair<std::string, std::string>> part_files() const override {
+    std::string header = "t";
+    for (int i = 1; i <= spec_.flume.segment_count; ++i) header += fmt::format(",F{}", i);
+    return {{"wall_forces.csv", header + ",F_total,M"},
+            {"energy.csv", "t,E_translational,E_rotational"},
+            {"flow_window.csv", "t,grain,z,v_x"}};
+  }
+
+  void configure(World& world, const Phase& phase) override {
+    if (phase.name == "settling") {
+      // against the closed gate, walls raised to hold the cloud, numerical damping.
+      world.set_walls(scenario::settling_walls(spec_, c_.holding_height));
+      world.set_numerical_damping(spec_.settling.damping);
+    } else {
+      // gate removal at t = 0: the flume's own walls, no numerical damping.
+      world.set_walls(scenario::flow_walls(spec_));
+      world.set_numerical_damping(0);
+    }
+  }
+
+  bool record(World& world, const Phase& phase, long long k,
+              std::vector<std::unique_ptr<PartFile>>& parts) override {
+    if (phase.name == "settling") {
+      const State& state = world.state();
+      c_.settle_intervals = k;
+      c_.settle_speed = fastest_speed(state);
+      // the grains start at rest: the speed test counts once the cloud could have fallen.
+      const double elapsed = k * spec_.run.sampling_interval;
+      return elapsed > c_.fall_time && c_.settle_speed < spec_.settling.speed_threshold;
+    }
+    record_flow(world, k, parts);
+    return false;
+  }
+
+  void end_phase(World& world, const Phase& phase) override {
+    if (phase.name != "settling") return;
+    const State& state = world.state();
+    const double gate = spec_.sample.gate_position.value_or(spec_.sample.length);
+    c_.profile = surface_profile(state, gate);
+    c_.settle_steps = state.step;
+    c_.account.momentum_start = momentum_x(state);
+    const std::vector<Wall> flow = scenario::flow_walls(spec_);
+    c_.account.wall_impulse.assign(flow.size(), 0.0);
+    c_.account.wall_names.clear();
+    for (const Wall& w : flow) c_.account.wall_names.push_back(w.name);
+  }
+
+  WallPatchLoads frame_loads(const World& world) const override {
+    const SensorSums& sums = world.sensors();
+    const double width = spec_.flume.width;
+    const double steps = static_cast<double>(std::max(1LL, sums.steps));
+    WallPatchLoads loads;
+    for (double bin : sums.bin_load[scenario::end_wall])
+      loads.segment_force_per_width.push_back(bin / (steps * width));
+    for (const Vec3& f : sums.wall_force)
+      loads.wall_force_per_width.push_back(f.norm() / (steps * width));
+    return loads;
+  }
+  int frame_sensor_wall() const override { return scenario::end_wall; }
+
+  nlohmann::json progress_json() const override { return c_; }
+  void restore_progress(const nlohmann::json& progress) override { progress.get_to(c_); }
+
+  void finish(const World& world, nlohmann::json& run, RunResult& result) override {
+    const State& state = world.state();
+    const long long flow_steps = state.step - c_.settle_steps;
+    const double dt = run.at("dt_s");
+    result.peak_total = c_.peak_total;
+    result.final_total = c_.final_total;
+    result.momentum = c_.account;
+    result.momentum.momentum_end = momentum_x(state);
+    result.momentum.gravity_impulse =
+        result.sample_mass * world.model().gravity.x() * flow_steps * dt;
+    run["d50_m"] = scenario::resolved_d50(spec_);
+    run["settling"] = {{"time_s", c_.settle_intervals * spec_.run.sampling_interval},
+                       {"fastest_grain_mps", c_.settle_speed},
+                       {"steps", c_.settle_steps}};
+    run["settled_surface"] = c_.profile;
+    long outside = 0;  // grains thrown out of the flume
+    for (const Vec3& x : state.bodies.position) outside += !in_domain(world.model(), x);
+    run["flow"] = {{"time_s", c_.flow_intervals * spec_.run.sampling_interval},
+                   {"steps", flow_steps},
+                   {"grains_outside_flume", outside}};
+  }
+
+ private:
+  ScenarioSpec spec_;
+  FlumeCounters c_;
+
+  void record_flow(World& world, long long k, std::vector<std::unique_ptr<PartFile>>& parts) {
+    const State& state = world.state();
+    const std::vector<double> heights = scenario::segment_heights(spec_);
+    const int segments = static_cast<int>(spec_.flume.segment_count);
+    const double width = spec_.flume.width, dt = world.time_step();
+    const double window_far = spec_.flume.length - window_upstream_far;
+    const double window_near = spec_.flume.length - window_upstream_near;
+    const long long window_every =
+        std::max(1LL, std::llround(window_interval / spec_.run.sampling_interval));
+    const double t = k * spec_.run.sampling_interval;
+    c_.flow_intervals = k;
+    SensorSums& sums = world.sensors();
+    std::vector<double> values(segments + 2);
+    double total = 0, moment = 0;
+    for (int i = 0; i < segments; ++i) {
+      values[i] = sums.bin_load[scenario::end_wall][i] / (sums.steps * width);
+      total += values[i];
+      moment += values[i] * heights[i];
+    }
+    values[segments] = total;
+    values[segments + 1] = moment;
+    parts[wall_forces_part]->stream() << row(t, values);
+    for (size_t w = 0; w < sums.wall_force.size(); ++w)
+      c_.account.wall_impulse[w] -= sums.wall_force[w].x() * dt;  // the wall's push on grains
+    sums.reset(state.walls);
+    const KineticEnergy e = kinetic_energy(state);
+    parts[energy_part]->stream() << row(t, {e.translational, e.rotational});
+    if (k % window_every == 0) {
+      for (const Index i : index_by_id(state.bodies.id)) {
+        const Vec3& x = state.bodies.position[i];
+        if (x.x() >= window_far && x.x() <= window_near)
+          parts[window_part]->stream()
+              << fmt::format("{:.9g},{},{:.6g},{:.6g}\n", t, state.bodies.id[i], x.z(),
+                             state.bodies.velocity[i].x());
+      }
+    }
+    c_.peak_total = std::max(c_.peak_total, total);
+    c_.final_total = total;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ScenarioKind> make_flume_kind(const ScenarioSpec& spec) {
+  return std::make_unique<FlumeKind>(spec);
+}
+
+}  // namespace talus::runner

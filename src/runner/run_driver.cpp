@@ -1,0 +1,319 @@
+#include "runner/run_driver.h"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "engine/divergence.h"
+#include "engine/world.h"
+#include "runner/checkpoint.h"
+#include "runner/output_files.h"
+#include "runner/progress.h"
+#include "runner/scenario_kind.h"
+#include "runner/vtk_output.h"
+#include "scenario/keys.h"
+
+namespace talus::runner {
+namespace {
+
+using scenario::ScenarioSpec;
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+volatile std::sig_atomic_t pending_signal = 0;
+extern "C" void remember_signal(int signal_number) {
+  pending_signal = signal_number;
+}
+
+// overlaps beyond this share of the smaller radius stop the run: impacts at 4 m/s reach ~3 %.
+constexpr double overlap_limit = 0.2;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// where the driver stands; with the kind's own counters, all of it goes into the checkpoint.
+struct Progression {
+  size_t phase = 0;                    // index into the kind's phases
+  std::vector<long long> intervals;    // done, per phase
+  std::vector<long long> phase_steps;  // the world's step count when each phase began
+  nlohmann::json basics;               // the kind's set-up block of run.json
+  std::vector<std::pair<double, std::string>> vtk_frames;  // (t, frame stem) written so far
+
+  NLOHMANN_DEFINE_TYPE_INTRUSIVE(Progression, phase, intervals, phase_steps, basics, vtk_frames)
+};
+
+class RunDriver {
+ public:
+  RunDriver(ScenarioSpec spec, RunOptions options)
+      : spec_(std::move(spec)),
+        options_(std::move(options)),
+        kind_(make_kind(spec_)),
+        phases_(kind_->phases()),
+        world_(kind_->model()) {
+    if (options_.threads > 0) omp_set_num_threads(options_.threads);
+    p_.intervals.assign(phases_.size(), 0);
+    p_.phase_steps.assign(phases_.size(), 0);
+  }
+
+  // a new run: the kind's bodies and time step, then (and only then) the output folder.
+  void start() {
+    const auto began = Clock::now();
+    p_.basics = kind_->build(world_, options_.log);
+    prepare_output_folder(options_.out, options_.force);  // bad input has left nothing behind
+    configure_phase();
+    open_parts({});
+    setup_seconds_ = seconds_since(began);
+  }
+
+  // a resumed run: state and counters from the checkpoint, parts cut back to its lengths.
+  void resume(Checkpoint checkpoint) {
+    try {
+      const nlohmann::json progress = nlohmann::json::parse(checkpoint.progress_json);
+      progress.at("driver").get_to(p_);
+      kind_->restore_progress(progress.at("kind"));
+    } catch (const nlohmann::json::exception& e) {
+      throw CheckpointError(
+          fmt::format("{}: its progress record is not this talus's ({}): rerun the scenario",
+                      (options_.out / "checkpoint.bin").string(), e.what()));
+    }
+    if (p_.phase >= phases_.size() || p_.intervals.size() != phases_.size())
+      throw CheckpointError(fmt::format("{}: its phases are not those of a {} run",
+                                        (options_.out / "checkpoint.bin").string(),
+                                        spec_.scenario.kind));
+    configure_phase();
+    world_.restore_state(std::move(checkpoint.state));
+    resumed_at_ = interval() * spec_.run.sampling_interval;
+    open_parts(checkpoint.part_lengths);
+    if (options_.log)
+      *options_.log << fmt::format("talus {}: resumed {} at {:.4f} s of simulated time\n",
+                                   kind_->test_name(), phases_[p_.phase].name, resumed_at_);
+  }
+
+  RunResult run() {
+    const auto began = Clock::now();
+    steps_at_start_ = world_.state().step;
+    std::vector<double> phase_seconds(phases_.size(), 0.0);
+    while (true) {
+      const auto phase_began = Clock::now();
+      run_phase(phases_[p_.phase]);
+      phase_seconds[p_.phase] += seconds_since(phase_began);
+      kind_->end_phase(world_, phases_[p_.phase]);
+      if (p_.phase + 1 == phases_.size()) break;
+      ++p_.phase;
+      p_.phase_steps[p_.phase] = world_.state().step;
+      configure_phase();
+    }
+    return finish(phase_seconds, seconds_since(began));
+  }
+
+ private:
+  ScenarioSpec spec_;
+  RunOptions options_;
+  std::unique_ptr<ScenarioKind> kind_;
+  std::vector<Phase> phases_;
+  World world_;
+  Progression p_;
+  std::vector<std::unique_ptr<PartFile>> parts_;
+  double resumed_at_ = 0;
+  long long steps_at_start_ = 0;
+  double setup_seconds_ = 0;  // bodies and set-up, wall s
+
+  long steps_per_interval() const { return p_.basics.at("steps_per_interval"); }
+  long long interval() const {
+    long long sum = 0;
+    for (long long k : p_.intervals) sum += k;
+    return sum;
+  }
+
+  void configure_phase() {
+    world_.set_time_step(p_.basics.at("dt_s").get<double>());
+    kind_->configure(world_, phases_[p_.phase]);
+  }
+
+  void open_parts(const std::vector<std::uint64_t>& lengths) {
+    parts_.clear();
+    const auto files = kind_->part_files();
+    if (!lengths.empty() && lengths.size() != files.size())
+      throw CheckpointError(fmt::format("{}: it records {} files, this scenario {}",
+                                        (options_.out / "checkpoint.bin").string(), lengths.size(),
+                                        files.size()));
+    for (size_t i = 0; i < files.size(); ++i) {
+      const fs::path path = options_.out / files[i].first;
+      if (lengths.empty()) {
+        parts_.push_back(std::make_unique<PartFile>(path));
+        parts_.back()->stream() << files[i].second << "\n";
+      } else {
+        parts_.push_back(std::make_unique<PartFile>(path, lengths[i]));
+      }
+    }
+  }
+
+  void run_phase(const Phase& phase) {
+    const State& state = world_.state();
+    const double dt_sample = spec_.run.sampling_interval;
+    long long& done = p_.intervals[p_.phase];
+    const long long vtk_every = options_.vtk_every > 0 && phase.recorded
+                                    ? std::max(1LL, std::llround(options_.vtk_every / dt_sample))
+                                    : 0;
+    if (vtk_every > 0 && done == 0 && p_.vtk_frames.empty()) write_frame(0);
+    Progress progress(options_.log, phase.name, 0, phase.intervals * dt_sample);
+    const long long phase_began = p_.phase_steps[p_.phase];
+    while (done < phase.intervals) {
+      for (long s = 0; s < steps_per_interval(); ++s) world_.step();
+      const long long k = ++done;
+      const double t = k * dt_sample;
+      if (vtk_every > 0 && k % vtk_every == 0) {
+        frame_loads_ = kind_->frame_loads(world_);  // before the kind resets its sums
+        pending_frame_ = true;
+      }
+      const bool over = kind_->record(world_, phase, k, parts_);
+      if (pending_frame_) write_frame(t);
+      progress.update(t, state.step - phase_began);
+      if (over) break;  // the phase ends on this interval: no guard, as before a next phase
+      after_interval(phase.name == "flow" ? fmt::format("t = {:.4f} s", t)
+                                          : fmt::format("{:.4f} s into {}", t, phase.name));
+    }
+    progress.finish(done * dt_sample, state.step - phase_began);
+  }
+
+  // once per interval: the divergence guard, then a checkpoint when due or asked for.
+  void after_interval(const std::string& when) {
+    const Divergence d = check_divergence(world_.state(), overlap_limit);
+    if (d.found) {
+      // the state as it diverged, for a look; a periodic checkpoint.bin (the last good state)
+      // is kept as it was.
+      save_checkpoint(options_.out / "checkpoint-diverged.bin");
+      throw DivergenceError(fmt::format(
+          "diverged at {}: {}; the state is in checkpoint-diverged.bin; rerun with a smaller time "
+          "step (e.g. --set run.dt_factor={:g}) or check the stiffness keys",
+          when, d.what, spec_.run.dt_factor / 4));
+    }
+    const double every = options_.checkpoint_every;
+    const long long every_intervals =
+        every > 0 ? std::max(1LL, std::llround(every / spec_.run.sampling_interval)) : 0;
+    const int signal_number = pending_signal;
+    if (signal_number != 0 || (every_intervals > 0 && interval() % every_intervals == 0)) {
+      save_checkpoint(options_.out / "checkpoint.bin");
+    }
+    if (signal_number != 0) throw Interrupted(signal_number);
+  }
+
+  void save_checkpoint(const fs::path& file) {
+    Checkpoint c;
+    c.scenario_json = scenario::resolved_json(spec_).dump();
+    c.progress_json = nlohmann::json{{"driver", p_}, {"kind", kind_->progress_json()}}.dump();
+    for (auto& part : parts_) c.part_lengths.push_back(part->length());
+    c.state = world_.state();
+    write_checkpoint(file, c);
+  }
+
+  // a paraview frame: particles and walls, and both time series rewritten to include it.
+  WallPatchLoads frame_loads_;
+  bool pending_frame_ = false;
+  void write_frame(double t) {
+    if (!pending_frame_) {  // the frame at the phase's start: nothing loaded yet
+      frame_loads_ = kind_->frame_loads(world_);
+      for (double& f : frame_loads_.segment_force_per_width) f = 0;
+      for (double& f : frame_loads_.wall_force_per_width) f = 0;
+    }
+    pending_frame_ = false;
+    const std::string stem = fmt::format("{:06d}", p_.vtk_frames.size());
+    fs::create_directories(options_.out / "vtk");
+    write_particles_vtu(options_.out / "vtk" / ("particles_" + stem + ".vtu"), world_.state());
+    write_walls_vtu(options_.out / "vtk" / ("walls_" + stem + ".vtu"), world_.state(),
+                    kind_->frame_sensor_wall(), frame_loads_);
+    p_.vtk_frames.emplace_back(t, stem);
+    for (const char* kind : {"particles", "walls"}) {
+      std::vector<std::pair<double, std::string>> frames;
+      for (const auto& [time, name] : p_.vtk_frames)
+        frames.emplace_back(time, fmt::format("vtk/{}_{}.vtu", kind, name));
+      write_pvd(options_.out / (std::string(kind) + ".pvd"), frames);
+    }
+  }
+
+  RunResult finish(const std::vector<double>& phase_seconds, double total_seconds) {
+    const State& state = world_.state();
+    RunResult result;
+    result.test_name = kind_->test_name();
+    result.grains = p_.basics.at("grains");
+    result.spheres = p_.basics.at("spheres");
+    result.sample_mass = p_.basics.value("sample_mass_kg", 0.0);
+    result.dt = p_.basics.at("dt_s");
+    result.resumed_at = resumed_at_;
+
+    // everything in run.json is reproducible; the clock goes to timing.json.
+    for (auto& part : parts_) part->finish();
+    nlohmann::json run = p_.basics;
+    run["talus_version"] = TALUS_VERSION;
+    run["test"] = result.test_name;
+    run["seed"] = spec_.run.seed;
+    run["scenario"] = scenario::resolved_json(spec_);
+    kind_->finish(world_, run, result);
+    write_file(options_.out / "run.json", run.dump(2) + "\n");
+    nlohmann::json stages = nlohmann::json::object();
+    for (size_t s = 0; s < stage_names.size(); ++s)
+      stages[std::string(stage_names[s])] = world_.stage_seconds()[s];
+    double stepped = 0;
+    nlohmann::json wall_seconds = {{"setup", setup_seconds_},
+                                   {"total", setup_seconds_ + total_seconds}};
+    for (size_t i = 0; i < phases_.size(); ++i) {
+      wall_seconds[phases_[i].name] = phase_seconds[i];
+      stepped += phase_seconds[i];
+    }
+    const double sphere_steps = static_cast<double>(state.step - steps_at_start_) * result.spheres;
+    nlohmann::json timing = {
+        {"threads", omp_get_max_threads()},
+        {"resumed_at_s", resumed_at_},
+        {"wall_seconds", wall_seconds},
+        {"engine_stage_seconds", stages},
+        {"steps", state.step},
+        {"steps_per_second", stepped > 0 ? (state.step - steps_at_start_) / stepped : 0.0},
+        {"ns_per_sphere_step", stepped > 0 ? 1e9 * stepped / sphere_steps : 0.0},
+        {"neighbour_builds", state.neighbour_builds},
+    };
+    write_file(options_.out / "timing.json", timing.dump(2) + "\n");
+    std::error_code ignore;
+    fs::remove(options_.out / "checkpoint.bin", ignore);  // the run is whole: nothing to resume
+    if (options_.log) {
+      *options_.log << fmt::format(
+          "  F_total peak {:.1f} N/m, final {:.1f} N/m (raw 1 ms means); wall time {:.1f} s\n"
+          "  results in {}\n",
+          result.peak_total, result.final_total, setup_seconds_ + total_seconds,
+          options_.out.string());
+    }
+    return result;
+  }
+};
+
+}  // namespace
+
+void install_signal_handlers() {
+  std::signal(SIGINT, remember_signal);
+  std::signal(SIGTERM, remember_signal);
+}
+
+RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
+  pending_signal = 0;
+  RunDriver run(spec, options);
+  run.start();
+  return run.run();
+}
+
+RunResult resume_run(const RunOptions& options) {
+  pending_signal = 0;
+  Checkpoint checkpoint = read_checkpoint(options.out / "checkpoint.bin");
+  const ScenarioSpec spec =
+      scenario::spec_from_json(nlohmann::json::parse(checkpoint.scenario_json));
+  RunDriver run(spec, options);
+  run.resume(std::move(checkpoint));
+  return run.run();
+}
+
+}  // namespace talus::runner

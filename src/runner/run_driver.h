@@ -1,0 +1,48 @@
+#pragma once
+// the run driver: one loop for every scenario kind (scenario_kind.h). it builds the kind's
+// world, runs its phases as whole sampling intervals, checks each interval for divergence,
+// writes checkpoints when due or on SIGINT / SIGTERM, keeps the records as .part files until
+// the run is whole, takes paraview frames, and writes run.json (reproducible) and timing.json
+// (this machine's clock).
+#include <filesystem>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+#include "runner/run_result.h"
+#include "scenario/spec.h"
+
+namespace talus::runner {
+
+struct RunOptions {
+  std::filesystem::path out;
+  bool force = false;           // replace a previous talus run in `out`
+  int threads = 0;              // 0: openmp's default
+  std::ostream* log = nullptr;  // counts and progress lines; null: silent
+  double checkpoint_every = 0;  // simulated s between checkpoints; 0: only on a signal
+  double vtk_every = 0;         // simulated s between paraview frames of the flow; 0: none
+};
+
+// the run stopped by the divergence guard (exit code 3): the message names the body, the
+// time and a safe time-step factor; the outputs stay as .part files.
+struct DivergenceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// a signal stopped the run after writing a checkpoint (exit code 128 + signal).
+struct Interrupted : std::runtime_error {
+  explicit Interrupted(int signal_number)
+      : std::runtime_error("interrupted"), signal(signal_number) {}
+  int signal;
+};
+
+// a new run of the scenario's kind into options.out.
+RunResult run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& options);
+
+// continues the run in options.out from its checkpoint.bin (options.force is ignored).
+RunResult resume_run(const RunOptions& options);
+
+// SIGINT and SIGTERM make a running run checkpoint and stop at the next sampling interval.
+void install_signal_handlers();
+
+}  // namespace talus::runner
