@@ -6,7 +6,9 @@ usage: plot_report.py PLOT_DATA_JSON OUT_DIR
 PLOT_DATA_JSON is DIR/figures/plot_data.json (written by talus::analysis::write_report): the run
 and, in compare mode, a second run, each with its raw and smoothed wall-force curves, energy
 ratio and flow state. Writes into OUT_DIR: segment_forces.png (the paper's figure 4),
-total_force_moment.png (figure 5), flow_state.png (figure 3), energy_ratio.png (figure 2a).
+total_force_moment.png (figure 5), flow_state.png (figure 3), energy_ratio.png (figure 2a),
+and for a run with barriers upstream of the end wall barriers.png (each barrier's total force
+and the mass past it).
 Each PNG is written under a temporary name and renamed into place.
 """
 import json
@@ -181,6 +183,28 @@ def energy_ratio(data, out_dir):
     save(fig, out_dir, "energy_ratio.png")
 
 
+def barriers(data, out_dir):
+    run = data["runs"][0]
+    if not run.get("barriers"):
+        return
+    fig, (forces, passed) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    for i, b in enumerate(run["barriers"]):
+        color = f"C{i}"
+        forces.plot(b["t_s"], b["raw"], color=color, alpha=0.25, linewidth=0.6)
+        forces.plot(b["t_s"], b["smoothed"], color=color, label=b["name"])
+    forces.set_ylabel("F_total (N/m)")
+    forces.legend(fontsize="small")
+    overflow = run.get("overflow")
+    if overflow:
+        for i, name in enumerate(overflow["names"]):
+            passed.plot(overflow["t_s"], overflow["mass_kg"][i], color=f"C{i}", label=name)
+    passed.set_ylabel("mass past the barrier (kg)")
+    passed.set_xlabel(TIME_LABEL)
+    passed.legend(fontsize="small")
+    fig.tight_layout()
+    save(fig, out_dir, "barriers.png")
+
+
 def main(argv):
     if len(argv) != 3:
         print(__doc__, file=sys.stderr)
@@ -193,6 +217,7 @@ def main(argv):
     total_force_moment(data, out_dir)
     flow_state(data, out_dir)
     energy_ratio(data, out_dir)
+    barriers(data, out_dir)
     return 0
 
 

@@ -203,6 +203,36 @@ ordered_json compare_json(const RunAnalysis& b) {
           {"energy_rotational_fraction_mean", reported(b.energy.mean)}};
 }
 
+// every barrier, the end wall last (its curves are /curves), with the mass past it at the end
+// of the record and its largest value.
+ordered_json barriers_json(const RunAnalysis& a) {
+  const double sample = a.run.at("sample_mass_kg").get<double>();
+  ordered_json out = ordered_json::array();
+  auto passed = [&](std::size_t i, ordered_json& entry) {
+    if (!a.overflow || i >= a.overflow->mass_kg.size()) return;
+    const auto& m = a.overflow->mass_kg[i];
+    const double last = m.empty() ? 0 : m.back();
+    const double most = m.empty() ? 0 : *std::max_element(m.begin(), m.end());
+    entry["overflow_final_kg"] = reported(last);
+    entry["overflow_max_kg"] = reported(most);
+    entry["overflow_final_fraction"] = reported(last / sample);
+  };
+  for (std::size_t i = 0; i < a.barriers.size(); ++i) {
+    const BarrierAnalysis& b = a.barriers[i];
+    ordered_json entry = {{"name", b.name}};
+    for (const auto& [key, value] : b.geometry.items())
+      if (key != "name") entry[key] = value;
+    entry["curves"] = curves_json(b.impact);
+    entry["impulse_N_s_per_m"] = reported(b.impact.total_impulse_N_s_per_m);
+    passed(i, entry);
+    out.push_back(entry);
+  }
+  ordered_json end = {{"name", "end"}, {"curves", "/curves"}};
+  passed(a.barriers.size(), end);
+  out.push_back(end);
+  return out;
+}
+
 ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const PaperComparison& paper,
                           const ReportOptions& options) {
   std::vector<const RunAnalysis*> runs{&a};
@@ -246,6 +276,7 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const Pape
                  {"in_motion_j", a.energy.in_motion_j}};
   s["paper_comparison"] = comparison_json(paper, runs);
   if (b) s["compare"] = compare_json(*b);
+  if (!a.barriers.empty()) s["barriers"] = barriers_json(a);
   return s;
 }
 
@@ -293,15 +324,36 @@ ordered_json plot_run_json(const RunAnalysis& a) {
             {"velocity_mps", a.flow->velocity_mps},
             {"profile", profile}};
   }
-  return {{"label", a.label},
-          {"t_s", a.impact.t_s},
-          {"segments", segments},
-          {"curves", curves},
-          {"energy",
-           {{"t_s", a.energy.t_s},
-            {"rotational_fraction", a.energy.rotational_fraction},  // NaN -> null
-            {"mean", std::isfinite(a.energy.mean) ? json(a.energy.mean) : json(nullptr)}}},
-          {"flow_state", flow}};
+  ordered_json barriers = ordered_json::array();
+  for (const BarrierAnalysis& b : a.barriers)
+    barriers.push_back({{"name", b.name},
+                        {"t_s", b.impact.t_s},
+                        {"raw", b.forces.column("F_total")},
+                        {"smoothed", b.impact.curve("F_total").smoothed}});
+  barriers.push_back({{"name", "end"},
+                      {"t_s", a.impact.t_s},
+                      {"raw", a.wall_forces.column("F_total")},
+                      {"smoothed", a.impact.curve("F_total").smoothed}});
+  ordered_json overflow = nullptr;
+  if (a.overflow) {
+    overflow = {
+        {"t_s", a.overflow->t_s}, {"names", a.overflow->names}, {"mass_kg", a.overflow->mass_kg}};
+  }
+  ordered_json out = {
+      {"label", a.label},
+      {"t_s", a.impact.t_s},
+      {"segments", segments},
+      {"curves", curves},
+      {"energy",
+       {{"t_s", a.energy.t_s},
+        {"rotational_fraction", a.energy.rotational_fraction},  // NaN -> null
+        {"mean", std::isfinite(a.energy.mean) ? json(a.energy.mean) : json(nullptr)}}},
+      {"flow_state", flow}};
+  if (!a.barriers.empty()) {  // runs without barriers keep their plot data as it was
+    out["barriers"] = barriers;
+    out["overflow"] = overflow;
+  }
+  return out;
 }
 
 // ---- report.html ----
@@ -462,6 +514,30 @@ std::string report_html(const ordered_json& s) {
             cells.td("/compare/energy_rotational_fraction_mean") + "</tr>\n</table>\n";
   }
 
+  if (s.contains("barriers")) {
+    html +=
+        "<h2>Barriers</h2>\n<p>Upstream of the end wall, in downslope order; the mass past "
+        "a barrier is that of the grains whose centre lies downslope of its plane.</p>\n";
+    const auto& barriers = s.at("barriers");
+    for (std::size_t i = 0; i < barriers.size(); ++i) {
+      const std::string p = fmt::format("/barriers/{}", i);
+      const auto& entry = barriers[i];
+      html += "<h3>" + escaped(entry.at("name").get<std::string>()) + "</h3>\n<table>\n";
+      if (entry.contains("x_m"))
+        html += "<tr><td>foot x (m)</td>" + cells.td(p + "/x_m") +
+                "</tr>\n<tr><td>height (m)</td>" + cells.td(p + "/height_m") +
+                "</tr>\n<tr><td>inclination (degree)</td>" + cells.td(p + "/inclination_deg") +
+                "</tr>\n";
+      html += "<tr><td>mass past it at the end (kg)</td>" + cells.td(p + "/overflow_final_kg") +
+              "</tr>\n<tr><td>share of the sample past it</td>" +
+              cells.td(p + "/overflow_final_fraction") + "</tr>\n</table>\n";
+      if (entry.at("curves").is_object())
+        html += metrics_table(cells, entry.at("curves"), p + "/curves", false);
+      else
+        html += "<p>its curves are those of the impact metrics above.</p>\n";
+    }
+  }
+
   html += "<h2>Flow state</h2>\n";
   if (s.at("flow_state").is_null()) {
     html += "<p>no flow window record</p>\n";
@@ -491,11 +567,14 @@ std::string report_html(const ordered_json& s) {
       {"segment_forces.png", "segment forces, raw (faint) and smoothed (the paper's figure 4)"},
       {"total_force_moment.png", "total force and moment (figure 5)"},
       {"flow_state.png", "cumulative frequency of centre heights and velocity profile (figure 3)"},
-      {"energy_ratio.png", "rotational / total kinetic energy (figure 2a)"}};
-  for (const auto& [file, caption] : figures)
+      {"energy_ratio.png", "rotational / total kinetic energy (figure 2a)"},
+      {"barriers.png", "total force on each barrier and the mass past it"}};
+  for (const auto& [file, caption] : figures) {
+    if (std::string(file) == "barriers.png" && !s.contains("barriers")) continue;
     html += fmt::format(
         "<figure><img src=\"figures/{0}\" alt=\"{1}\"><figcaption>{1}</figcaption></figure>\n",
         file, caption);
+  }
   return html + "</body>\n</html>\n";
 }
 
@@ -563,6 +642,27 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   }
   EnergyRatio energy = energy_ratio(read_csv(dir / "energy.csv"));
 
+  // barriers upstream of the end wall: run.json lists every barrier, the end wall last.
+  std::vector<BarrierAnalysis> barriers;
+  std::optional<Overflow> overflow;
+  if (run.contains("barriers") && run.at("barriers").is_array() && run.at("barriers").size() > 1) {
+    const json& list = run.at("barriers");
+    for (std::size_t i = 0; i + 1 < list.size(); ++i) {
+      const std::string name = list[i].at("name").get<std::string>();
+      CsvTable forces = read_csv(dir / ("wall_forces_" + name + ".csv"));
+      ImpactMetrics impact = impact_metrics(forces, impact_options(options));
+      barriers.push_back({name, list[i], std::move(forces), std::move(impact)});
+    }
+    const CsvTable table = read_csv(dir / "overflow.csv");
+    Overflow o;
+    o.t_s = table.column("t");
+    for (const json& entry : list) {
+      o.names.push_back(entry.at("name").get<std::string>());
+      o.mass_kg.push_back(table.column(o.names.back()));
+    }
+    overflow = std::move(o);
+  }
+
   RunAnalysis a{dir,
                 folder_name(dir),
                 std::move(run),
@@ -570,7 +670,9 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
                 std::move(wall_forces),
                 std::move(impact),
                 std::move(flow),
-                std::move(energy)};
+                std::move(energy),
+                std::move(barriers),
+                std::move(overflow)};
   const std::string shape = grain_shape(a);
   if (!shape.empty()) a.label += " (" + shape + ")";
   return a;

@@ -42,6 +42,22 @@ struct EnergyRatio {
 // energy.csv: t, E_translational, E_rotational (J). throws InputError on a missing column.
 EnergyRatio energy_ratio(const CsvTable& energy);
 
+// a barrier upstream of the end wall (run.json "barriers"): its record wall_forces_<name>.csv
+// measured as the end wall's, and the mass past it (overflow.csv).
+struct BarrierAnalysis {
+  std::string name;
+  nlohmann::json geometry;  // run.json's entry: x_m, height_m, inclination_deg, segments, ...
+  CsvTable forces;
+  ImpactMetrics impact;
+};
+
+// overflow.csv: kg of grains past each barrier (the end wall last) over time.
+struct Overflow {
+  std::vector<std::string> names;
+  std::vector<double> t_s;
+  std::vector<std::vector<double>> mass_kg;  // per barrier, per row
+};
+
 // one results folder, read and measured.
 struct RunAnalysis {
   std::filesystem::path dir;
@@ -52,6 +68,8 @@ struct RunAnalysis {
   ImpactMetrics impact;
   std::optional<FlowState> flow;  // none without a (non-empty) flow_window.csv
   EnergyRatio energy;
+  std::vector<BarrierAnalysis> barriers;  // upstream of the end wall; none in the paper's tests
+  std::optional<Overflow> overflow;       // runs with barriers
 
   TalusHeadline headline() const;
 };

@@ -1,6 +1,6 @@
 #pragma once
 // a fixed wall: one plane bounded to a rectangle (face, edge and corner contact), with its own
-// material and, optionally, force-sensor bins along one of its edges.
+// material. force sensors are objects of their own (sensors.h), attached to walls by index.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -21,10 +21,8 @@ struct Wall {
   Vec3 edge_u{1, 0, 0};  // unit: m; first edge from the corner
   Vec3 edge_v{0, 1, 0};  // unit: m; second edge, orthogonal to the first; sensor bins run along it
   WallMaterial material;
-  int sensor_bins = 0;  // 0: no sensor; else bins of sensor_bin_size along edge_v from origin
-  double sensor_bin_size = 0;  // unit: m
 
-  // unit normal u x v (the sensor reads the load along minus this normal).
+  // unit normal u x v.
   Vec3 normal() const { return edge_u.cross(edge_v).normalized(); }
 };
 
@@ -63,15 +61,6 @@ inline void closest_point(const WallFrame& w, const double x[3], double out[3]) 
   const double t =
       std::clamp((d[0] * w.v[0] + d[1] * w.v[1] + d[2] * w.v[2]) * w.inverse_v2, 0.0, 1.0);
   for (int c = 0; c < 3; ++c) out[c] = w.origin[c] + s * w.u[c] + t * w.v[c];
-}
-
-// the sensor bin that a contact point falls in, or -1 when outside every bin.
-inline int sensor_bin(const Wall& wall, const Vec3& contact_point) {
-  if (wall.sensor_bins == 0) return -1;
-  const double along = (contact_point - wall.origin).dot(wall.edge_v.normalized());
-  if (along < 0) return -1;
-  const int bin = static_cast<int>(along / wall.sensor_bin_size);
-  return bin < wall.sensor_bins ? bin : -1;
 }
 
 }  // namespace talus

@@ -36,7 +36,7 @@ void append(std::vector<T>& v, const T& x) {
 }  // namespace
 
 World::World(Model model) : model_(std::move(model)), law_(law_constants(model_)) {
-  sensors_.reset(state_.walls);
+  sensors_.configure(0, {});
 }
 
 Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) {
@@ -89,13 +89,13 @@ Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) 
   return id;
 }
 
-void World::set_walls(std::vector<Wall> walls) {
+void World::set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors) {
   state_.walls = std::move(walls);
   // wall pairs are keyed by wall index: a wall that vanished takes its springs with it at the
   // rebuild, and walls that stay keep their index.
   state_.neighbours_stale = true;
   forces_current_ = false;
-  sensors_.reset(state_.walls);
+  sensors_.configure(state_.walls.size(), std::move(sensors));
 }
 
 void World::restore_state(State saved) {
@@ -103,7 +103,7 @@ void World::restore_state(State saved) {
   state_ = std::move(saved);
   state_.neighbours_stale = true;
   forces_current_ = true;  // the saved body forces are those of the saved poses
-  sensors_.reset(state_.walls);
+  sensors_.reset();
 }
 
 void World::compute_forces() {

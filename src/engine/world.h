@@ -31,7 +31,8 @@ class World {
 
   // a body of model shape `shape` scaled to grain diameter `diameter` (m); returns its id.
   Index add_body(Index shape, double diameter, const BodyPose& pose);
-  void set_walls(std::vector<Wall> walls);  // keeps the order of walls that stay
+  // walls and the sensors on them; keep the order of walls that stay, so springs carry over.
+  void set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors = {});
   void set_time_step(double dt) { dt_ = dt; }
   void set_numerical_damping(double damping) { numerical_damping_ = damping; }
 

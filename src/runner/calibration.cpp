@@ -11,8 +11,8 @@
 
 #include "analysis/python.h"
 #include "analysis/report.h"
-#include "runner/run_driver.h"
 #include "runner/output_files.h"
+#include "runner/run_driver.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
 

@@ -26,7 +26,8 @@ using scenario::ScenarioSpec;
 constexpr double window_upstream_far = 0.50, window_upstream_near = 0.40;  // m
 constexpr double window_interval = 0.005;                                  // s
 
-enum Part { wall_forces_part, energy_part, window_part };
+// the files, in order; then one wall_forces_<name>.csv per barrier upstream of the end wall.
+enum Part { wall_forces_part, energy_part, window_part, overflow_part, first_barrier_part };
 
 double fastest_speed(const State& s) {
   double fastest2 = 0;
@@ -81,7 +82,8 @@ struct FlumeCounters {
 
 class FlumeKind : public ScenarioKind {
  public:
-  explicit FlumeKind(ScenarioSpec spec) : spec_(std::move(spec)) {}
+  explicit FlumeKind(ScenarioSpec spec)
+      : spec_(std::move(spec)), barriers_(scenario::barriers(spec_)) {}
 
   Model model() const override { return scenario::flume_model(spec_); }
   std::string test_name() const override { return scenario::test_name(spec_); }
@@ -133,21 +135,35 @@ class FlumeKind : public ScenarioKind {
   }
 
   std::vector<std::pair<std::string, std::string>> part_files() const override {
-    std::string header = "t";
-    for (int i = 1; i <= spec_.flume.segment_count; ++i) header += fmt::format(",F{}", i);
-    return {{"wall_forces.csv", header + ",F_total,M"},
-            {"energy.csv", "t,E_translational,E_rotational"},
-            {"flow_window.csv", "t,grain,z,v_x"}};
+    auto forces_header = [](const scenario::Barrier& b) {
+      std::string header = "t";
+      for (int i = 1; i <= b.segments; ++i) header += fmt::format(",F{}", i);
+      return header + ",F_total,M";
+    };
+    std::string overflow = "t";
+    for (const scenario::Barrier& b : barriers_) overflow += "," + b.name;
+    std::vector<std::pair<std::string, std::string>> files = {
+        {"wall_forces.csv", forces_header(barriers_.back())},
+        {"energy.csv", "t,E_translational,E_rotational"},
+        {"flow_window.csv", "t,grain,z,v_x"},
+        {"overflow.csv", overflow}};
+    for (size_t i = 0; i + 1 < barriers_.size(); ++i)
+      files.emplace_back("wall_forces_" + barriers_[i].name + ".csv", forces_header(barriers_[i]));
+    return files;
   }
 
   void configure(World& world, const Phase& phase) override {
     if (phase.name == "settling") {
       // against the closed gate, walls raised to hold the cloud, numerical damping.
-      world.set_walls(scenario::settling_walls(spec_, c_.holding_height));
+      std::vector<Wall> walls = scenario::settling_walls(spec_, c_.holding_height);
+      std::vector<Sensor> sensors = scenario::barrier_sensors(spec_, walls);
+      world.set_walls(std::move(walls), std::move(sensors));
       world.set_numerical_damping(spec_.settling.damping);
     } else {
       // gate removal at t = 0: the flume's own walls, no numerical damping.
-      world.set_walls(scenario::flow_walls(spec_));
+      std::vector<Wall> walls = scenario::flow_walls(spec_);
+      std::vector<Sensor> sensors = scenario::barrier_sensors(spec_, walls);
+      world.set_walls(std::move(walls), std::move(sensors));
       world.set_numerical_damping(0);
     }
   }
@@ -184,13 +200,16 @@ class FlumeKind : public ScenarioKind {
     const double width = spec_.flume.width;
     const double steps = static_cast<double>(std::max(1LL, sums.steps));
     WallPatchLoads loads;
-    for (double bin : sums.bin_load[scenario::end_wall])
-      loads.segment_force_per_width.push_back(bin / (steps * width));
+    loads.sensors = sums.sensors;
+    for (const SensorReading& reading : sums.reading) {
+      loads.segment_force_per_width.emplace_back();
+      for (double bin : reading.bin_load)
+        loads.segment_force_per_width.back().push_back(bin / (steps * width));
+    }
     for (const Vec3& f : sums.wall_force)
       loads.wall_force_per_width.push_back(f.norm() / (steps * width));
     return loads;
   }
-  int frame_sensor_wall() const override { return scenario::end_wall; }
 
   nlohmann::json progress_json() const override { return c_; }
   void restore_progress(const nlohmann::json& progress) override { progress.get_to(c_); }
@@ -210,6 +229,19 @@ class FlumeKind : public ScenarioKind {
                        {"fastest_grain_mps", c_.settle_speed},
                        {"steps", c_.settle_steps}};
     run["settled_surface"] = c_.profile;
+    nlohmann::json barriers = nlohmann::json::array();
+    for (size_t i = 0; i < barriers_.size(); ++i) {
+      const scenario::Barrier& b = barriers_[i];
+      const bool end = i + 1 == barriers_.size();
+      barriers.push_back({{"name", b.name},
+                          {"x_m", b.x},
+                          {"height_m", b.height},
+                          {"inclination_deg", b.inclination_deg},
+                          {"segments", b.segments},
+                          {"segment_length_m", b.segment_length},
+                          {"file", end ? "wall_forces.csv" : "wall_forces_" + b.name + ".csv"}});
+    }
+    run["barriers"] = barriers;
     long outside = 0;  // grains thrown out of the flume
     for (const Vec3& x : state.bodies.position) outside += !in_domain(world.model(), x);
     run["flow"] = {{"time_s", c_.flow_intervals * spec_.run.sampling_interval},
@@ -219,13 +251,42 @@ class FlumeKind : public ScenarioKind {
 
  private:
   ScenarioSpec spec_;
+  std::vector<scenario::Barrier> barriers_;  // the end wall last; sensor i is barrier i's
   FlumeCounters c_;
+
+  // a barrier's row: its segments, F_total = their sum, M = sum F_i h_i about its foot.
+  std::vector<double> barrier_row(const SensorSums& sums, size_t i) const {
+    const scenario::Barrier& b = barriers_[i];
+    const double width = spec_.flume.width;
+    std::vector<double> values(b.segments + 2);
+    double total = 0, moment = 0;
+    for (int s = 0; s < b.segments; ++s) {
+      values[s] = sums.reading[i].bin_load[s] / (sums.steps * width);
+      total += values[s];
+      moment += values[s] * b.segment_heights[s];
+    }
+    values[b.segments] = total;
+    values[b.segments + 1] = moment;
+    return values;
+  }
+
+  // kg of grains whose centre lies downslope of each barrier's plane (past the end wall:
+  // thrown out of the flume), summed in id order.
+  std::vector<double> overflow(const State& state) const {
+    std::vector<double> mass(barriers_.size(), 0.0);
+    for (const Index i : index_by_id(state.bodies.id)) {
+      const Vec3& x = state.bodies.position[i];
+      for (size_t b = 0; b < barriers_.size(); ++b) {
+        const Wall& w = state.walls[barriers_[b].wall];
+        if ((x - w.origin).dot(w.normal()) < 0) mass[b] += state.bodies.mass[i];
+      }
+    }
+    return mass;
+  }
 
   void record_flow(World& world, long long k, std::vector<std::unique_ptr<PartFile>>& parts) {
     const State& state = world.state();
-    const std::vector<double> heights = scenario::segment_heights(spec_);
-    const int segments = static_cast<int>(spec_.flume.segment_count);
-    const double width = spec_.flume.width, dt = world.time_step();
+    const double dt = world.time_step();
     const double window_far = spec_.flume.length - window_upstream_far;
     const double window_near = spec_.flume.length - window_upstream_near;
     const long long window_every =
@@ -233,21 +294,17 @@ class FlumeKind : public ScenarioKind {
     const double t = k * spec_.run.sampling_interval;
     c_.flow_intervals = k;
     SensorSums& sums = world.sensors();
-    std::vector<double> values(segments + 2);
-    double total = 0, moment = 0;
-    for (int i = 0; i < segments; ++i) {
-      values[i] = sums.bin_load[scenario::end_wall][i] / (sums.steps * width);
-      total += values[i];
-      moment += values[i] * heights[i];
-    }
-    values[segments] = total;
-    values[segments + 1] = moment;
+    const std::vector<double> values = barrier_row(sums, barriers_.size() - 1);
+    const double total = values[values.size() - 2];
     parts[wall_forces_part]->stream() << row(t, values);
+    for (size_t i = 0; i + 1 < barriers_.size(); ++i)
+      parts[first_barrier_part + i]->stream() << row(t, barrier_row(sums, i));
     for (size_t w = 0; w < sums.wall_force.size(); ++w)
       c_.account.wall_impulse[w] -= sums.wall_force[w].x() * dt;  // the wall's push on grains
-    sums.reset(state.walls);
+    sums.reset();
     const KineticEnergy e = kinetic_energy(state);
     parts[energy_part]->stream() << row(t, {e.translational, e.rotational});
+    parts[overflow_part]->stream() << row(t, overflow(state));
     if (k % window_every == 0) {
       for (const Index i : index_by_id(state.bodies.id)) {
         const Vec3& x = state.bodies.position[i];

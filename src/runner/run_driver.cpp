@@ -220,7 +220,8 @@ class RunDriver {
   void write_frame(double t) {
     if (!pending_frame_) {  // the frame at the phase's start: nothing loaded yet
       frame_loads_ = kind_->frame_loads(world_);
-      for (double& f : frame_loads_.segment_force_per_width) f = 0;
+      for (auto& sensor : frame_loads_.segment_force_per_width)
+        for (double& f : sensor) f = 0;
       for (double& f : frame_loads_.wall_force_per_width) f = 0;
     }
     pending_frame_ = false;
@@ -228,7 +229,7 @@ class RunDriver {
     fs::create_directories(options_.out / "vtk");
     write_particles_vtu(options_.out / "vtk" / ("particles_" + stem + ".vtu"), world_.state());
     write_walls_vtu(options_.out / "vtk" / ("walls_" + stem + ".vtu"), world_.state(),
-                    kind_->frame_sensor_wall(), frame_loads_);
+                    frame_loads_);
     p_.vtk_frames.emplace_back(t, stem);
     for (const char* kind : {"particles", "walls"}) {
       std::vector<std::pair<double, std::string>> frames;

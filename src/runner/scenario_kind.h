@@ -52,7 +52,6 @@ class ScenarioKind {
 
   // the loads drawn in a paraview frame: those of the last recorded interval.
   virtual WallPatchLoads frame_loads(const World& world) const = 0;
-  virtual int frame_sensor_wall() const = 0;  // the wall drawn as its segments
 
   // the kind's own counters, for the checkpoint.
   virtual nlohmann::json progress_json() const = 0;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 
@@ -103,7 +104,7 @@ void write_particles_vtu(const std::filesystem::path& file, const State& state) 
   write_file(file, grid(n, n, point_data, "", points, cells, a.data()));
 }
 
-void write_walls_vtu(const std::filesystem::path& file, const State& state, int sensor_wall,
+void write_walls_vtu(const std::filesystem::path& file, const State& state,
                      const WallPatchLoads& loads) {
   std::vector<Vec3> corners;
   std::vector<std::int64_t> segment;
@@ -115,17 +116,26 @@ void write_walls_vtu(const std::filesystem::path& file, const State& state, int 
   };
   for (std::size_t w = 0; w < state.walls.size(); ++w) {
     const Wall& wall = state.walls[w];
-    if (static_cast<int>(w) != sensor_wall || wall.sensor_bins == 0) {
+    // the first sensor with bins on this wall cuts it.
+    std::size_t binned = loads.sensors.size();
+    for (std::size_t s = 0; s < loads.sensors.size() && binned == loads.sensors.size(); ++s) {
+      const Sensor& sensor = loads.sensors[s];
+      const bool on_wall =
+          std::find(sensor.walls.begin(), sensor.walls.end(), w) != sensor.walls.end();
+      if (on_wall && sensor.bins > 0) binned = s;
+    }
+    if (binned == loads.sensors.size()) {
       quad(wall.origin, wall.edge_u, wall.edge_v, 0, loads.wall_force_per_width.at(w));
       continue;
     }
-    // the end wall as its segments, then the unmeasured rest above them.
-    const Vec3 up = wall.edge_v.normalized();
-    for (int i = 0; i < wall.sensor_bins; ++i) {
-      quad(wall.origin + i * wall.sensor_bin_size * up, wall.edge_u, wall.sensor_bin_size * up,
-           i + 1, loads.segment_force_per_width.at(i));
+    // the wall as its segments, then the unmeasured rest above them.
+    const Sensor& sensor = loads.sensors[binned];
+    const Vec3 up = sensor.axis;
+    for (int i = 0; i < sensor.bins; ++i) {
+      quad(wall.origin + i * sensor.bin_size * up, wall.edge_u, sensor.bin_size * up, i + 1,
+           loads.segment_force_per_width.at(binned).at(i));
     }
-    const double measured = wall.sensor_bins * wall.sensor_bin_size;
+    const double measured = sensor.bins * sensor.bin_size;
     const double rest = wall.edge_v.norm() - measured;
     if (rest > 0) quad(wall.origin + measured * up, wall.edge_u, rest * up, 0, 0.0);
   }

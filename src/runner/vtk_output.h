@@ -3,24 +3,26 @@
 // format, raw encoding, UInt64 headers), one file per frame, and .pvd time series.
 //   vtk/particles_NNNNNN.vtu: one vertex per sphere: radius, body_id, velocity,
 //     angular_velocity, orientation (the body's quaternion w, x, y, z)
-//   vtk/walls_NNNNNN.vtu: one quad per wall patch (the end wall cut at its segments):
-//     segment (1 = bottom, 0 off the sensor), force_per_width (N/m, +x load over the last
-//     sampling interval for a segment, |force| / width for other walls)
+//   vtk/walls_NNNNNN.vtu: one quad per wall patch (a wall with a binned sensor cut at its
+//     segments): segment (1 = bottom, 0 off the sensor), force_per_width (N/m, the sensor's load
+//     over the last sampling interval for a segment, |force| / width for other walls)
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "engine/sensors.h"
 #include "engine/state.h"
 
 namespace talus::runner {
 
 struct WallPatchLoads {
-  std::vector<double> segment_force_per_width;  // N/m, per end-wall segment
-  std::vector<double> wall_force_per_width;     // N/m, per wall: |mean force| / width
+  std::vector<Sensor> sensors;  // a rectangle wall with a binned sensor is drawn as its segments
+  std::vector<std::vector<double>> segment_force_per_width;  // N/m, per sensor, per segment
+  std::vector<double> wall_force_per_width;                  // N/m, per wall: |mean force| / width
 };
 
 void write_particles_vtu(const std::filesystem::path& file, const State& state);
-void write_walls_vtu(const std::filesystem::path& file, const State& state, int sensor_wall,
+void write_walls_vtu(const std::filesystem::path& file, const State& state,
                      const WallPatchLoads& loads);
 
 // a .pvd collection listing (time, file relative to the pvd's folder) in order.

@@ -1,5 +1,8 @@
 #include "scenario/flume.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -21,9 +24,13 @@ Wall make_wall(const char* name, Vec3 origin, Vec3 u, Vec3 v, WallMaterial m) {
   return w;
 }
 
+double inclination_deg(const ScenarioSpec& s, size_t i) {
+  return s.flume.barriers.inclination_deg.empty() ? 90 : s.flume.barriers.inclination_deg[i];
+}
+
 std::vector<Wall> walls(const ScenarioSpec& s, double side_height, bool with_gate) {
   const double L = s.flume.length, W = s.flume.width, H = s.flume.height;
-  // each normal u x v points into the flume.
+  // each normal u x v points into the flume (the end wall's and the barriers': upslope).
   std::vector<Wall> out = {
       make_wall("base", {0, 0, 0}, {L, 0, 0}, {0, W, 0}, material(s, s.walls.base)),
       make_wall("side y=0", {0, 0, 0}, {0, 0, side_height}, {L, 0, 0}, material(s, s.walls.sides)),
@@ -31,8 +38,14 @@ std::vector<Wall> walls(const ScenarioSpec& s, double side_height, bool with_gat
       make_wall("back", {0, 0, 0}, {0, W, 0}, {0, 0, side_height}, material(s, s.walls.back)),
       make_wall("end", {L, W, 0}, {0, -W, 0}, {0, 0, H}, material(s, s.walls.end)),
   };
-  out[end_wall].sensor_bins = static_cast<int>(s.flume.segment_count);  // <= 1000, checked
-  out[end_wall].sensor_bin_size = s.flume.segment_height;
+  const BarriersSpec& b = s.flume.barriers;
+  for (size_t i = 0; i < b.x.size(); ++i) {
+    // the face from the foot at x up to the top at height, leaning by its inclination.
+    const double a = inclination_deg(s, i) * std::numbers::pi / 180;
+    const Vec3 face = b.height[i] / std::sin(a) * Vec3(std::cos(a), 0, std::sin(a));
+    out.push_back(make_wall(fmt::format("barrier{}", i + 1).c_str(), {b.x[i], W, 0}, {0, -W, 0},
+                            face, material(s, s.walls.barrier)));
+  }
   if (with_gate) {
     const double gate = s.sample.gate_position.value_or(s.sample.length);
     out.push_back(make_wall("gate", {gate, W, 0}, {0, -W, 0}, {0, 0, side_height},
@@ -42,6 +55,44 @@ std::vector<Wall> walls(const ScenarioSpec& s, double side_height, bool with_gat
 }
 
 }  // namespace
+
+std::vector<Barrier> barriers(const ScenarioSpec& s) {
+  std::vector<Barrier> out;
+  const BarriersSpec& b = s.flume.barriers;
+  const double segment = s.flume.segment_height;
+  for (size_t i = 0; i < b.x.size(); ++i) {
+    Barrier r;
+    r.name = fmt::format("barrier{}", i + 1);
+    r.wall = static_cast<Index>(first_barrier + i);
+    r.x = b.x[i];
+    r.height = b.height[i];
+    r.inclination_deg = inclination_deg(s, i);
+    const double face = b.height[i] / std::sin(inclination_deg(s, i) * std::numbers::pi / 180);
+    // unset: the whole segments the face holds; a face shorter than one is one segment.
+    const int fit = static_cast<int>(std::floor(face / segment + 1e-9));
+    r.segments = b.segment_count.empty() ? std::max(1, fit) : static_cast<int>(b.segment_count[i]);
+    r.segment_length = fit == 0 && b.segment_count.empty() ? face : segment;
+    out.push_back(r);
+  }
+  Barrier end;
+  end.name = "end";
+  end.wall = end_wall;
+  end.x = s.flume.length;
+  end.height = s.flume.height;
+  end.segments = static_cast<int>(s.flume.segment_count);  // <= 1000, checked
+  end.segment_length = segment;
+  out.push_back(end);
+  for (Barrier& r : out)
+    for (int i = 0; i < r.segments; ++i) r.segment_heights.push_back((i + 0.5) * r.segment_length);
+  return out;
+}
+
+std::vector<Sensor> barrier_sensors(const ScenarioSpec& s, const std::vector<Wall>& walls) {
+  std::vector<Sensor> out;
+  for (const Barrier& b : barriers(s))
+    out.push_back(rectangle_sensor(b.name, b.wall, walls.at(b.wall), b.segments, b.segment_length));
+  return out;
+}
 
 std::vector<Wall> flow_walls(const ScenarioSpec& s) {
   return walls(s, s.flume.height, false);
@@ -75,12 +126,6 @@ Model flume_model(const ScenarioSpec& s) {
   m.domain_lower = Vec3(-margin, -margin, -margin);
   m.domain_upper = Vec3(s.flume.length + margin, s.flume.width + margin, 10.0);
   return m;
-}
-
-std::vector<double> segment_heights(const ScenarioSpec& s) {
-  std::vector<double> h;
-  for (int i = 0; i < s.flume.segment_count; ++i) h.push_back((i + 0.5) * s.flume.segment_height);
-  return h;
 }
 
 }  // namespace talus::scenario

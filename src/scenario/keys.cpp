@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace talus::scenario {
 namespace {
@@ -86,8 +87,23 @@ std::vector<Key> build_keys() {
             [](S& s) -> double& { return s.flume.slope_deg; }),
       integer("flume.segment_count", "force-measuring segments of the end wall, 1 = bottom", 1,
               1000, [](S& s) -> std::int64_t& { return s.flume.segment_count; }),
-      positive("flume.segment_height", "m, height of each segment",
+      positive("flume.segment_height", "m, height of each segment (along a barrier's face)",
                [](S& s) -> double& { return s.flume.segment_height; }),
+      number_list("flume.barriers.x",
+                  "m, foot of each barrier upstream of the end wall, downstream of the gate", 0,
+                  inf, [](S& s) -> std::vector<double>& { return s.flume.barriers.x; }),
+      number_list("flume.barriers.height", "m, top of each barrier above the base", 0, inf,
+                  [](S& s) -> std::vector<double>& { return s.flume.barriers.height; }),
+      number_list("flume.barriers.inclination_deg",
+                  "degree, each face against the downslope base: 90 normal to it, < 90 leaning "
+                  "downslope (unset: 90)",
+                  1, 179,
+                  [](S& s) -> std::vector<double>& { return s.flume.barriers.inclination_deg; }),
+      number_list("flume.barriers.segment_count",
+                  "sensor segments of each barrier from its foot (unset: as many of "
+                  "flume.segment_height as its face holds)",
+                  1, 1000,
+                  [](S& s) -> std::vector<double>& { return s.flume.barriers.segment_count; }),
       optional_positive("walls.young_modulus",
                         "Pa, wall stiffness E_wall (unset: 10 x grain.young_modulus)",
                         [](S& s) -> std::optional<double>& { return s.walls.young_modulus; }),
@@ -161,7 +177,8 @@ std::vector<Key> build_keys() {
                               {"sides", &WallsSpec::sides},
                               {"back", &WallsSpec::back},
                               {"end", &WallsSpec::end},
-                              {"gate", &WallsSpec::gate}}) {
+                              {"gate", &WallsSpec::gate},
+                              {"barrier", &WallsSpec::barrier}}) {
     for (Key& key : surface_keys(name, member)) k.push_back(std::move(key));
   }
   return k;
@@ -394,6 +411,44 @@ void validate(const ScenarioSpec& s, const std::string& where) {
   if (s.grain.d_max >= smallest_box)
     fail_with("grain.d_max", fmt::format("grains of {:g} m do not fit behind the gate ({:g} m)",
                                          s.grain.d_max, smallest_box));
+  const BarriersSpec& b = s.flume.barriers;
+  const size_t count = b.x.size();
+  auto same_count = [&](const std::vector<double>& list, const char* key, bool optional) {
+    if ((optional && list.empty()) || list.size() == count) return;
+    fail_with(key, fmt::format("{} values for {} barriers (flume.barriers.x = {} values)",
+                               list.size(), count, count));
+  };
+  same_count(b.height, "flume.barriers.height", false);
+  same_count(b.inclination_deg, "flume.barriers.inclination_deg", true);
+  same_count(b.segment_count, "flume.barriers.segment_count", true);
+  for (size_t i = 0; i < count; ++i) {
+    const std::string at = fmt::format("flume.barriers.x[{}] = {:g} m", i, b.x[i]);
+    if (!(b.x[i] > gate + s.grain.d_max) || !(b.x[i] < s.flume.length - s.grain.d_max))
+      fail_with("flume.barriers.x",
+                fmt::format("{}: a barrier stands downstream of the gate (x = {:g} m) and "
+                            "upstream of the end wall (x = {:g} m), a grain (grain.d_max = {:g} m) "
+                            "clear of each",
+                            at, gate, s.flume.length, s.grain.d_max));
+    if (i > 0 && !(b.x[i] > b.x[i - 1]))
+      fail_with("flume.barriers.x", fmt::format("{}: positions must increase strictly", at));
+    if (!(b.height[i] > 0) || b.height[i] > s.flume.height)
+      fail_with("flume.barriers.height",
+                fmt::format("flume.barriers.height[{}] = {:g} m: must be > 0 and at most "
+                            "flume.height = {:g} m",
+                            i, b.height[i], s.flume.height));
+    if (b.segment_count.empty()) continue;
+    if (b.segment_count[i] != std::floor(b.segment_count[i]))
+      fail_with("flume.barriers.segment_count",
+                fmt::format("flume.barriers.segment_count[{}] = {:g}: a whole number", i,
+                            b.segment_count[i]));
+    const double incline = b.inclination_deg.empty() ? 90 : b.inclination_deg[i];
+    const double face = b.height[i] / std::sin(incline * std::numbers::pi / 180);
+    if (b.segment_count[i] * s.flume.segment_height > face + 1e-12)
+      fail_with("flume.barriers.segment_count",
+                fmt::format("flume.barriers.segment_count[{}] = {:g} segments of "
+                            "flume.segment_height = {:g} m exceed the barrier's face ({:g} m)",
+                            i, b.segment_count[i], s.flume.segment_height, face));
+  }
   const PsdSpec& psd = s.grain.psd;
   if (!psd.diameters.empty() || !psd.passing_percent.empty()) {
     if (psd.diameters.size() != psd.passing_percent.size() || psd.diameters.size() < 2)

@@ -15,6 +15,16 @@ struct KindSpec {
   std::string kind = "flume";  // scenario.kind: "flume"
 };
 
+// barriers across the flume upstream of the end wall, one entry of each list per barrier; the
+// end wall is the last barrier of every flume. each is a plate the flume's width wide, with
+// sensor segments of flume.segment_height along its face from its foot.
+struct BarriersSpec {
+  std::vector<double> x;                // flume.barriers.x, m: foot of each, ascending
+  std::vector<double> height;           // flume.barriers.height, m: top above the base
+  std::vector<double> inclination_deg;  // flume.barriers.inclination_deg, degree (empty: all 90)
+  std::vector<double> segment_count;    // flume.barriers.segment_count (empty: those that fit)
+};
+
 struct FlumeSpec {
   double length = 2.19;            // flume.length, m: base 0 <= x <= length, end wall at x = length
   double width = 0.30;             // flume.width, m
@@ -22,6 +32,7 @@ struct FlumeSpec {
   double slope_deg = 40;           // flume.slope_deg, degree: g = 9.81 (sin a, 0, -cos a)
   std::int64_t segment_count = 6;  // flume.segment_count: end-wall sensor segments, 1 = bottom
   double segment_height = 0.05;    // flume.segment_height, m
+  BarriersSpec barriers;
 };
 
 struct SurfaceSpec {
@@ -36,6 +47,7 @@ struct WallsSpec {
   SurfaceSpec back{15, {}};
   SurfaceSpec end{21, {}};
   SurfaceSpec gate{15, {}};
+  SurfaceSpec barrier{21, {}};  // the barriers upstream of the end wall
 };
 
 struct SampleSpec {

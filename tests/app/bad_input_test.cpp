@@ -86,6 +86,19 @@ const BadScenario bad_scenarios[] = {
     {"[run]\nseed = -1\n", "run.seed"},
     {"[settling]\ndamping = 1\n", "settling.damping"},
     {"[settling]\nmax_time = 0\n", "settling.max_time"},
+    {"[scenario]\nkind = \"chute\"\n", "scenario.kind"},
+    {"[flume.barriers]\nx = [1.0]\n", "flume.barriers.height"},  // a height for each barrier
+    {"[flume.barriers]\nx = [1.0, 1.5]\nheight = [0.1]\n", "flume.barriers.height"},
+    {"[flume.barriers]\nx = [0.3]\nheight = [0.1]\n", "flume.barriers.x"},    // behind the gate
+    {"[flume.barriers]\nx = [2.185]\nheight = [0.1]\n", "flume.barriers.x"},  // at the end wall
+    {"[flume.barriers]\nx = [1.5, 1.2]\nheight = [0.1, 0.1]\n", "flume.barriers.x"},  // order
+    {"[flume.barriers]\nx = [1.0]\nheight = [0.4]\n", "flume.barriers.height"},       // too tall
+    {"[flume.barriers]\nx = [1.0]\nheight = [0.1]\ninclination_deg = [0]\n",
+     "flume.barriers.inclination_deg"},
+    {"[flume.barriers]\nx = [1.0]\nheight = [0.1]\nsegment_count = [1.5]\n",
+     "flume.barriers.segment_count"},
+    {"[flume.barriers]\nx = [1.0]\nheight = [0.1]\nsegment_count = [3]\n",
+     "flume.barriers.segment_count"},  // 3 x 5 cm on a 10 cm face
 };
 
 class BadScenarioFile : public ::testing::TestWithParam<BadScenario> {};

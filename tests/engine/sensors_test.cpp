@@ -23,8 +23,6 @@ Wall end_wall() {
   w.origin = Vec3(0.5, 0.3, 0);
   w.edge_u = Vec3(0, -0.3, 0);
   w.edge_v = Vec3(0, 0, 0.35);
-  w.sensor_bins = 6;
-  w.sensor_bin_size = 0.05;
   return w;
 }
 
@@ -40,18 +38,18 @@ SeamResult sphere_on_seam(double z) {
   Model model = test_model(0.3);
   model.gravity = Vec3(9.81, 0, 0);
   World world(model);
-  world.set_walls({end_wall()});
+  world.set_walls({end_wall()}, {rectangle_sensor("end", 0, end_wall(), 6, 0.05)});
   const double D = 0.015;
   BodyPose pose;
   pose.position = Vec3(0.5 - D / 2 + 1e-6, 0.15, z);
   world.add_body(sphere_shape, D, pose);
   world.set_time_step(2e-6);
   for (int i = 0; i < 50000; ++i) world.step();
-  world.sensors().reset(world.state().walls);
+  world.sensors().reset();
   for (int i = 0; i < 10000; ++i) world.step();
   SeamResult r;
   r.weight = world.state().bodies.mass[0] * 9.81;
-  const auto& bins = world.sensors().bin_load[0];
+  const auto& bins = world.sensors().reading[0].bin_load;
   for (int b = 0; b < 6; ++b) {
     if (bins[b] != 0) {
       EXPECT_EQ(r.loaded_bin, -1) << "two bins loaded";

@@ -1,8 +1,6 @@
 // a reduced flume run end to end: the files it writes, and the wall impulse recorded in
 // wall_forces.csv against the grains' x-momentum balance, which catches sampling, binning and
 // time-stamp errors.
-#include "runner/run_driver.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -12,6 +10,8 @@
 #include <sstream>
 
 #include "runner/output_files.h"
+#include "runner/run_driver.h"
+#include "scenario/keys.h"
 #include "scenario/scenario_file.h"
 
 namespace talus::runner {
@@ -123,6 +123,75 @@ TEST_F(ReducedFlume, BottomSegmentIsLoadedFirst) {
   };
   EXPECT_LT(first_load(1), 1e9);
   EXPECT_LT(first_load(1), first_load(2));
+}
+
+// the reduced flume with a 2 cm wall at x = 0.25 m, 12 cm below the gate.
+class ReducedFlumeWithBarrier : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    out_ = fs::temp_directory_path() / "talus-reduced-flume-barrier";
+    fs::remove_all(out_);
+    RunOptions options;
+    options.out = out_;
+    scenario::ScenarioSpec spec = reduced_flume();
+    spec.flume.barriers.x = {0.25};
+    spec.flume.barriers.height = {0.02};
+    scenario::validate(spec, "barrier test");
+    result_ = new RunResult(run_scenario(spec, options));
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    fs::remove_all(out_);
+  }
+  static fs::path out_;
+  static RunResult* result_;
+};
+fs::path ReducedFlumeWithBarrier::out_;
+RunResult* ReducedFlumeWithBarrier::result_ = nullptr;
+
+double impulse_of(const std::vector<std::vector<double>>& rows, size_t total_column) {
+  double sum = 0;  // N s: W * integral of F_total dt
+  for (const auto& r : rows) sum += 0.30 * r[total_column] * 0.001;
+  return sum;
+}
+
+TEST_F(ReducedFlumeWithBarrier, RecordsTheBarrierAndTheMassPastIt) {
+  std::string header;
+  const auto barrier = read_csv(out_ / "wall_forces_barrier1.csv", header);
+  EXPECT_EQ(header, "t,F1,F_total,M");  // a 2 cm face: one segment, shorter than 5 cm
+  ASSERT_EQ(barrier.size(), 500u);
+  const auto overflow = read_csv(out_ / "overflow.csv", header);
+  EXPECT_EQ(header, "t,barrier1,end");
+  ASSERT_EQ(overflow.size(), 500u);
+  std::ifstream run_file(out_ / "run.json");
+  const nlohmann::json run = nlohmann::json::parse(run_file);
+  const double sample = run["sample_mass_kg"];
+  EXPECT_EQ(run["barriers"].size(), 2u);
+  EXPECT_EQ(run["barriers"][0]["name"], "barrier1");
+  EXPECT_EQ(run["barriers"][1]["file"], "wall_forces.csv");
+  EXPECT_DOUBLE_EQ(overflow.front()[1], 0.0);  // the sample starts behind it
+  // a 2 cm wall holds back part of a 4 cm deep flow: some of the sample passes, not all.
+  EXPECT_GT(overflow.back()[1], 0.02 * sample);
+  EXPECT_LT(overflow.back()[1], 0.98 * sample);
+  EXPECT_DOUBLE_EQ(overflow.back()[2], 0.0);  // nothing leaves over the end wall
+  // M = F1 h1 with h1 the centroid of the one 2 cm segment.
+  for (const auto& r : barrier) EXPECT_NEAR(r[3], r[1] * 0.01, 1e-9 * std::max(1.0, r[1]));
+}
+
+TEST_F(ReducedFlumeWithBarrier, BarrierAndEndWallRecordsMatchTheMomentumBalance) {
+  std::string header;
+  const double barrier = impulse_of(read_csv(out_ / "wall_forces_barrier1.csv", header), 2);
+  const double end = impulse_of(read_csv(out_ / "wall_forces.csv", header), 7);
+  // both measured walls push along -x on the grains: d(sum m v_x) = gravity + the others - both.
+  const MomentumAccount& m = result_->momentum;
+  double others = m.gravity_impulse;
+  for (size_t w = 0; w < m.wall_impulse.size(); ++w)
+    if (m.wall_names[w] != "end" && m.wall_names[w] != "barrier1") others += m.wall_impulse[w];
+  const double balance = others - (m.momentum_end - m.momentum_start);
+  EXPECT_GT(barrier, 0.2);  // a real load on the barrier
+  std::printf("barrier impulse %.6f N s, end wall %.6f N s, balance %.6f N s\n", barrier, end,
+              balance);
+  EXPECT_NEAR(barrier + end, balance, 0.01 * (barrier + end));
 }
 
 TEST(OutputFolder, RefusesForeignFoldersAndOldRunsWithoutForce) {
