@@ -63,10 +63,6 @@ inline void angular_velocity_from(const Rotation& r, const double inverse_inerti
   for (int c = 0; c < 3; ++c) omega[c] = r.m[c][0] * bx + r.m[c][1] * by + r.m[c][2] * bz;
 }
 
-inline Rotation rotation_of(const double q[4]) {
-  return talus::rotation_of(Quat(q[0], q[1], q[2], q[3]));
-}
-
 void place_body_members(State& state, long i, const Rotation& r) {
   const BodyArrays& b = state.bodies;
   SphereArrays& s = state.spheres;
@@ -183,15 +179,9 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
     q_out[1][j] = X;
     q_out[2][j] = Y;
     q_out[3][j] = Z;
-    r[0][0][j] = 1 - 2 * (Y * Y + Z * Z);
-    r[0][1][j] = 2 * (X * Y - W * Z);
-    r[0][2][j] = 2 * (X * Z + W * Y);
-    r[1][0][j] = 2 * (X * Y + W * Z);
-    r[1][1][j] = 1 - 2 * (X * X + Z * Z);
-    r[1][2][j] = 2 * (Y * Z - W * X);
-    r[2][0][j] = 2 * (X * Z - W * Y);
-    r[2][1][j] = 2 * (Y * Z + W * X);
-    r[2][2][j] = 1 - 2 * (X * X + Y * Y);
+    const Rotation rotation = rotation_of(W, X, Y, Z);
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) r[a][c][j] = rotation.m[a][c];
     double body[3];
     for (int c = 0; c < 3; ++c)
       body[c] = (r[0][c][j] * l0 + r[1][c][j] * l1 + r[2][c][j] * l2) * inverse_inertia[c][j];
@@ -207,7 +197,7 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
       double wj[3];
       for (int c = 0; c < 4; ++c) qj[c] = q[c][j];
       free_rotor(qj, lj, ij, dt);
-      const Rotation rotation = rotation_of(qj);
+      const Rotation rotation = rotation_of(qj[0], qj[1], qj[2], qj[3]);
       angular_velocity_from(rotation, ij, lj, wj);
       for (int c = 0; c < 3; ++c) w[c][j] = wj[c];
       for (int a = 0; a < 3; ++a)
@@ -273,10 +263,8 @@ void second_half_block(BodyArrays& b, long i0, int count, double dt, double damp
 #pragma omp simd
   for (int j = 0; j < count; ++j) {
     kick<Damped>(k, j, h, damping);
-    const double W = q[0][j], X = q[1][j], Y = q[2][j], Z = q[3][j];
-    const double r[3][3] = {{1 - 2 * (Y * Y + Z * Z), 2 * (X * Y - W * Z), 2 * (X * Z + W * Y)},
-                            {2 * (X * Y + W * Z), 1 - 2 * (X * X + Z * Z), 2 * (Y * Z - W * X)},
-                            {2 * (X * Z - W * Y), 2 * (Y * Z + W * X), 1 - 2 * (X * X + Y * Y)}};
+    const Rotation rotation = rotation_of(q[0][j], q[1][j], q[2][j], q[3][j]);
+    const auto& r = rotation.m;
     double body[3];
     for (int c = 0; c < 3; ++c)
       body[c] = (r[0][c] * l[0][j] + r[1][c] * l[1][j] + r[2][c] * l[2][j]) * inverse_inertia[c][j];
@@ -338,7 +326,7 @@ void place_members(State& state) {
   for (long i = 0; i < n; ++i) {
     double q[4];
     load(state.bodies.orientation[i], q);
-    place_body_members(state, i, rotation_of(q));
+    place_body_members(state, i, rotation_of(q[0], q[1], q[2], q[3]));
   }
 }
 

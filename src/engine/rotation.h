@@ -56,11 +56,16 @@ struct Rotation {
   Vec3 column_z() const { return {m[0][2], m[1][2], m[2][2]}; }
 };
 
-inline Rotation rotation_of(const Quat& q) {
-  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+// from the components (w, x, y, z): the integrator's vector loops call this one per lane, and
+// once inlined the struct lives in registers. the one place the matrix is written out.
+inline Rotation rotation_of(double w, double x, double y, double z) {
   return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
            {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
            {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
+}
+
+inline Rotation rotation_of(const Quat& q) {
+  return rotation_of(q.w(), q.x(), q.y(), q.z());
 }
 
 }  // namespace talus
