@@ -24,9 +24,7 @@ namespace fs = std::filesystem;
 double metric_of(const fs::path& summary_file, const std::string& metric) {
   std::ifstream in(summary_file);
   const nlohmann::json summary = nlohmann::json::parse(in);
-  std::string pointer = "/" + metric;
-  std::replace(pointer.begin(), pointer.end(), '.', '/');
-  const nlohmann::json::json_pointer where(pointer);
+  const nlohmann::json::json_pointer where = scenario::json_pointer_of(metric);
   if (!summary.contains(where) || !summary.at(where).is_number())
     throw scenario::ScenarioError(
         fmt::format("--target {}: {} has no number under that name", metric, summary_file.string()),

@@ -287,6 +287,13 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value,
   }
 }
 
+nlohmann::json::json_pointer json_pointer_of(std::string_view dotted_name) {
+  std::string pointer = "/";
+  pointer += dotted_name;
+  std::replace(pointer.begin(), pointer.end(), '.', '/');
+  return nlohmann::json::json_pointer(pointer);
+}
+
 nlohmann::json resolved_json(const ScenarioSpec& spec_in) {
   ScenarioSpec spec = spec_in;  // the accessors hand out mutable references
   nlohmann::json out = nlohmann::json::object();
@@ -312,11 +319,7 @@ nlohmann::json resolved_json(const ScenarioSpec& spec_in) {
         value = *static_cast<std::vector<double>*>(field);
         break;
     }
-    out[nlohmann::json::json_pointer("/" + [&] {
-      std::string p = key.name;
-      std::replace(p.begin(), p.end(), '.', '/');
-      return p;
-    }())] = value;
+    out[json_pointer_of(key.name)] = value;
   }
   return out;
 }
@@ -324,9 +327,7 @@ nlohmann::json resolved_json(const ScenarioSpec& spec_in) {
 ScenarioSpec spec_from_json(const nlohmann::json& resolved) {
   ScenarioSpec spec;
   for (const Key& key : scenario_keys()) {
-    std::string p = key.name;
-    std::replace(p.begin(), p.end(), '.', '/');
-    const nlohmann::json::json_pointer pointer("/" + p);
+    const nlohmann::json::json_pointer pointer = json_pointer_of(key.name);
     if (!resolved.contains(pointer) || resolved.at(pointer).is_null()) continue;
     if (resolved.at(pointer).is_array() && resolved.at(pointer).empty()) continue;
     const nlohmann::json& v = resolved.at(pointer);
@@ -358,9 +359,7 @@ std::string defaults_toml() {
       out += "\n[" + table + "]\n";
       section = table;
     }
-    std::string p = key.name;
-    std::replace(p.begin(), p.end(), '.', '/');
-    const nlohmann::json& v = values.at(nlohmann::json::json_pointer("/" + p));
+    const nlohmann::json& v = values.at(json_pointer_of(key.name));
     const std::string shown = v.is_null() ? "" : v.dump();
     out += fmt::format("{}{} = {}  # {}; {}\n", v.is_null() ? "# " : "", leaf,
                        v.is_null() ? "(unset)" : shown, key.meaning, range_text(key));

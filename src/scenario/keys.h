@@ -43,6 +43,10 @@ std::string nearest_key(std::string_view name);
 // sets one key from a toml value; `where` names the source ("file.toml:12:5", "--set").
 void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where);
 
+// where a dotted name ("flume.slope_deg") sits in nested json ("/flume/slope_deg"): the one
+// spelling of that rule, for the scenario's keys and for names in summary.json alike.
+nlohmann::json::json_pointer json_pointer_of(std::string_view dotted_name);
+
 // the whole resolved scenario as nested json, every key with its value (unset optionals: null).
 nlohmann::json resolved_json(const ScenarioSpec& spec);
 
