@@ -65,6 +65,7 @@ target_link_libraries(talus_scenario PUBLIC talus_engine PkgConfig::TOMLPP fmt::
 
 # analysis: the paper's data treatment of the recorded curves.
 add_library(talus_analysis
+  src/analysis/atomic_write.cpp
   src/analysis/smoothing_spline.cpp
   src/analysis/csv_table.cpp
   src/analysis/impact_metrics.cpp

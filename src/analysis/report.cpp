@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "analysis/atomic_write.h"
 #include "analysis/python.h"
 
 namespace talus::analysis {
@@ -22,22 +23,6 @@ using nlohmann::ordered_json;  // keys stay in the order written: F1..F10, not F
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 // ---- files ----
-
-// NAME.part, then a rename: a reader never sees half a file under its final name.
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path part = path.string() + ".part";
-  {
-    std::ofstream out(part, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(fmt::format("{}: cannot be written", part.string()));
-  }
-  std::error_code ec;
-  fs::rename(part, path, ec);
-  if (ec)
-    throw std::runtime_error(
-        fmt::format("{}: cannot be renamed to {}: {}", part.string(), path.string(), ec.message()));
-}
 
 json read_run_json(const fs::path& dir) {
   const fs::path file = dir / "run.json";

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "analysis/atomic_write.h"
+
 namespace talus::runner {
 
 namespace fs = std::filesystem;
@@ -79,9 +81,11 @@ void PartFile::finish() {
 }
 
 void write_file(const fs::path& path, const std::string& text) {
-  PartFile file(path);
-  file.stream() << text;
-  file.finish();
+  try {
+    analysis::write_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw OutputError(e.what());  // an unwritable output is bad input (exit code 2)
+  }
 }
 
 }  // namespace talus::runner

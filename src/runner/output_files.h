@@ -37,7 +37,7 @@ class PartFile {
   bool done_ = false;
 };
 
-// the whole file at once, through a .part and a rename.
+// the whole file at once, through a .part and a rename (analysis::write_atomically).
 void write_file(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace talus::runner
