@@ -40,6 +40,7 @@ talus_suite(calibration_tests runner/calibration_test.cpp)
 
 set(TALUS_TEST_LIBS talus_analysis)
 talus_test(analysis_tests
+  analysis/atomic_write_test.cpp
   analysis/smoothing_spline_test.cpp
   analysis/impact_metrics_test.cpp
   analysis/flow_state_test.cpp
