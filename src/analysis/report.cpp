@@ -604,6 +604,11 @@ TalusHeadline RunAnalysis::headline() const {
 
 RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   json run = read_run_json(dir);
+  // the report of the flume kind; runs before scenario.kind existed are flume runs.
+  const json::json_pointer kind("/scenario/scenario/kind");
+  if (run.contains(kind) && run.at(kind) != "flume")
+    throw InputError(fmt::format("{}: a {} run; talus report reads flume runs",
+                                 (dir / "run.json").string(), run.at(kind).dump()));
   const auto test = required_as<std::string>(run, dir, "/test");
   required_as<long long>(run, dir, "/grains");
   required_as<double>(run, dir, "/sample_mass_kg");

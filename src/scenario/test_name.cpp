@@ -7,8 +7,13 @@
 namespace talus::scenario {
 
 std::string test_name(const ScenarioSpec& s) {
-  return fmt::format("L{}-H{}-a{}", std::lround(s.sample.length * 100),
-                     std::lround(s.sample.height * 100), std::lround(s.flume.slope_deg));
+  const std::string test =
+      fmt::format("L{}-H{}-a{}", std::lround(s.sample.length * 100),
+                  std::lround(s.sample.height * 100), std::lround(s.flume.slope_deg));
+  // barriers upstream of the end wall make another test: no paper value is compared with it.
+  const size_t barriers = s.flume.barriers.x.size();
+  if (barriers == 0) return test;
+  return fmt::format("{}-with-{}-barrier{}", test, barriers, barriers > 1 ? "s" : "");
 }
 
 }  // namespace talus::scenario

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
+#include "scenario/flume.h"
 #include "scenario/test_name.h"
 
 namespace talus::scenario {
@@ -36,6 +38,33 @@ TEST(ScenarioFile, PaperTestsResolveToTheirNames) {
   EXPECT_DOUBLE_EQ(s.sample.height, 0.20);
   EXPECT_DOUBLE_EQ(s.flume.length, 2.19);          // a default
   EXPECT_DOUBLE_EQ(s.walls.end.friction_deg, 21);  // the paper's end wall
+}
+
+TEST(ScenarioFile, BarrierScenariosPlaceTheirBarriersAndNameThem) {
+  const std::string dir = TALUS_SCENARIO_DIR;
+  const ScenarioSpec one = load_scenario(dir + "/L44-H15-a40-barrier.toml");
+  EXPECT_EQ(test_name(one), "L44-H15-a40-with-1-barrier");
+  const ScenarioSpec two = load_scenario(dir + "/L44-H15-a40-two-barriers.toml");
+  EXPECT_EQ(test_name(two), "L44-H15-a40-with-2-barriers");
+  const std::vector<Barrier> b = barriers(two);
+  ASSERT_EQ(b.size(), 3u);  // the end wall is the last barrier
+  EXPECT_EQ(b[0].name, "barrier1");
+  EXPECT_EQ(b[2].name, "end");
+  EXPECT_EQ(b[2].segments, 6);
+  EXPECT_EQ(b[1].segments, 2);
+  // the second leans 20 degrees downslope: its top 0.10 / tan(70) m past its foot, 0.10 m up.
+  const std::vector<Wall> walls = flow_walls(two);
+  const Wall& second = walls[b[1].wall];
+  EXPECT_EQ(second.name, "barrier2");
+  const Vec3 top = second.origin + second.edge_v;
+  EXPECT_NEAR(top.x(), 1.6 + 0.10 / std::tan(70 * std::numbers::pi / 180), 1e-12);
+  EXPECT_NEAR(top.z(), 0.10, 1e-12);
+  EXPECT_LT(second.normal().x(), 0);  // it faces the flow
+  // every barrier has its sensor, on its own wall; the gate comes after them while settling.
+  const std::vector<Sensor> sensors = barrier_sensors(two, walls);
+  ASSERT_EQ(sensors.size(), 3u);
+  EXPECT_EQ(sensors[1].walls.front(), b[1].wall);
+  EXPECT_EQ(settling_walls(two, 1.0).back().name, "gate");
 }
 
 TEST(ScenarioFile, OverridesApplyInOrderAndNameTheTest) {
