@@ -35,6 +35,7 @@ target_compile_definitions(scenario_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_
 
 set(TALUS_TEST_LIBS talus_runner)
 talus_suite(runner_tests runner/flume_kind_test.cpp)
+talus_test(run_driver_tests runner/run_driver_test.cpp)
 talus_suite(determinism_tests runner/determinism_test.cpp)
 talus_suite(calibration_tests runner/calibration_test.cpp)
 

@@ -51,10 +51,10 @@ struct Progression {
 
 class RunDriver {
  public:
-  RunDriver(ScenarioSpec spec, RunOptions options)
+  RunDriver(ScenarioSpec spec, RunOptions options, std::unique_ptr<ScenarioKind> kind)
       : spec_(std::move(spec)),
         options_(std::move(options)),
-        kind_(make_kind(spec_)),
+        kind_(std::move(kind)),
         phases_(kind_->phases()),
         world_(kind_->model()) {
     if (options_.threads > 0) omp_set_num_threads(options_.threads);
@@ -301,8 +301,13 @@ void install_signal_handlers() {
 }
 
 RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
+  return run_kind(make_kind(spec), spec, options);
+}
+
+RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const ScenarioSpec& spec,
+                   const RunOptions& options) {
   pending_signal = 0;
-  RunDriver run(spec, options);
+  RunDriver run(spec, options, std::move(kind));
   run.start();
   return run.run();
 }
@@ -312,7 +317,7 @@ RunResult resume_run(const RunOptions& options) {
   Checkpoint checkpoint = read_checkpoint(options.out / "checkpoint.bin");
   const ScenarioSpec spec =
       scenario::spec_from_json(nlohmann::json::parse(checkpoint.scenario_json));
-  RunDriver run(spec, options);
+  RunDriver run(spec, options, make_kind(spec));
   run.resume(std::move(checkpoint));
   return run.run();
 }

@@ -5,6 +5,7 @@
 // the run is whole, takes paraview frames, and writes run.json (reproducible) and timing.json
 // (this machine's clock).
 #include <filesystem>
+#include <memory>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -38,6 +39,12 @@ struct Interrupted : std::runtime_error {
 
 // a new run of the scenario's kind into options.out.
 RunResult run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& options);
+
+// a new run of a given kind (one not in make_kind: tests, or a program of its own); the spec
+// gives the shared keys (run.*).
+class ScenarioKind;
+RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const scenario::ScenarioSpec& spec,
+                   const RunOptions& options);
 
 // continues the run in options.out from its checkpoint.bin (options.force is ignored).
 RunResult resume_run(const RunOptions& options);

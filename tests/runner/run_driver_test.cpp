@@ -1,0 +1,119 @@
+// the run driver with a kind of the test's own: a sphere dropped onto a floor, in two phases
+// (falling until it touches, then at rest). the driver ends a phase when its kind says so, moves
+// to the next, and writes the kind's records, run.json and timing.json.
+#include "runner/run_driver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/scene.h"
+#include "runner/output_files.h"
+#include "runner/scenario_kind.h"
+
+namespace talus::runner {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double diameter = 0.02, drop_height = 0.3;  // m, of the sphere's centre
+constexpr double dt = 5e-6, interval = 0.001;         // s
+
+class DropKind : public ScenarioKind {
+ public:
+  Model model() const override {
+    Model m = testing::test_model(0.1);
+    m.gravity = Vec3(0, 0, -9.81);
+    return m;
+  }
+  std::string test_name() const override { return "drop"; }
+  std::vector<Phase> phases() const override {
+    return {{"fall", 1000, false}, {"rest", 500, true}};
+  }
+  nlohmann::json build(World& world, std::ostream*) override {
+    BodyPose pose;
+    pose.position = Vec3(0, 0, drop_height);
+    world.add_body(testing::sphere_shape, diameter, pose);
+    return {{"grains", 1}, {"spheres", 1}, {"dt_s", dt}, {"steps_per_interval", 200}};
+  }
+  std::vector<std::pair<std::string, std::string>> part_files() const override {
+    return {{"height.csv", "t,z"}};
+  }
+  void configure(World& world, const Phase& phase) override {
+    const Wall floor = testing::floor_wall();
+    world.set_walls({floor}, {rectangle_sensor("floor", 0, floor, 0, 0)});
+    world.set_numerical_damping(phase.name == "rest" ? 0.3 : 0.0);
+  }
+  bool record(World& world, const Phase& phase, long long k,
+              std::vector<std::unique_ptr<PartFile>>& parts) override {
+    const double z = world.state().bodies.position[0].z();
+    parts[0]->stream() << phase.name << k * interval << "," << z << "\n";
+    // the floor's sensor saw a load in this interval: the first touch (a bounce lasts less
+    // than an interval, so the height at its end need not show it).
+    const bool touched = world.sensors().reading[0].force.z() != 0;
+    world.sensors().reset();
+    if (phase.name == "fall" && touched) {
+      touched_at_ = k;
+      return true;
+    }
+    return false;
+  }
+  void end_phase(World&, const Phase& phase) override { ended_.push_back(phase.name); }
+  WallPatchLoads frame_loads(const World&) const override { return {}; }
+  nlohmann::json progress_json() const override { return {{"touched_at", touched_at_}}; }
+  void restore_progress(const nlohmann::json& p) override { touched_at_ = p.at("touched_at"); }
+  void finish(const World& world, nlohmann::json& run, RunResult&) override {
+    // resting on the floor, the overlap is m g / k_n, springs in series (E_wall d, E d).
+    const double k_sphere = world.model().grain.young_modulus * diameter;
+    const double k_floor = testing::floor_wall().material.young_modulus * diameter;
+    const double k_n = k_sphere * k_floor / (k_sphere + k_floor);
+    run["drop"] = {{"touched_at", touched_at_},
+                   {"phases_ended", ended_},
+                   {"final_z_m", world.state().bodies.position[0].z()},
+                   {"static_overlap_m", world.state().bodies.mass[0] * 9.81 / k_n}};
+  }
+
+ private:
+  long long touched_at_ = 0;
+  std::vector<std::string> ended_;
+};
+
+TEST(RunDriver, EndsAPhaseWhenItsKindSaysAndRunsTheNext) {
+  const fs::path out = fs::temp_directory_path() / "talus-run-driver-test";
+  fs::remove_all(out);
+  RunOptions options;
+  options.out = out;
+  options.threads = 1;
+  run_kind(std::make_unique<DropKind>(), scenario::ScenarioSpec{}, options);
+  std::ifstream run_file(out / "run.json");
+  const nlohmann::json run = nlohmann::json::parse(run_file);
+  // free fall from 0.3 m: the sphere's bottom reaches the floor at sqrt(2 (h - r) / g).
+  const double touch = std::sqrt(2 * (drop_height - diameter / 2) / 9.81);
+  const long long expected = static_cast<long long>(std::ceil(touch / interval));
+  EXPECT_EQ(run["drop"]["touched_at"].get<long long>(), expected);
+  EXPECT_EQ(run["drop"]["phases_ended"], nlohmann::json({"fall", "rest"}));
+  // at rest after 0.5 s on the floor, at the static overlap.
+  const double overlap = diameter / 2 - run["drop"]["final_z_m"].get<double>();
+  const double static_overlap = run["drop"]["static_overlap_m"];
+  EXPECT_NEAR(overlap, static_overlap, 0.01 * static_overlap);
+  // one row an interval: the fall's, then the rest's 500.
+  std::ifstream rows(out / "height.csv");
+  std::string line;
+  int count = -1;  // the header
+  while (std::getline(rows, line)) ++count;
+  EXPECT_EQ(count, expected + 500);
+  EXPECT_FALSE(fs::exists(out / "height.csv.part"));
+  std::ifstream timing_file(out / "timing.json");
+  const nlohmann::json timing = nlohmann::json::parse(timing_file);
+  EXPECT_TRUE(timing["wall_seconds"].contains("fall"));
+  EXPECT_TRUE(timing["wall_seconds"].contains("rest"));
+  EXPECT_EQ(timing["steps"].get<long long>(), (expected + 500) * 200);
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace talus::runner
