@@ -33,8 +33,6 @@ void set_pair_constants(State& state, const LawConstants& law) {
     p.normal_damping[k] = c.normal_damping;
   }
   WallPairs& w = state.wall_pairs;
-  w.frames.clear();
-  for (const Wall& wall : state.walls) w.frames.push_back(wall_frame(wall));
   w.normal_stiffness.resize(w.size());
   w.normal_damping.resize(w.size());
   for (size_t k = 0; k < w.size(); ++k) {
@@ -197,18 +195,28 @@ void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
   }
 }
 
-void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
+namespace {
+
+// the wall pairs of one wall type in `list` (pair indices) through the law; Frame's closest
+// point is the only thing that differs between types. a solid (a box) may hold the centre
+// itself: the signed distance is then negative, the normal points out of the nearest face and
+// the overlap is r + depth.
+template <class Frame>
+void wall_kernel(State& state, const std::vector<Frame>& frames, const std::vector<Index>& list,
+                 const LawConstants& law, double dt) {
   const SphereArrays& s = state.spheres;
   const std::vector<Vec3>& omega = state.bodies.angular_velocity;
   WallPairs& p = state.wall_pairs;
-  const long m = static_cast<long>(p.size());
+  const std::vector<std::uint32_t>& frame_index = p.frames.index;
+  const long m = static_cast<long>(list.size());
 #pragma omp parallel for schedule(static)
-  for (long k = 0; k < m; ++k) {
+  for (long j = 0; j < m; ++j) {
+    const Index k = list[j];
     const Index b = p.sphere[k];
-    const WallFrame& wall = p.frames[p.wall[k]];
+    const Frame& wall = frames[frame_index[p.wall[k]]];
     const double* x = s.position[b].data();
     double touch[3];
-    closest_point(wall, x, touch);
+    const bool inside = closest_point(wall, x, touch);  // a constant false but for a solid
     const double d[3] = {x[0] - touch[0], x[1] - touch[1], x[2] - touch[2]};
     const double r = s.radius[b];
     const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
@@ -217,20 +225,24 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
     double* spring = p.spring[k].data();
     double* torque = state.loads.slot[p.slot[k]].torque.data();
     double* share = state.loads.slot[p.slot[k]].force.data();
-    p.touching[rank] = dist2 < r * r;
-    if (dist2 >= r * r) {
+    const bool apart = !inside && dist2 >= r * r;
+    p.touching[rank] = !apart;
+    if (apart) {
       for (int c = 0; c < 3; ++c) share[c] = 0;
       for (int c = 0; c < 3; ++c) force[c] = spring[c] = torque[c] = 0;
       continue;
     }
     const double dist = std::sqrt(dist2);
-    // a centre on the plane itself has no direction to the wall: take the wall's normal.
-    double n[3] = {wall.normal[0], wall.normal[1], wall.normal[2]};
+    const double signed_dist = inside ? -dist : dist;  // unit: m, < 0 inside a solid
+    double n[3];
     if (dist > 0) {
-      const double inverse = 1 / dist;
+      const double inverse = 1 / signed_dist;
       for (int c = 0; c < 3; ++c) n[c] = d[c] * inverse;
+    } else {
+      // a centre on the surface itself has no direction to it: the frame's normal there.
+      fallback_normal(wall, x, n);
     }
-    const double overlap = r - dist;
+    const double overlap = r - signed_dist;
     const double half = 0.5 * overlap;
     double contact[3], arm[3];
     for (int c = 0; c < 3; ++c) {
@@ -251,6 +263,88 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
       force[c] = share[c] = f[c];
       point[c] = contact[c];
     }
+  }
+}
+
+// the seam rule for triangle meshes. a sphere on the line where two facets of one mesh meet
+// touches both, at the same point of their common edge (or vertex): without this it would be
+// pushed twice. per sphere, over its touching pairs with triangles of one mesh, an edge or
+// vertex contact is dropped when its closest point lies (within seam_tolerance) on another
+// touching facet of the mesh whose contact is a face contact, or is also an edge or vertex
+// contact with a lower wall index (so that coincident contacts on a convex edge or a vertex count
+// once). a concave corner (two face contacts) keeps both. dropping makes the pair one apart:
+// no force, no spring, nothing in its slot.
+// cost: only seam spheres (>= 2 candidate facets of one mesh) are looked at, each facet pair a
+// closest point; and a sphere that crosses a seam from one facet to the next loses its
+// tangential spring there (the contact passes to another pair, which starts a new spring), so
+// friction on a mesh is reset at every seam it crosses: a sliding grain hardly notices (its
+// spring is at the coulomb limit again within k_t-limited steps), a sticking one slips a little.
+void drop_seam_duplicates(State& state) {
+  WallPairs& p = state.wall_pairs;
+  const WallFrames& frames = p.frames;
+  const long spheres = static_cast<long>(p.seam_spheres.size());
+  constexpr double tolerance2 = seam_tolerance * seam_tolerance;  // unit: m^2
+  struct Facet {
+    Index pair;
+    const TriangleFrame* frame;
+    double point[3];  // unit: m, closest point on the facet
+    TriangleRegion region;
+    bool drop;
+  };
+  std::vector<Facet> facets;
+#pragma omp parallel for schedule(static) firstprivate(facets)
+  for (long q = 0; q < spheres; ++q) {
+    const Index i = p.seam_spheres[q];
+    const double* x = state.spheres.position[i].data();
+    facets.clear();
+    for (Index k = p.sphere_begin[i]; k < p.sphere_begin[i + 1]; ++k) {
+      if (frames.type[p.wall[k]] != WallType::triangle || !p.touching[p.rank[k]]) continue;
+      facets.push_back({k, &frames.triangles[frames.index[p.wall[k]]], {}, {}, false});
+    }
+    if (facets.size() < 2) continue;
+    for (Facet& f : facets) f.region = triangle_closest_point(*f.frame, x, f.point);
+    for (Facet& f : facets) {
+      if (f.region == TriangleRegion::face) continue;
+      for (const Facet& other : facets) {
+        if (&other == &f || other.frame->mesh != f.frame->mesh) continue;
+        if (other.region == TriangleRegion::boundary && p.wall[other.pair] > p.wall[f.pair])
+          continue;
+        double on_other[3];
+        triangle_closest_point(*other.frame, f.point, on_other);
+        double gap2 = 0;  // unit: m^2
+        for (int c = 0; c < 3; ++c) gap2 += (on_other[c] - f.point[c]) * (on_other[c] - f.point[c]);
+        if (gap2 < tolerance2) {
+          f.drop = true;
+          break;
+        }
+      }
+    }
+    for (const Facet& f : facets) {
+      if (!f.drop) continue;
+      const Index k = f.pair, rank = p.rank[k];
+      p.touching[rank] = 0;
+      p.force[rank].setZero();
+      p.spring[k].setZero();
+      state.loads.slot[p.slot[k]].force.setZero();
+      state.loads.slot[p.slot[k]].torque.setZero();
+    }
+  }
+}
+
+}  // namespace
+
+// each type's pairs through its own kernel, then the seam rule over the triangles' pairs.
+void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
+  WallPairs& p = state.wall_pairs;
+  const WallFrames& f = p.frames;
+  const auto& by_type = p.by_type;
+  if (!by_type[static_cast<int>(WallType::rectangle)].empty())
+    wall_kernel(state, f.rectangles, by_type[static_cast<int>(WallType::rectangle)], law, dt);
+  if (!by_type[static_cast<int>(WallType::box)].empty())
+    wall_kernel(state, f.boxes, by_type[static_cast<int>(WallType::box)], law, dt);
+  if (!by_type[static_cast<int>(WallType::triangle)].empty()) {
+    wall_kernel(state, f.triangles, by_type[static_cast<int>(WallType::triangle)], law, dt);
+    if (!p.seam_spheres.empty()) drop_seam_duplicates(state);
   }
 }
 

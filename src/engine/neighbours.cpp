@@ -217,10 +217,31 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
   state.pairs = std::move(fresh);
 }
 
+// spheres with two or more candidate pairs with triangles of one mesh. a sphere's pairs are
+// few (a handful of facets at most within reach): a quadratic look per sphere.
+std::vector<Index> seam_spheres(const WallPairs& p) {
+  std::vector<Index> out;
+  const Index n = static_cast<Index>(p.sphere_begin.size() - 1);
+  for (Index i = 0; i < n; ++i) {
+    bool seam = false;
+    for (Index k = p.sphere_begin[i]; !seam && k < p.sphere_begin[i + 1]; ++k) {
+      if (p.frames.type[p.wall[k]] != WallType::triangle) continue;
+      const std::uint32_t mesh = p.frames.triangles[p.frames.index[p.wall[k]]].mesh;
+      for (Index j = k + 1; !seam && j < p.sphere_begin[i + 1]; ++j)
+        seam = p.frames.type[p.wall[j]] == WallType::triangle &&
+               p.frames.triangles[p.frames.index[p.wall[j]]].mesh == mesh;
+    }
+    if (seam) out.push_back(i);
+  }
+  return out;
+}
+
 void build_wall_pairs(State& state, const std::vector<char>& tracked, double skin) {
   const SphereArrays& s = state.spheres;
   const Index n = static_cast<Index>(s.size());
   WallPairs fresh;
+  fresh.frames = wall_frames(state.walls);
+  const WallFrames& frames = fresh.frames;
   fresh.sphere_begin.assign(n + 1, 0);
   // contiguous sphere ranges per thread, joined in thread order: sorted by (sphere, wall).
   const int threads = omp_get_max_threads();
@@ -231,10 +252,14 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
     const Index begin = static_cast<Index>(static_cast<size_t>(n) * t / used);
     const Index end = static_cast<Index>(static_cast<size_t>(n) * (t + 1) / used);
     for (Index i = begin; i < end; ++i) {
+      const double reach = s.radius[i] + skin;
+      const double* x = s.position[i].data();
       for (Index w = 0; tracked[i] && w < state.walls.size(); ++w) {
-        const double reach = s.radius[i] + skin;
-        if ((s.position[i] - closest_point(state.walls[w], s.position[i])).squaredNorm() <
-            reach * reach) {
+        // the kernels' own closest point, so that a candidate is what the kernel would touch.
+        double touch[3];
+        const bool inside = frames.closest_point(w, x, touch);
+        const double d[3] = {x[0] - touch[0], x[1] - touch[1], x[2] - touch[2]};
+        if (inside || d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < reach * reach) {
           local_sphere[t].push_back(i);
           local_wall[t].push_back(w);
           ++fresh.sphere_begin[i + 1];
@@ -253,6 +278,10 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
   fresh.force.assign(m, Vec3::Zero());
   fresh.touching.assign(m, 0);
   fresh.contact_point.assign(m, Vec3::Zero());
+  for (Index k = 0; k < m; ++k)
+    fresh.by_type[static_cast<int>(frames.type[fresh.wall[k]])].push_back(k);
+  if (!fresh.by_type[static_cast<int>(WallType::triangle)].empty())
+    fresh.seam_spheres = seam_spheres(fresh);
   state.wall_pairs = std::move(fresh);
 }
 

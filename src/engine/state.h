@@ -3,11 +3,13 @@
 // stable id (the order they were added in) apart from their storage index, which a spatial
 // sort changes; members of a body are contiguous. every sum over bodies or contacts runs in
 // id order, so results depend neither on threads nor on the storage order.
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "engine/vec.h"
 #include "engine/wall.h"
+#include "engine/wall_frames.h"
 
 namespace talus {
 
@@ -89,7 +91,13 @@ struct WallPairs {
   std::vector<double> normal_stiffness;  // unit: N/m, k_n, set after each build
   std::vector<double> normal_damping;    // unit: kg/s, gamma_n, set after each build
   std::vector<Index> sphere_begin;       // per sphere s: [sphere_begin[s], sphere_begin[s+1])
-  std::vector<WallFrame> frames;         // per wall, set after each build
+  WallFrames frames;                     // per wall, by type, set at each build
+  // per wall type: its pairs, ascending, set at each build; each type's kernel runs over its own
+  // list, so that no loop switches over types. the storage order above stays (sphere, wall).
+  std::array<std::vector<Index>, wall_type_count> by_type;
+  // spheres with >= 2 candidate pairs with triangles of one mesh, set at each build: the only
+  // ones the seam rule (contacts.cpp) may have to look at.
+  std::vector<Index> seam_spheres;
   // what the sensors sum, kept in their order, (sphere id, wall), not in storage order: the
   // kernel stores pair k's at rank[k] (scattered stores) and the sensors read in sequence.
   std::vector<Index> rank;             // pair k's place in (sphere id, wall) order

@@ -1,10 +1,18 @@
 #pragma once
-// a fixed wall: one plane bounded to a rectangle (face, edge and corner contact), with its own
-// material and, optionally, force-sensor bins along one of its edges.
+// a fixed wall, of one of three types, each with its own closest point (wall_frames.h):
+// - rectangle: one plane bounded to a rectangle (face, edge and corner contact), the flume's
+//   walls; the only type that may carry force-sensor bins, along one of its edges.
+// - box: a finite solid oriented box (an obstacle, a plate with a thickness).
+// - triangle: one triangle of a mesh (an stl file); the mesh id tells one mesh's triangles from
+//   another's, so that a sphere on a seam between two of them is loaded once (contacts.cpp).
+// each wall has its own material.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "engine/vec.h"
 
@@ -15,54 +23,73 @@ struct WallMaterial {
   double friction_deg = 21;    // unit: degree; grain-wall coulomb angle
 };
 
+enum class WallType : std::uint8_t { rectangle, box, triangle };
+constexpr int wall_type_count = 3;
+
 struct Wall {
   std::string name;
+  WallType type = WallType::rectangle;
+  // rectangle only.
   Vec3 origin{0, 0, 0};  // unit: m; a corner of the rectangle
   Vec3 edge_u{1, 0, 0};  // unit: m; first edge from the corner
   Vec3 edge_v{0, 1, 0};  // unit: m; second edge, orthogonal to the first; sensor bins run along it
+  // box only: the solid {centre + sum_i s_i axes[i], |s_i| <= half_extent[i]}.
+  Vec3 centre{0, 0, 0};                                                   // unit: m
+  std::array<Vec3, 3> axes{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};  // orthonormal
+  Vec3 half_extent{0, 0, 0};  // unit: m, along each axis
+  // triangle only: its corners and the mesh it belongs to. two-sided: a sphere may touch either
+  // face.
+  std::array<Vec3, 3> vertex{Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()};  // unit: m
+  std::uint32_t mesh = 0;
   WallMaterial material;
   int sensor_bins = 0;  // 0: no sensor; else bins of sensor_bin_size along edge_v from origin
   double sensor_bin_size = 0;  // unit: m
 
-  // unit normal u x v (the sensor reads the load along minus this normal).
+  // a rectangle's unit normal u x v (the sensor reads the load along minus this normal).
   Vec3 normal() const { return edge_u.cross(edge_v).normalized(); }
 };
 
-// the point of the wall rectangle closest to x.
+// a solid box; `axes` are orthonormalised here (gram-schmidt, the first kept as given).
+inline Wall box_wall(std::string name, const Vec3& centre, const std::array<Vec3, 3>& axes,
+                     const Vec3& half_extent, const WallMaterial& material) {
+  Wall w;
+  w.name = std::move(name);
+  w.type = WallType::box;
+  w.centre = centre;
+  const Vec3 a = axes[0].normalized();
+  const Vec3 b = (axes[1] - axes[1].dot(a) * a).normalized();
+  w.axes = {a, b, a.cross(b)};
+  w.half_extent = half_extent;
+  w.material = material;
+  return w;
+}
+
+// an axis-aligned solid box from its lower and upper corners.
+inline Wall box_wall(std::string name, const Vec3& lower, const Vec3& upper,
+                     const WallMaterial& material) {
+  return box_wall(std::move(name), 0.5 * (lower + upper),
+                  {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}, 0.5 * (upper - lower), material);
+}
+
+inline Wall triangle_wall(std::string name, const Vec3& a, const Vec3& b, const Vec3& c,
+                          std::uint32_t mesh, const WallMaterial& material) {
+  Wall w;
+  w.name = std::move(name);
+  w.type = WallType::triangle;
+  w.vertex = {a, b, c};
+  w.mesh = mesh;
+  w.material = material;
+  return w;
+}
+
+// the point of the wall rectangle closest to x (the rectangle type only; wall_frames.h has
+// every type's).
 inline Vec3 closest_point(const Wall& wall, const Vec3& x) {
   const Vec3 d = x - wall.origin;
   const double lu = wall.edge_u.squaredNorm(), lv = wall.edge_v.squaredNorm();
   const double s = std::clamp(d.dot(wall.edge_u) / lu, 0.0, 1.0);
   const double t = std::clamp(d.dot(wall.edge_v) / lv, 0.0, 1.0);
   return wall.origin + s * wall.edge_u + t * wall.edge_v;
-}
-
-// what the contact kernel needs of a wall, set once per neighbour build (walls change only
-// then): no normalise, division or tan per wall pair and step.
-struct WallFrame {
-  Vec3 origin, u, v, normal;
-  double inverse_u2, inverse_v2;  // unit: 1/m^2
-  double friction;                // tan(phi_wall)
-};
-
-inline WallFrame wall_frame(const Wall& w) {
-  return {w.origin,
-          w.edge_u,
-          w.edge_v,
-          w.normal(),
-          1 / w.edge_u.squaredNorm(),
-          1 / w.edge_v.squaredNorm(),
-          std::tan(w.material.friction_deg * std::numbers::pi / 180)};
-}
-
-// closest_point() over components with the frame's reciprocals, for the kernel.
-inline void closest_point(const WallFrame& w, const double x[3], double out[3]) {
-  const double d[3] = {x[0] - w.origin[0], x[1] - w.origin[1], x[2] - w.origin[2]};
-  const double s =
-      std::clamp((d[0] * w.u[0] + d[1] * w.u[1] + d[2] * w.u[2]) * w.inverse_u2, 0.0, 1.0);
-  const double t =
-      std::clamp((d[0] * w.v[0] + d[1] * w.v[1] + d[2] * w.v[2]) * w.inverse_v2, 0.0, 1.0);
-  for (int c = 0; c < 3; ++c) out[c] = w.origin[c] + s * w.u[c] + t * w.v[c];
 }
 
 // the sensor bin that a contact point falls in, or -1 when outside every bin.

@@ -1,0 +1,74 @@
+#pragma once
+// every wall's kernel frame, grouped by type, so that each type's pairs run through a kernel
+// of their own (templated on the frame) with no switch over types inside a loop.
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "engine/box_frame.h"
+#include "engine/rectangle_frame.h"
+#include "engine/triangle_frame.h"
+#include "engine/wall.h"
+
+namespace talus {
+
+struct WallFrames {
+  std::vector<RectangleFrame> rectangles;
+  std::vector<BoxFrame> boxes;
+  std::vector<TriangleFrame> triangles;
+  std::vector<WallType> type;        // per wall
+  std::vector<std::uint32_t> index;  // per wall: its place in its type's list
+
+  template <class Frame>
+  const std::vector<Frame>& of() const {
+    if constexpr (std::is_same_v<Frame, RectangleFrame>) return rectangles;
+    if constexpr (std::is_same_v<Frame, BoxFrame>) return boxes;
+    if constexpr (std::is_same_v<Frame, TriangleFrame>) return triangles;
+  }
+  // wall w's closest point (a switch over its type, for code outside the kernels: the
+  // neighbour build's candidate test, tests). returns whether x lies inside a solid.
+  bool closest_point(std::uint32_t w, const double x[3], double out[3]) const {
+    switch (type[w]) {
+      case WallType::box:
+        return talus::closest_point(boxes[index[w]], x, out);
+      case WallType::triangle:
+        return talus::closest_point(triangles[index[w]], x, out);
+      case WallType::rectangle:
+        break;
+    }
+    return talus::closest_point(rectangles[index[w]], x, out);
+  }
+};
+
+inline WallFrames wall_frames(const std::vector<Wall>& walls) {
+  WallFrames f;
+  for (const Wall& w : walls) {
+    f.type.push_back(w.type);
+    switch (w.type) {
+      case WallType::rectangle:
+        f.index.push_back(static_cast<std::uint32_t>(f.rectangles.size()));
+        f.rectangles.push_back(rectangle_frame(w));
+        break;
+      case WallType::box:
+        f.index.push_back(static_cast<std::uint32_t>(f.boxes.size()));
+        f.boxes.push_back(box_frame(w));
+        break;
+      case WallType::triangle:
+        f.index.push_back(static_cast<std::uint32_t>(f.triangles.size()));
+        f.triangles.push_back(triangle_frame(w));
+        break;
+    }
+  }
+  return f;
+}
+
+// wall w's closest point to x, for callers with a Wall at hand (tests, output).
+inline Vec3 closest_point_of(const Wall& w, const Vec3& x, bool* inside = nullptr) {
+  const WallFrames f = wall_frames({w});
+  Vec3 out;
+  const bool in = f.closest_point(0, x.data(), out.data());
+  if (inside) *inside = in;
+  return out;
+}
+
+}  // namespace talus
