@@ -60,7 +60,8 @@ add_library(talus_scenario
   src/scenario/scenario_file.cpp
   src/scenario/test_name.cpp
   src/scenario/sample.cpp
-  src/scenario/flume.cpp)
+  src/scenario/flume.cpp
+  src/scenario/stl.cpp)
 target_link_libraries(talus_scenario PUBLIC talus_engine PkgConfig::TOMLPP fmt::fmt nlohmann_json::nlohmann_json)
 
 # analysis: the paper's data treatment of the recorded curves.
