@@ -66,6 +66,22 @@ void cells_of(AppendedArrays& a, std::size_t cells, int corners, std::uint8_t ty
   a.add("types", "UInt8", 1, std::vector<std::uint8_t>(cells, type));
 }
 
+// cells of mixed corner counts (quads and triangles), each with its own corners in sequence:
+// for quads only, the same arrays as cells_of(a, cells, 4, VTK_QUAD).
+void mixed_cells_of(AppendedArrays& a, const std::vector<int>& corners) {
+  std::vector<std::int64_t> connectivity, offsets;
+  std::vector<std::uint8_t> types;
+  std::int64_t next = 0;
+  for (const int count : corners) {
+    for (int k = 0; k < count; ++k) connectivity.push_back(next++);
+    offsets.push_back(next);
+    types.push_back(count == 3 ? 5 : 9);  // VTK_TRIANGLE, VTK_QUAD
+  }
+  a.add("connectivity", "Int64", 1, connectivity);
+  a.add("offsets", "Int64", 1, offsets);
+  a.add("types", "UInt8", 1, types);
+}
+
 }  // namespace
 
 void write_particles_vtu(const std::filesystem::path& file, const State& state) {
@@ -108,13 +124,40 @@ void write_walls_vtu(const std::filesystem::path& file, const State& state, int 
   std::vector<Vec3> corners;
   std::vector<std::int64_t> segment;
   std::vector<double> force;
+  std::vector<int> cell_corners;
   auto quad = [&](const Vec3& o, const Vec3& u, const Vec3& v, std::int64_t id, double f) {
     corners.insert(corners.end(), {o, Vec3(o + u), Vec3(o + u + v), Vec3(o + v)});
     segment.push_back(id);
     force.push_back(f);
+    cell_corners.push_back(4);
   };
   for (std::size_t w = 0; w < state.walls.size(); ++w) {
     const Wall& wall = state.walls[w];
+    if (wall.type == WallType::triangle) {
+      corners.insert(corners.end(), wall.vertex.begin(), wall.vertex.end());
+      segment.push_back(0);
+      force.push_back(loads.wall_force_per_width.at(w));
+      cell_corners.push_back(3);
+      continue;
+    }
+    if (wall.type == WallType::box) {
+      // six faces, each normal u x v pointing out of the box.
+      for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3, k = (i + 2) % 3;
+        const Vec3 u = 2 * wall.half_extent[j] * wall.axes[j];
+        const Vec3 v = 2 * wall.half_extent[k] * wall.axes[k];
+        for (const double side : {-1.0, 1.0}) {
+          const Vec3 centre = wall.centre + side * wall.half_extent[i] * wall.axes[i];
+          const Vec3 corner = centre - 0.5 * u - 0.5 * v;
+          if (side > 0) {
+            quad(corner, u, v, 0, loads.wall_force_per_width.at(w));
+          } else {
+            quad(corner, v, u, 0, loads.wall_force_per_width.at(w));
+          }
+        }
+      }
+      continue;
+    }
     if (static_cast<int>(w) != sensor_wall || wall.sensor_bins == 0) {
       quad(wall.origin, wall.edge_u, wall.edge_v, 0, loads.wall_force_per_width.at(w));
       continue;
@@ -136,7 +179,7 @@ void write_walls_vtu(const std::filesystem::path& file, const State& state, int 
   const std::string cell_data = a.take_xml();
   a.add("Points", "Float64", 3, flat(corners));
   const std::string points = a.take_xml();
-  cells_of(a, cells, 4, 9);  // VTK_QUAD
+  mixed_cells_of(a, cell_corners);
   const std::string cells_xml = a.take_xml();
   write_file(file, grid(corners.size(), cells, "", cell_data, points, cells_xml, a.data()));
 }

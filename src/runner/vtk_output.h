@@ -3,7 +3,8 @@
 // format, raw encoding, UInt64 headers), one file per frame, and .pvd time series.
 //   vtk/particles_NNNNNN.vtu: one vertex per sphere: radius, body_id, velocity,
 //     angular_velocity, orientation (the body's quaternion w, x, y, z)
-//   vtk/walls_NNNNNN.vtu: one quad per wall patch (the end wall cut at its segments):
+//   vtk/walls_NNNNNN.vtu: one quad per rectangle wall patch (the end wall cut at its
+//     segments), six per box, one triangle per mesh facet:
 //     segment (1 = bottom, 0 off the sensor), force_per_width (N/m, +x load over the last
 //     sampling interval for a segment, |force| / width for other walls)
 #include <filesystem>
