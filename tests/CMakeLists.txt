@@ -30,8 +30,12 @@ talus_test(engine_tests
 set(TALUS_TEST_LIBS talus_scenario)
 talus_test(scenario_tests
   scenario/scenario_file_test.cpp
-  scenario/sample_test.cpp)
+  scenario/sample_test.cpp
+  scenario/stl_test.cpp)
 target_compile_definitions(scenario_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+# the wall types read their mesh from an stl file: the scenario layer's reader.
+talus_test(wall_types_tests engine/wall_types_test.cpp)
 
 set(TALUS_TEST_LIBS talus_runner)
 talus_suite(runner_tests runner/flume_run_test.cpp)
