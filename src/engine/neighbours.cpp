@@ -255,6 +255,7 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
       const double reach = s.radius[i] + skin;
       const double* x = s.position[i].data();
       for (Index w = 0; tracked[i] && w < state.walls.size(); ++w) {
+        if (!frames.may_reach(w, x, reach)) continue;
         // the kernels' own closest point, so that a candidate is what the kernel would touch.
         double touch[3];
         const bool inside = frames.closest_point(w, x, touch);

@@ -18,6 +18,16 @@ struct WallFrames {
   std::vector<TriangleFrame> triangles;
   std::vector<WallType> type;        // per wall
   std::vector<std::uint32_t> index;  // per wall: its place in its type's list
+  // per wall, unit: m: an axis-aligned box around it, for the neighbour build to skip walls
+  // out of reach with six compares instead of a closest point (a mesh has many facets).
+  std::vector<Vec3> lower, upper;
+
+  // whether x is within `reach` (m) of wall w's bounding box: false only for walls out of reach.
+  bool may_reach(std::uint32_t w, const double x[3], double reach) const {
+    return (x[0] > lower[w][0] - reach) & (x[0] < upper[w][0] + reach) &
+           (x[1] > lower[w][1] - reach) & (x[1] < upper[w][1] + reach) &
+           (x[2] > lower[w][2] - reach) & (x[2] < upper[w][2] + reach);
+  }
 
   template <class Frame>
   const std::vector<Frame>& of() const {
@@ -44,20 +54,36 @@ inline WallFrames wall_frames(const std::vector<Wall>& walls) {
   WallFrames f;
   for (const Wall& w : walls) {
     f.type.push_back(w.type);
+    Vec3 lower, upper;
     switch (w.type) {
       case WallType::rectangle:
         f.index.push_back(static_cast<std::uint32_t>(f.rectangles.size()));
         f.rectangles.push_back(rectangle_frame(w));
+        lower = w.origin.cwiseMin(w.origin + w.edge_u).cwiseMin(w.origin + w.edge_v);
+        lower = lower.cwiseMin(w.origin + w.edge_u + w.edge_v);
+        upper = w.origin.cwiseMax(w.origin + w.edge_u).cwiseMax(w.origin + w.edge_v);
+        upper = upper.cwiseMax(w.origin + w.edge_u + w.edge_v);
         break;
-      case WallType::box:
+      case WallType::box: {
         f.index.push_back(static_cast<std::uint32_t>(f.boxes.size()));
         f.boxes.push_back(box_frame(w));
+        Vec3 half = Vec3::Zero();  // of the bounding box: sum of |axis| * half extent
+        for (int i = 0; i < 3; ++i) half += w.axes[i].cwiseAbs() * w.half_extent[i];
+        lower = w.centre - half;
+        upper = w.centre + half;
         break;
+      }
       case WallType::triangle:
         f.index.push_back(static_cast<std::uint32_t>(f.triangles.size()));
         f.triangles.push_back(triangle_frame(w));
+        lower = w.vertex[0].cwiseMin(w.vertex[1]).cwiseMin(w.vertex[2]);
+        upper = w.vertex[0].cwiseMax(w.vertex[1]).cwiseMax(w.vertex[2]);
         break;
     }
+    // a margin of rounding: the test must never drop a wall the closest point would keep.
+    const Vec3 margin = Vec3::Constant(1e-9) + 1e-12 * lower.cwiseAbs().cwiseMax(upper.cwiseAbs());
+    f.lower.push_back(lower - margin);
+    f.upper.push_back(upper + margin);
   }
   return f;
 }
