@@ -90,6 +90,13 @@ Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) 
 }
 
 void World::set_walls(std::vector<Wall> walls) {
+  for (const Wall& w : walls) {
+    // the sensors bin along a rectangle's edge_v; other types have none.
+    if (w.sensor_bins != 0 && w.type != WallType::rectangle)
+      throw std::invalid_argument("wall '" + w.name + "': sensor bins need a rectangle wall");
+    if (w.type == WallType::box && !(w.half_extent.minCoeff() > 0))
+      throw std::invalid_argument("wall '" + w.name + "': a box needs half extents > 0");
+  }
   state_.walls = std::move(walls);
   // wall pairs are keyed by wall index: a wall that vanished takes its springs with it at the
   // rebuild, and walls that stay keep their index.

@@ -31,7 +31,9 @@ class World {
 
   // a body of model shape `shape` scaled to grain diameter `diameter` (m); returns its id.
   Index add_body(Index shape, double diameter, const BodyPose& pose);
-  void set_walls(std::vector<Wall> walls);  // keeps the order of walls that stay
+  // walls of any type (wall.h: rectangles, boxes, mesh facets); keeps the order of walls that
+  // stay. throws std::invalid_argument for sensor bins on a box or a facet, or a flat box.
+  void set_walls(std::vector<Wall> walls);
   void set_time_step(double dt) { dt_ = dt; }
   void set_numerical_damping(double damping) { numerical_damping_ = damping; }
 

@@ -122,6 +122,17 @@ TEST(ClosestPoint, TriangleBeatsDenseSampling) {
   }
 }
 
+TEST(WallTypes, SensorBinsOnlyOnRectanglesAndBoxesNeedAVolume) {
+  World world(test_model());
+  Wall box = box_wall("b", Vec3(0, 0, 0), Vec3(1, 1, 1), wall_material);
+  box.sensor_bins = 2;
+  box.sensor_bin_size = 0.1;
+  EXPECT_THROW(world.set_walls({box}), std::invalid_argument);
+  EXPECT_THROW(world.set_walls({box_wall("flat", Vec3(0, 0, 0), Vec3(1, 1, 0), wall_material)}),
+               std::invalid_argument);
+  EXPECT_NO_THROW(world.set_walls({box_wall("b", Vec3(0, 0, 0), Vec3(1, 1, 1), wall_material)}));
+}
+
 // ---- a sphere resting under gravity ----
 
 struct Rest {
