@@ -60,7 +60,7 @@ talus_suite(restart_tests app/restart_test.cpp)
 target_compile_definitions(restart_tests PRIVATE TALUS_BINARY="$<TARGET_FILE:talus>")
 add_dependencies(restart_tests talus)
 talus_test(vtk_output_tests app/vtk_output_test.cpp)
-target_link_libraries(vtk_output_tests PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(vtk_output_tests PRIVATE nlohmann_json::nlohmann_json talus_runner)
 target_compile_definitions(vtk_output_tests PRIVATE TALUS_BINARY="$<TARGET_FILE:talus>"
                            TALUS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/app")
 add_dependencies(vtk_output_tests talus)

@@ -1,5 +1,7 @@
 // paraview output read back by vtk's own reader (python3-vtk9): counts, fields and values
 // against the run's other outputs.
+#include "runner/vtk_output.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -94,3 +96,22 @@ TEST(VtkOutput, FramesReadBackWithVtkMatchTheRun) {
 }
 
 }  // namespace
+
+// a box as six quads and a mesh facet as a triangle, read back by vtk: counts and bounds.
+TEST(VtkOutput, BoxesAndTrianglesAreDrawn) {
+  const fs::path work = fs::temp_directory_path() / "talus-vtk-shapes";
+  fs::create_directories(work);
+  talus::State state;
+  const talus::WallMaterial m{1e9, 21};
+  state.walls = {talus::box_wall("box", talus::Vec3(0, 0, 0), talus::Vec3(0.5, 0.25, 0.125), m),
+                 talus::triangle_wall("t", talus::Vec3(1, 0, 0), talus::Vec3(2, 0, 0),
+                                      talus::Vec3(1, 1, 0.5), 1, m)};
+  talus::runner::write_walls_vtu(work / "walls.vtu", state, -1, {{}, {3.0, 4.0}});
+  const nlohmann::json walls = read_vtu(work / "walls.vtu");
+  EXPECT_EQ(walls["cells"], 6 + 1);
+  EXPECT_EQ(walls["points"], 6 * 4 + 3);
+  const std::vector<double> bounds = walls["bounds"];
+  EXPECT_EQ(bounds, (std::vector<double>{0, 2, 0, 1, 0, 0.5}));
+  const std::vector<double> load = walls["cell"]["force_per_width"]["values"];
+  EXPECT_EQ(load, (std::vector<double>{3, 3, 3, 3, 3, 3, 4}));
+}
