@@ -201,7 +201,9 @@ namespace {
 // point is the only thing that differs between types. a solid (a box) may hold the centre
 // itself: the signed distance is then negative, the normal points out of the nearest face and
 // the overlap is r + depth.
-template <class Frame>
+// `every_pair`: the walls are all of this type (the flume's rectangles), so pair j is list[j]
+// and wall w is frames[w]: the loop then reads neither list, as before there were types.
+template <class Frame, bool every_pair = false>
 void wall_kernel(State& state, const std::vector<Frame>& frames, const std::vector<Index>& list,
                  const LawConstants& law, double dt) {
   const SphereArrays& s = state.spheres;
@@ -211,9 +213,9 @@ void wall_kernel(State& state, const std::vector<Frame>& frames, const std::vect
   const long m = static_cast<long>(list.size());
 #pragma omp parallel for schedule(static)
   for (long j = 0; j < m; ++j) {
-    const Index k = list[j];
+    const Index k = every_pair ? static_cast<Index>(j) : list[j];
     const Index b = p.sphere[k];
-    const Frame& wall = frames[frame_index[p.wall[k]]];
+    const Frame& wall = frames[every_pair ? p.wall[k] : frame_index[p.wall[k]]];
     const double* x = s.position[b].data();
     double touch[3];
     const bool inside = closest_point(wall, x, touch);  // a constant false but for a solid
@@ -338,8 +340,12 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
   WallPairs& p = state.wall_pairs;
   const WallFrames& f = p.frames;
   const auto& by_type = p.by_type;
-  if (!by_type[static_cast<int>(WallType::rectangle)].empty())
-    wall_kernel(state, f.rectangles, by_type[static_cast<int>(WallType::rectangle)], law, dt);
+  const std::vector<Index>& rectangles = by_type[static_cast<int>(WallType::rectangle)];
+  if (f.rectangles.size() == f.type.size()) {
+    wall_kernel<RectangleFrame, true>(state, f.rectangles, rectangles, law, dt);
+    return;
+  }
+  if (!rectangles.empty()) wall_kernel(state, f.rectangles, rectangles, law, dt);
   if (!by_type[static_cast<int>(WallType::box)].empty())
     wall_kernel(state, f.boxes, by_type[static_cast<int>(WallType::box)], law, dt);
   if (!by_type[static_cast<int>(WallType::triangle)].empty()) {
