@@ -201,7 +201,7 @@ namespace {
 // point is the only thing that differs between types. a solid (a box) may hold the centre
 // itself: the signed distance is then negative, the normal points out of the nearest face and
 // the overlap is r + depth.
-// `every_pair`: the walls are all of this type (the flume's rectangles), so pair j is list[j]
+// `every_pair`: the walls are all of this type (the flume's rectangles), so list[j] is j
 // and wall w is frames[w]: the loop then reads neither list, as before there were types.
 template <class Frame, bool every_pair = false>
 void wall_kernel(State& state, const std::vector<Frame>& frames, const std::vector<Index>& list,

@@ -134,17 +134,28 @@ TriangleMesh parse_stl(std::string_view bytes, const std::string& source,
   if (!(placement.scale > 0) || !std::isfinite(placement.scale) || !placement.offset.allFinite())
     throw StlError(fmt::format("{}: scale must be finite and > 0, offset finite", source));
   if (binary_size_matches(bytes)) return parse_binary(bytes, source, placement);
-  const std::size_t first = bytes.find_first_not_of(" \t\r\n");
-  if (first != std::string_view::npos && bytes.substr(first, 5) == "solid")
-    return parse_ascii(bytes, source, placement);
+  std::string binary_size;  // why it is not binary
   if (bytes.size() >= binary_header + 4) {
     std::uint32_t count = 0;
     std::memcpy(&count, bytes.data() + binary_header, sizeof count);
-    throw StlError(fmt::format(
-        "{}: neither ascii (no leading 'solid') nor binary ({} bytes where a header of {} facets "
-        "needs {})",
-        source, bytes.size(), count, binary_header + 4 + binary_facet * std::size_t{count}));
+    binary_size = fmt::format("{} bytes where a header of {} facets needs {}", bytes.size(), count,
+                              binary_header + 4 + binary_facet * std::size_t{count});
   }
+  const std::size_t first = bytes.find_first_not_of(" \t\r\n");
+  if (first != std::string_view::npos && bytes.substr(first, 5) == "solid") {
+    // a binary file whose header begins with "solid" but whose size is off (cut short) reads as
+    // broken ascii: say both.
+    const bool has_nul = bytes.find('\0') != std::string_view::npos;
+    try {
+      return parse_ascii(bytes, source, placement);
+    } catch (const StlError& e) {
+      if (!has_nul || binary_size.empty()) throw;
+      throw StlError(fmt::format("{} (read as ascii; as binary it is {})", e.what(), binary_size));
+    }
+  }
+  if (!binary_size.empty())
+    throw StlError(
+        fmt::format("{}: neither ascii (no leading 'solid') nor binary ({})", source, binary_size));
   throw StlError(
       fmt::format("{}: neither ascii (no leading 'solid') nor binary ({} bytes, "
                   "shorter than the 84-byte header)",

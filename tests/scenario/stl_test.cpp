@@ -119,6 +119,17 @@ TEST(Stl, BinaryErrorsNameTheFacetOrTheSize) {
               std::string::npos)
         << e.what();
   }
+  // the same with a header that begins with "solid": read as ascii, and the message says both.
+  testing::write_binary_stl(dir / "short-solid.stl", facets, true);
+  std::filesystem::resize_file(dir / "short-solid.stl", 84 + 50 * 11 + 20);
+  try {
+    read_stl(dir / "short-solid.stl");
+    ADD_FAILURE() << "read a truncated file";
+  } catch (const StlError& e) {
+    EXPECT_NE(std::string(e.what()).find("as binary it is 654 bytes where a header of 12 facets"),
+              std::string::npos)
+        << e.what();
+  }
   EXPECT_NE(error_of("tiny").find("shorter than the 84-byte header"), std::string::npos);
   EXPECT_THROW(read_stl(dir / "no-such-file.stl"), StlError);
   EXPECT_THROW(parse_stl(one_facet, "x", {0.0, Vec3::Zero()}), StlError);
