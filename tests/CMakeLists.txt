@@ -30,8 +30,12 @@ talus_test(engine_tests
 set(TALUS_TEST_LIBS talus_scenario)
 talus_test(scenario_tests
   scenario/scenario_file_test.cpp
-  scenario/sample_test.cpp)
+  scenario/sample_test.cpp
+  scenario/stl_test.cpp)
 target_compile_definitions(scenario_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+# the wall types read their mesh from an stl file: the scenario layer's reader.
+talus_test(wall_types_tests engine/wall_types_test.cpp)
 
 set(TALUS_TEST_LIBS talus_runner)
 talus_suite(runner_tests runner/flume_kind_test.cpp)
@@ -58,7 +62,7 @@ talus_suite(restart_tests app/restart_test.cpp)
 target_compile_definitions(restart_tests PRIVATE TALUS_BINARY="$<TARGET_FILE:talus>")
 add_dependencies(restart_tests talus)
 talus_test(vtk_output_tests app/vtk_output_test.cpp)
-target_link_libraries(vtk_output_tests PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(vtk_output_tests PRIVATE nlohmann_json::nlohmann_json talus_runner)
 target_compile_definitions(vtk_output_tests PRIVATE TALUS_BINARY="$<TARGET_FILE:talus>"
                            TALUS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/app")
 add_dependencies(vtk_output_tests talus)

@@ -90,6 +90,10 @@ Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) 
 }
 
 void World::set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors) {
+  for (const Wall& w : walls) {
+    if (w.type == WallType::box && !(w.half_extent.minCoeff() > 0))
+      throw std::invalid_argument("wall '" + w.name + "': a box needs half extents > 0");
+  }
   state_.walls = std::move(walls);
   // wall pairs are keyed by wall index: a wall that vanished takes its springs with it at the
   // rebuild, and walls that stay keep their index.

@@ -31,7 +31,9 @@ class World {
 
   // a body of model shape `shape` scaled to grain diameter `diameter` (m); returns its id.
   Index add_body(Index shape, double diameter, const BodyPose& pose);
-  // walls and the sensors on them; keep the order of walls that stay, so springs carry over.
+  // walls of any type (wall.h: rectangles, boxes, mesh facets) and the sensors on them; keeps
+  // the order of walls that stay, so springs carry over. throws std::invalid_argument for a
+  // flat box.
   void set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors = {});
   void set_time_step(double dt) { dt_ = dt; }
   void set_numerical_damping(double damping) { numerical_damping_ = damping; }

@@ -3,9 +3,10 @@
 // format, raw encoding, UInt64 headers), one file per frame, and .pvd time series.
 //   vtk/particles_NNNNNN.vtu: one vertex per sphere: radius, body_id, velocity,
 //     angular_velocity, orientation (the body's quaternion w, x, y, z)
-//   vtk/walls_NNNNNN.vtu: one quad per wall patch (a wall with a binned sensor cut at its
-//     segments): segment (1 = bottom, 0 off the sensor), force_per_width (N/m, the sensor's load
-//     over the last sampling interval for a segment, |force| / width for other walls)
+//   vtk/walls_NNNNNN.vtu: one quad per rectangle wall patch (a wall with a binned sensor cut at
+//     its segments), six per box, one triangle per mesh facet: segment (1 = bottom, 0 off the
+//     sensor), force_per_width (N/m, the sensor's load over the last sampling interval for a
+//     segment, |force| / width for other walls)
 #include <filesystem>
 #include <string>
 #include <vector>
