@@ -51,24 +51,30 @@ std::vector<std::vector<double>> read_csv(const fs::path& file, std::string& hea
   return rows;
 }
 
-class ReducedFlume : public ::testing::Test {
+// one run shared by a suite's tests, in a temporary folder of its own.
+template <class Scene>
+class SharedRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    out_ = fs::temp_directory_path() / "talus-reduced-flume";
+    out_ = fs::temp_directory_path() / Scene::folder;
     fs::remove_all(out_);
     RunOptions options;
     options.out = out_;
-    result_ = new RunResult(run_scenario(reduced_flume(), options));
+    result_ = new RunResult(run_scenario(Scene::spec(), options));
   }
   static void TearDownTestSuite() {
     delete result_;
     fs::remove_all(out_);
   }
-  static fs::path out_;
-  static RunResult* result_;
+  static inline fs::path out_;
+  static inline RunResult* result_ = nullptr;
 };
-fs::path ReducedFlume::out_;
-RunResult* ReducedFlume::result_ = nullptr;
+
+struct Plain {
+  static constexpr const char* folder = "talus-reduced-flume";
+  static scenario::ScenarioSpec spec() { return reduced_flume(); }
+};
+using ReducedFlume = SharedRun<Plain>;
 
 TEST_F(ReducedFlume, WritesTheResultFiles) {
   for (const char* name : {"wall_forces.csv", "energy.csv", "run.json", "timing.json"}) {
@@ -126,28 +132,17 @@ TEST_F(ReducedFlume, BottomSegmentIsLoadedFirst) {
 }
 
 // the reduced flume with a 2 cm wall at x = 0.25 m, 12 cm below the gate.
-class ReducedFlumeWithBarrier : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    out_ = fs::temp_directory_path() / "talus-reduced-flume-barrier";
-    fs::remove_all(out_);
-    RunOptions options;
-    options.out = out_;
+struct WithBarrier {
+  static constexpr const char* folder = "talus-reduced-flume-barrier";
+  static scenario::ScenarioSpec spec() {
     scenario::ScenarioSpec spec = reduced_flume();
     spec.flume.barriers.x = {0.25};
     spec.flume.barriers.height = {0.02};
     scenario::validate(spec, "barrier test");
-    result_ = new RunResult(run_scenario(spec, options));
+    return spec;
   }
-  static void TearDownTestSuite() {
-    delete result_;
-    fs::remove_all(out_);
-  }
-  static fs::path out_;
-  static RunResult* result_;
 };
-fs::path ReducedFlumeWithBarrier::out_;
-RunResult* ReducedFlumeWithBarrier::result_ = nullptr;
+using ReducedFlumeWithBarrier = SharedRun<WithBarrier>;
 
 double impulse_of(const std::vector<std::vector<double>>& rows, size_t total_column) {
   double sum = 0;  // N s: W * integral of F_total dt
