@@ -62,18 +62,18 @@ void BM_neighbour_rebuild(benchmark::State& state) {
   World& world = settled_heap();
   for (auto _ : state) {
     refresh_neighbours(world.state(), world.model());
-    set_pair_constants(world.state(), world.law());
+    set_pair_constants<ViscoElasticLaw>(world.state(), world.law());
   }
   per_sphere(state, world);
 }
 void BM_sphere_sphere(benchmark::State& state) {
   World& world = settled_heap();
-  for (auto _ : state) sphere_sphere_forces(world.state(), world.law(), 0.0);
+  for (auto _ : state) sphere_sphere_forces<ViscoElasticLaw>(world.state(), world.law(), 0.0);
   per_sphere(state, world);
 }
 void BM_sphere_wall(benchmark::State& state) {
   World& world = settled_heap();
-  for (auto _ : state) sphere_wall_forces(world.state(), world.law(), 0.0);
+  for (auto _ : state) sphere_wall_forces<ViscoElasticLaw>(world.state(), world.law(), 0.0);
   per_sphere(state, world);
 }
 void BM_gather(benchmark::State& state) {

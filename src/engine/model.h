@@ -20,10 +20,16 @@ struct GrainMaterial {
   double friction_deg = 30;    // unit: degree; grain-grain coulomb angle (paper silent)
 };
 
+// the contact law the kernels run (law.h); the world dispatches on it once a step.
+enum class ContactLawKind {
+  visco_elastic,  // viscoelastic_law.h: linear spring, dashpot from the restitution, coulomb
+};
+
 struct ContactSettings {
   double restitution = 0.3;             // normal, of the clamped head-on collision
   double tangential_ratio = 2.0 / 7.0;  // k_t / k_n
   DampingMass damping_mass = DampingMass::body;
+  ContactLawKind law = ContactLawKind::visco_elastic;
 };
 
 struct Model {

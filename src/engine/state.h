@@ -73,9 +73,10 @@ struct SpherePairs {
   // seen since. a byte, not the force: a pair apart is told from it.
   std::vector<std::uint8_t> touching;
   std::vector<Index> slot_a, slot_b;  // where a's and b's shares go in ContactLoads
-  // the law's per-pair constants, set after each build (a sqrt and divisions a pair).
-  std::vector<double> normal_stiffness;  // unit: N/m, k_n
-  std::vector<double> normal_damping;    // unit: kg/s, gamma_n
+  // the law's per-pair constants (its Pair, law.h), set after each build (for the
+  // visco-elastic law k_n and gamma_n: a sqrt and divisions a pair); pair k's doubles are
+  // [k n, k n + n), n = pair_doubles<Law>.
+  std::vector<double> constants;
   // per sphere s: pairs with a == s are [outgoing_begin[s], outgoing_begin[s+1]);
   // pairs with b == s are incoming[incoming_begin[s] .. incoming_begin[s+1]), by storage a.
   std::vector<Index> outgoing_begin, incoming_begin, incoming;
@@ -86,12 +87,11 @@ struct SpherePairs {
 // wall).
 struct WallPairs {
   std::vector<Index> sphere, wall;
-  std::vector<Vec3> spring;              // unit: N, on the sphere
-  std::vector<Index> slot;               // where the sphere's share goes in ContactLoads
-  std::vector<double> normal_stiffness;  // unit: N/m, k_n, set after each build
-  std::vector<double> normal_damping;    // unit: kg/s, gamma_n, set after each build
-  std::vector<Index> sphere_begin;       // per sphere s: [sphere_begin[s], sphere_begin[s+1])
-  WallFrames frames;                     // per wall, by type, set at each build
+  std::vector<Vec3> spring;         // unit: N, on the sphere
+  std::vector<Index> slot;          // where the sphere's share goes in ContactLoads
+  std::vector<double> constants;    // the law's per-pair constants, as SpherePairs'
+  std::vector<Index> sphere_begin;  // per sphere s: [sphere_begin[s], sphere_begin[s+1])
+  WallFrames frames;                // per wall, by type, set at each build
   // per wall type: its pairs, ascending, set at each build; each type's kernel runs over its own
   // list, so that no loop switches over types. the storage order above stays (sphere, wall).
   std::array<std::vector<Index>, wall_type_count> by_type;

@@ -111,6 +111,12 @@ void World::restore_state(State saved) {
 }
 
 void World::compute_forces() {
+  // the one switch over laws a step: the kernels below are built for the law picked.
+  with_law(model_.contact.law, [&]<class Law>(Law) { compute_forces_with<Law>(); });
+}
+
+template <class Law>
+void World::compute_forces_with() {
   bool refresh;
   {
     StageTimer timer(stage_seconds_, Stage::neighbours);
@@ -125,12 +131,12 @@ void World::compute_forces() {
   if (refresh) {
     StageTimer timer(stage_seconds_, Stage::neighbours);
     refresh_neighbours(state_, model_);
-    set_pair_constants(state_, law_);
+    set_pair_constants<Law>(state_, law_);
   }
   {
     StageTimer timer(stage_seconds_, Stage::contacts);
-    sphere_sphere_forces(state_, law_, dt_);
-    sphere_wall_forces(state_, law_, dt_);
+    sphere_sphere_forces<Law>(state_, law_, dt_);
+    sphere_wall_forces<Law>(state_, law_, dt_);
   }
   {
     StageTimer timer(stage_seconds_, Stage::gather);

@@ -65,6 +65,8 @@ class World {
   bool forces_current_ = false;
   std::array<double, stage_names.size()> stage_seconds_{};
   void compute_forces();
+  template <class Law>
+  void compute_forces_with();
 };
 
 }  // namespace talus

@@ -1,0 +1,54 @@
+#pragma once
+// what a contact law is to the kernels (contact_kernels.h): an evaluator type, as hoomd-blue's
+// pair evaluators, that the kernels are templates on. a new law is a new header with such a
+// type, a value of ContactLawKind (model.h) and a line in with_law (contacts.h); the kernels
+// keep their geometry and only call the law's two static functions:
+//   struct Pair;  // per-pair constants, doubles only, set at each neighbour build
+//   static Pair pair(double k_a, double k_b, double effective_mass, const LawConstants&);
+//   static void force(const double n[3], double overlap, const double u[3], const Pair&,
+//                     const LawConstants&, double friction, double dt, double spring[3],
+//                     double force[3]);
+// force runs inside the vectorised loop over a block of pairs: no branches, only selects.
+#include <concepts>
+#include <cstring>
+#include <type_traits>
+
+namespace talus {
+
+// per-run constants of the law, derived once from the model (law_constants, contacts.h).
+struct LawConstants {
+  double damping_ratio;     // zeta solved from the restitution (clamped law)
+  double tangential_ratio;  // k_t / k_n
+  double grain_friction;    // tan(phi_grain)
+  double grain_modulus;     // unit: Pa
+};
+
+template <class L>
+concept ContactLawType = std::is_trivially_copyable_v<typename L::Pair> &&
+                                 sizeof(typename L::Pair) %
+                                 sizeof(double) ==
+                             0 &&
+                         requires(const double* v, double* out, const typename L::Pair& c,
+                                  const LawConstants& law) {
+  { L::pair(1.0, 1.0, 1.0, law) } -> std::same_as<typename L::Pair>;
+  L::force(v, 1.0, v, c, law, 1.0, 1.0, out, out);
+};
+
+// the per-pair constants are stored as doubles, pair k's at [k n, k n + n): one vector for
+// any law, one cache line a pair where two vectors touched two.
+template <class L>
+constexpr int pair_doubles = sizeof(typename L::Pair) / sizeof(double);
+
+template <class L>
+typename L::Pair load_pair(const double* at) {
+  typename L::Pair c;
+  std::memcpy(&c, at, sizeof c);  // plain loads: Pair is trivially copyable
+  return c;
+}
+
+template <class L>
+void store_pair(const typename L::Pair& c, double* at) {
+  std::memcpy(at, &c, sizeof c);
+}
+
+}  // namespace talus
