@@ -2,10 +2,15 @@
 // the clamped law (DESIGN 1), sphere-sphere, sphere-wall and a dyad axis-first on a wall.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "engine/contact_kernels.h"
 #include "engine/contact_law.h"
+#include "engine/gather.h"
+#include "engine/integrate.h"
+#include "engine/neighbours.h"
 #include "engine/restitution.h"
 #include "engine/time_step.h"
 #include "scene.h"
@@ -30,9 +35,35 @@ struct Impact {
 
 constexpr double gap = 1e-4;  // m, closed at the approach speed: the first touch is at gap / speed
 
+// how an impact is stepped: the world's own step (its model's law) by default.
+using Stepper = void (*)(World&);
+void world_step(World& world) {
+  world.step();
+}
+
+// World::step's stages (sensors aside) with a law of the caller's choice: the real kernels
+// built for a law that ContactLawKind does not list. the bodies start apart and gravity is
+// zero, so the first step needs no zero-dt pass for the initial forces.
+template <class Law>
+void law_step(World& world) {
+  State& s = world.state();
+  const double dt = world.time_step();
+  integrate_first_half(s, dt, 0);
+  if (neighbours_need_refresh(s, world.model())) {
+    refresh_neighbours(s, world.model());
+    set_pair_constants<Law>(s, world.law());
+  }
+  sphere_sphere_forces<Law>(s, world.law(), dt);
+  sphere_wall_forces<Law>(s, world.law(), dt);
+  gather_forces(s, world.model().gravity);
+  integrate_second_half(s, dt, 0);
+  ++s.step;
+  s.time += dt;
+}
+
 // steps until the bodies separate; returns rebound/approach of the normal relative speed and
 // the duration from the exact first touch to the middle of the step bracketing the last force.
-Impact run_impact(World& world, double omega0, double dt_factor, bool against_wall) {
+Impact run_impact(World& world, double omega0, double dt_factor, bool against_wall, Stepper step) {
   const double dt = dt_factor / omega0;
   world.set_time_step(dt);
   auto relative_speed = [&] {
@@ -43,7 +74,7 @@ Impact run_impact(World& world, double omega0, double dt_factor, bool against_wa
   double last_force_time = 0;
   bool touched = false;
   for (long i = 0; i < 200000; ++i) {
-    world.step();
+    step(world);
     const auto& s = world.state();
     if (s.spheres.force[0].norm() > 0) {
       touched = true;
@@ -56,7 +87,7 @@ Impact run_impact(World& world, double omega0, double dt_factor, bool against_wa
   return {-relative_speed() / before, duration, dt, omega0};
 }
 
-Impact sphere_pair_impact(double eps, double dt_factor) {
+Impact sphere_pair_impact(double eps, double dt_factor, Stepper step = world_step) {
   World world(test_model(eps));
   BodyPose left, right;
   left.position = Vec3(0, 0, 0);
@@ -68,10 +99,10 @@ Impact sphere_pair_impact(double eps, double dt_factor) {
   const auto& s = world.state();
   const double kn = series_stiffness(s.spheres.stiffness[0], s.spheres.stiffness[1]);
   const double m_eff = s.bodies.mass[0] / 2;
-  return run_impact(world, std::sqrt(kn / m_eff), dt_factor, false);
+  return run_impact(world, std::sqrt(kn / m_eff), dt_factor, false, step);
 }
 
-Impact sphere_wall_impact(double eps, double dt_factor) {
+Impact sphere_wall_impact(double eps, double dt_factor, Stepper step = world_step) {
   World world(test_model(eps));
   world.set_walls({floor_wall()});
   BodyPose pose;
@@ -80,7 +111,7 @@ Impact sphere_wall_impact(double eps, double dt_factor) {
   world.add_body(sphere_shape, diameter, pose);
   const auto& s = world.state();
   const double kn = series_stiffness(s.spheres.stiffness[0], 1e9 * diameter);
-  return run_impact(world, std::sqrt(kn / s.bodies.mass[0]), dt_factor, true);
+  return run_impact(world, std::sqrt(kn / s.bodies.mass[0]), dt_factor, true, step);
 }
 
 Impact dyad_wall_impact(double eps, DampingMass damping, double dt_factor) {
@@ -93,7 +124,7 @@ Impact dyad_wall_impact(double eps, DampingMass damping, double dt_factor) {
   world.add_body(dyad_shape, diameter, pose);
   const auto& s = world.state();
   const double kn = series_stiffness(s.spheres.stiffness[0], 1e9 * 2 * s.spheres.radius[0]);
-  return run_impact(world, std::sqrt(kn / s.bodies.mass[0]), dt_factor, true);
+  return run_impact(world, std::sqrt(kn / s.bodies.mass[0]), dt_factor, true, world_step);
 }
 
 class Epsilon : public ::testing::TestWithParam<double> {};
@@ -143,6 +174,46 @@ TEST(DyadImpact, BodyDampingMassReboundsAtEpsilon) {
 TEST(DyadImpact, MemberDampingMassReboundsHigherAsInYade) {
   // yade 2023.02a gives 0.378 for this fall onto a massive box (DESIGN 1).
   EXPECT_NEAR(dyad_wall_impact(0.3, DampingMass::member, 0.002).restitution, 0.377, 0.00377);
+}
+
+// a law of the test's own (law.h): a linear spring, no dashpot, no tangential spring, no
+// friction. elastic, so a head-on collision rebounds at 1 whatever the model's restitution.
+struct ElasticLaw {
+  struct Pair {
+    double normal_stiffness;  // unit: N/m
+  };
+  static Pair pair(double k_a, double k_b, double, const LawConstants&) {
+    return {series_stiffness(k_a, k_b)};
+  }
+  static void force(const double n[3], double overlap, const double[3], const Pair& pair,
+                    const LawConstants&, double, double, double spring[3], double force[3]) {
+    const double fn = std::max(0.0, pair.normal_stiffness * overlap);
+    for (int c = 0; c < 3; ++c) {
+      spring[c] = 0;
+      force[c] = fn * n[c];
+    }
+  }
+};
+static_assert(ContactLawType<ElasticLaw>);
+
+// the seam: the same kernels, stepped by law_step, rebound at epsilon with the visco-elastic
+// law (so law_step is World::step) and at 1 with the elastic one.
+TEST(LawSeam, ElasticLawReboundsAtOneThroughTheKernels) {
+  EXPECT_NEAR(sphere_pair_impact(0.3, 0.002, law_step<ViscoElasticLaw>).restitution, 0.3, 0.003);
+  EXPECT_NEAR(sphere_wall_impact(0.3, 0.002, law_step<ViscoElasticLaw>).restitution, 0.3, 0.003);
+  const double pair = sphere_pair_impact(0.3, 0.002, law_step<ElasticLaw>).restitution;
+  const double wall = sphere_wall_impact(0.3, 0.002, law_step<ElasticLaw>).restitution;
+  EXPECT_NEAR(pair, 1.0, 1e-3);
+  EXPECT_NEAR(wall, 1.0, 1e-3);
+  std::printf("elastic law: rebound %.6f sphere-sphere, %.6f sphere-wall\n", pair, wall);
+}
+
+TEST(LawSeam, LawStepIsTheWorldsStep) {
+  // byte for byte: the same stages in the same order as World::step for the model's law.
+  const Impact world = sphere_pair_impact(0.3, 0.1);
+  const Impact seam = sphere_pair_impact(0.3, 0.1, law_step<ViscoElasticLaw>);
+  EXPECT_EQ(world.restitution, seam.restitution);
+  EXPECT_EQ(world.duration, seam.duration);
 }
 
 TEST(ContactLaw, CoulombLimitCapsTheSpringAndKeepsItsDirection) {
