@@ -21,20 +21,28 @@ void set_pair_constants(State& state, const LawConstants& law) {
   constexpr size_t n = pair_doubles<Law>;
   p.constants.resize(p.size() * n);
   const long m = static_cast<long>(p.size());
+  // the arrays by raw pointer: store_pair is a memcpy, which may alias anything, and the
+  // vectors' data pointers would be loaded again after each (5 loads a pair, measured).
+  const Index *pa = p.a.data(), *pb = p.b.data();
+  const double *stiffness = s.stiffness.data(), *damping_mass = s.damping_mass.data();
+  double* out = p.constants.data();
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < m; ++k) {
-    const Index a = p.a[k], b = p.b[k];
-    const double ma = s.damping_mass[a], mb = s.damping_mass[b];
-    store_pair<Law>(Law::pair(s.stiffness[a], s.stiffness[b], ma * mb / (ma + mb), law),
-                    &p.constants[k * n]);
+    const Index a = pa[k], b = pb[k];
+    const double ma = damping_mass[a], mb = damping_mass[b];
+    store_pair<Law>(Law::pair(stiffness[a], stiffness[b], ma * mb / (ma + mb), law), out + k * n);
   }
   WallPairs& w = state.wall_pairs;
   w.constants.resize(w.size() * n);
+  const Index *sphere = w.sphere.data(), *wall = w.wall.data();
+  const double* radius = s.radius.data();
+  const Wall* walls = state.walls.data();
+  double* wall_out = w.constants.data();
   for (size_t k = 0; k < w.size(); ++k) {
-    const Index b = w.sphere[k];
+    const Index b = sphere[k];
     // a wall's stiffness is E_wall times the diameter of the sphere touching it.
-    const double wall_k = state.walls[w.wall[k]].material.young_modulus * 2 * s.radius[b];
-    store_pair<Law>(Law::pair(wall_k, s.stiffness[b], s.damping_mass[b], law), &w.constants[k * n]);
+    const double wall_k = walls[wall[k]].material.young_modulus * 2 * radius[b];
+    store_pair<Law>(Law::pair(wall_k, stiffness[b], damping_mass[b], law), wall_out + k * n);
   }
 }
 
