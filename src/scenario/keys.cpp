@@ -75,8 +75,9 @@ std::vector<Key> surface_keys(const std::string& surface, SurfaceSpec WallsSpec:
 std::vector<Key> build_keys() {
   using S = ScenarioSpec;
   std::vector<Key> k = {
-      text("scenario.kind", "which scenario kind runs it: \"flume\" (DESIGN 2)", {"flume"},
-           [](S& s) -> std::string& { return s.scenario.kind; }),
+      text("scenario.kind",
+           "which scenario kind runs it (src/runner/kinds.cpp): the flume test of the paper",
+           {"flume"}, [](S& s) -> std::string& { return s.scenario.kind; }),
       positive("flume.length", "m, base 0 <= x <= length; the end wall stands at x = length",
                [](S& s) -> double& { return s.flume.length; }),
       positive("flume.width", "m, between the side walls",
@@ -124,18 +125,18 @@ std::vector<Key> build_keys() {
       positive("grain.d_min", "m, smallest diameter (uniform in number when no table)",
                [](S& s) -> double& { return s.grain.d_min; }),
       positive("grain.d_max", "m, largest diameter", [](S& s) -> double& { return s.grain.d_max; }),
-      text("grain.psd.basis", "\"number\" or \"mass\": what the table's passing percent counts",
-           {"number", "mass"}, [](S& s) -> std::string& { return s.grain.psd.basis; }),
-      number_list("grain.psd.diameters", "m, ascending sieve sizes of the grading table", 0, inf,
-                  [](S& s) -> std::vector<double>& { return s.grain.psd.diameters; }),
-      number_list("grain.psd.passing_percent", "%, passing at each diameter, 0 first and 100 last",
-                  0, 100, [](S& s) -> std::vector<double>& { return s.grain.psd.passing_percent; }),
       positive("grain.unit_weight", "N/m^3, gamma_s; grain density = gamma_s / 9.81",
                [](S& s) -> double& { return s.grain.unit_weight; }),
       positive("grain.young_modulus", "Pa, E: sphere stiffness k_i = E d_i",
                [](S& s) -> double& { return s.grain.young_modulus; }),
       angle("grain.friction_deg", "degree, grain-grain friction angle (the paper is silent)",
             [](S& s) -> double& { return s.grain.friction_deg; }),
+      text("grain.psd.basis", "\"number\" or \"mass\": what the table's passing percent counts",
+           {"number", "mass"}, [](S& s) -> std::string& { return s.grain.psd.basis; }),
+      number_list("grain.psd.diameters", "m, ascending sieve sizes of the grading table", 0, inf,
+                  [](S& s) -> std::vector<double>& { return s.grain.psd.diameters; }),
+      number_list("grain.psd.passing_percent", "%, passing at each diameter, 0 first and 100 last",
+                  0, 100, [](S& s) -> std::vector<double>& { return s.grain.psd.passing_percent; }),
       number("contact.restitution", "normal restitution of the clamped head-on collision", 0, 1,
              true, false, [](S& s) -> double& { return s.contact.restitution; }),
       number("contact.kt_over_kn", "tangential / normal stiffness", 0, inf, true, false,
@@ -293,7 +294,8 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value,
     }
     case KeyKind::number_list: {
       const auto list = value.as_array();
-      if (!list || list->empty()) fail(key, where, show(value));
+      // an empty list is the unset value, as `talus keys` prints it (no table, no barriers).
+      if (!list) fail(key, where, show(value));
       std::vector<double> out;
       for (const toml::node& item : *list) {
         const auto v = as_number(item);

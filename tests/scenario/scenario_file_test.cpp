@@ -67,6 +67,13 @@ TEST(ScenarioFile, BarrierScenariosPlaceTheirBarriersAndNameThem) {
   EXPECT_EQ(settling_walls(two, 1.0).back().name, "gate");
 }
 
+TEST(ScenarioFile, TheDefaultsAsTalusKeysPrintsThemAreAScenario) {
+  // every key at its default, empty lists included, reads back as the default spec.
+  const ScenarioSpec s = parse_scenario(defaults_toml(), "keys.toml");
+  EXPECT_EQ(resolved_json(s), resolved_json(ScenarioSpec{}));
+  EXPECT_TRUE(s.flume.barriers.x.empty());
+}
+
 TEST(ScenarioFile, OverridesApplyInOrderAndNameTheTest) {
   const ScenarioSpec s = parse_scenario(
       "[sample]\nlength = 0.44\n", "case.toml",
