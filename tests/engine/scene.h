@@ -39,6 +39,16 @@ inline Wall end_wall(double at, double half = 0.5, double friction_deg = 25, dou
   return w;
 }
 
+// a rectangle wall from a corner and two edges (normal u x v), of modulus 1e9 Pa.
+inline Wall rectangle_wall(Vec3 origin, Vec3 u, Vec3 v, double friction_deg) {
+  Wall w;
+  w.origin = origin;
+  w.edge_u = u;
+  w.edge_v = v;
+  w.material = {1e9, friction_deg};
+  return w;
+}
+
 inline double degrees(double radians) {
   return radians * 180 / std::numbers::pi;
 }

@@ -79,14 +79,7 @@ TEST(Sensors, SettledPileIsInForceBalance) {
   model.gravity = 9.81 * Vec3(std::sin(a), 0, -std::cos(a));
   World world(model);
   // a 10 x 10 cm box: floor, four sides.
-  auto side = [](Vec3 origin, Vec3 u, Vec3 v) {
-    Wall w;
-    w.origin = origin;
-    w.edge_u = u;
-    w.edge_v = v;
-    w.material = {1e9, 15};
-    return w;
-  };
+  auto side = [](Vec3 origin, Vec3 u, Vec3 v) { return testing::rectangle_wall(origin, u, v, 15); };
   world.set_walls({floor_wall(0.05, 25), side({-0.05, -0.05, 0}, {0, 0.1, 0}, {0, 0, 0.3}),
                    side({0.05, 0.05, 0}, {0, -0.1, 0}, {0, 0, 0.3}),
                    side({0.05, -0.05, 0}, {-0.1, 0, 0}, {0, 0, 0.3}),

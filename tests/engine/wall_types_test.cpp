@@ -309,14 +309,7 @@ Heap settle_heap(const std::vector<Wall>& obstacle, double shift = 0) {  // shif
   model.grain.young_modulus = 1e7;  // softer grains: a larger step, a shorter test
   model.gravity = Vec3(0, 0, -9.81);
   World world(model);
-  auto side = [](Vec3 origin, Vec3 u, Vec3 v) {
-    Wall w;
-    w.origin = origin;
-    w.edge_u = u;
-    w.edge_v = v;
-    w.material = {1e9, 15};
-    return w;
-  };
+  auto side = [](Vec3 origin, Vec3 u, Vec3 v) { return testing::rectangle_wall(origin, u, v, 15); };
   const double h = obstacle_upper.x(), top = obstacle_upper.z();
   std::vector<Wall> walls = obstacle;
   walls.push_back(side({-h, -h, top}, {0, 2 * h, 0}, {0, 0, 0.3}));
