@@ -273,13 +273,16 @@ class FlumeKind : public ScenarioKind {
   // kg of grains whose centre lies downslope of each barrier's plane (past the end wall:
   // thrown out of the flume), summed in id order.
   std::vector<double> overflow(const State& state) const {
+    std::vector<Vec3> origin, normal;  // each barrier's plane, once, not once a grain
+    for (const scenario::Barrier& b : barriers_) {
+      origin.push_back(state.walls[b.wall].origin);
+      normal.push_back(state.walls[b.wall].normal());
+    }
     std::vector<double> mass(barriers_.size(), 0.0);
     for (const Index i : index_by_id(state.bodies.id)) {
       const Vec3& x = state.bodies.position[i];
-      for (size_t b = 0; b < barriers_.size(); ++b) {
-        const Wall& w = state.walls[barriers_[b].wall];
-        if ((x - w.origin).dot(w.normal()) < 0) mass[b] += state.bodies.mass[i];
-      }
+      for (size_t b = 0; b < barriers_.size(); ++b)
+        if ((x - origin[b]).dot(normal[b]) < 0) mass[b] += state.bodies.mass[i];
     }
     return mass;
   }

@@ -162,23 +162,29 @@ class RunDriver {
     const long long vtk_every = options_.vtk_every > 0 && phase.recorded
                                     ? std::max(1LL, std::llround(options_.vtk_every / dt_sample))
                                     : 0;
-    if (vtk_every > 0 && done == 0 && p_.vtk_frames.empty()) write_frame(0);
+    if (vtk_every > 0 && done == 0 && p_.vtk_frames.empty()) {
+      WallPatchLoads unloaded = kind_->frame_loads(world_);  // nothing loaded yet at the start
+      for (auto& sensor : unloaded.segment_force_per_width)
+        std::fill(sensor.begin(), sensor.end(), 0.0);
+      std::fill(unloaded.wall_force_per_width.begin(), unloaded.wall_force_per_width.end(), 0.0);
+      write_frame(0, unloaded);
+    }
     Progress progress(options_.log, phase.name, 0, phase.intervals * dt_sample);
     const long long phase_began = p_.phase_steps[p_.phase];
     while (done < phase.intervals) {
       for (long s = 0; s < steps_per_interval(); ++s) world_.step();
       const long long k = ++done;
       const double t = k * dt_sample;
-      if (vtk_every > 0 && k % vtk_every == 0) {
-        frame_loads_ = kind_->frame_loads(world_);  // before the kind resets its sums
-        pending_frame_ = true;
-      }
+      const bool frame = vtk_every > 0 && k % vtk_every == 0;
+      WallPatchLoads loads;
+      if (frame) loads = kind_->frame_loads(world_);  // before the kind resets its sums
       const bool over = kind_->record(world_, phase, k, parts_);
-      if (pending_frame_) write_frame(t);
+      if (frame) write_frame(t, loads);
       progress.update(t, state.step - phase_began);
       if (over) break;  // the phase ends on this interval: no guard, as before a next phase
-      after_interval(phase.name == "flow" ? fmt::format("t = {:.4f} s", t)
-                                          : fmt::format("{:.4f} s into {}", t, phase.name));
+      // a recorded phase's time is the records' own (the flow's: from gate removal).
+      after_interval(phase.recorded ? fmt::format("t = {:.4f} s", t)
+                                    : fmt::format("{:.4f} s into {}", t, phase.name));
     }
     progress.finish(done * dt_sample, state.step - phase_began);
   }
@@ -215,21 +221,11 @@ class RunDriver {
   }
 
   // a paraview frame: particles and walls, and both time series rewritten to include it.
-  WallPatchLoads frame_loads_;
-  bool pending_frame_ = false;
-  void write_frame(double t) {
-    if (!pending_frame_) {  // the frame at the phase's start: nothing loaded yet
-      frame_loads_ = kind_->frame_loads(world_);
-      for (auto& sensor : frame_loads_.segment_force_per_width)
-        for (double& f : sensor) f = 0;
-      for (double& f : frame_loads_.wall_force_per_width) f = 0;
-    }
-    pending_frame_ = false;
+  void write_frame(double t, const WallPatchLoads& loads) {
     const std::string stem = fmt::format("{:06d}", p_.vtk_frames.size());
     fs::create_directories(options_.out / "vtk");
     write_particles_vtu(options_.out / "vtk" / ("particles_" + stem + ".vtu"), world_.state());
-    write_walls_vtu(options_.out / "vtk" / ("walls_" + stem + ".vtu"), world_.state(),
-                    frame_loads_);
+    write_walls_vtu(options_.out / "vtk" / ("walls_" + stem + ".vtu"), world_.state(), loads);
     p_.vtk_frames.emplace_back(t, stem);
     for (const char* kind : {"particles", "walls"}) {
       std::vector<std::pair<double, std::string>> frames;
