@@ -35,6 +35,10 @@ find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+# the c api only: no deprecated c++ bindings.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Boost REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
@@ -92,8 +96,19 @@ add_library(talus_runner
 target_compile_definitions(talus_runner PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(talus_runner PUBLIC talus_scenario talus_analysis nlohmann_json::nlohmann_json fmt::fmt)
 
+# campaign: ensembles and sweeps of runs, on this machine or over mpi ranks, and their
+# statistics.
+add_library(talus_campaign
+  src/campaign/statistics.cpp
+  src/campaign/case_plan.cpp
+  src/campaign/case_pool.cpp
+  src/campaign/mpi_pool.cpp
+  src/campaign/ensemble_tables.cpp
+  src/campaign/sweep.cpp)
+target_link_libraries(talus_campaign PUBLIC talus_runner Boost::headers MPI::MPI_CXX)
+
 add_executable(talus app/main.cpp)
-target_link_libraries(talus PRIVATE talus_runner talus_analysis CLI11::CLI11)
+target_link_libraries(talus PRIVATE talus_campaign talus_runner talus_analysis CLI11::CLI11)
 
 add_subdirectory(bench)
 

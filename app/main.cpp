@@ -4,10 +4,15 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <thread>
 
 #include "analysis/csv_table.h"
 #include "analysis/python.h"
 #include "analysis/report.h"
+#include "campaign/case_plan.h"
+#include "campaign/mpi_pool.h"
+#include "campaign/sweep.h"
 #include "runner/calibration.h"
 #include "runner/checkpoint.h"
 #include "runner/run_driver.h"
@@ -88,6 +93,34 @@ int run_command(const std::string& scenario_file, const std::vector<std::string>
   });
 }
 
+// an ensemble or a sweep: the plan read (every case checked) and run; under mpirun every rank
+// takes part and only rank 0 prints.
+template <class MakePlan>
+int sweep_command(const std::string& source, MakePlan make_plan,
+                  talus::campaign::SweepOptions options, bool jobs_given) {
+  std::unique_ptr<talus::campaign::MpiWorld> world;
+  if (talus::campaign::mpi_launched())
+    world = std::make_unique<talus::campaign::MpiWorld>(nullptr, nullptr);
+  const bool root = !world || world->rank() == 0;
+  if (!root) options.pool.log = nullptr;
+  if (world && jobs_given && root)
+    std::cerr << "talus: under mpirun each rank runs one case at a time: --jobs is ignored\n";
+  if (!world && !jobs_given)
+    options.pool.jobs = std::max(1u, std::thread::hardware_concurrency() /
+                                         static_cast<unsigned>(options.pool.threads));
+  talus::campaign::Plan plan;
+  try {
+    plan = make_plan();
+  } catch (const talus::scenario::ScenarioError& e) {
+    if (root) std::cerr << "talus: " << source << ": " << e.what() << "\n";
+    return bad_input;
+  } catch (const talus::runner::OutputError& e) {
+    if (root) std::cerr << "talus: " << e.what() << "\n";
+    return bad_input;
+  }
+  return talus::campaign::run_sweep(plan, options, world.get());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -165,6 +198,34 @@ int main(int argc, char** argv) {
   calibrate->add_option("--set", calibration.overrides, "override a scenario key")->take_all();
   calibrate->add_flag("--force", calibration.force, "replace a previous sweep in --out");
 
+  talus::campaign::SweepOptions sweep;
+  std::string sweep_source;
+  int ensemble_seeds = 0;
+  auto add_pool_options = [&](CLI::App* command) {
+    command->add_option("--out", sweep.out, "folder of the cases and their tables")->required();
+    command->add_option("--jobs", sweep.pool.jobs, "cases at once on this machine (default: "
+                        "cores / threads; one per rank under mpirun)")
+        ->check(CLI::Range(1, 1024));
+    command->add_option("--threads", sweep.pool.threads, "threads of each case (default 1)")
+        ->check(CLI::Range(1, 1024));
+    command->add_option("--set", overrides, "override a key of every case")->take_all();
+    command->add_option("--checkpoint-every", sweep.pool.checkpoint_every,
+                        "simulated s between a case's checkpoints (default 0.5)")
+        ->check(CLI::PositiveNumber);
+    command->add_flag("--force", sweep.force, "replace a sweep of another plan in --out");
+  };
+  auto* ensemble = app.add_subcommand(
+      "ensemble", "run a scenario for N seeds and write the statistics of every metric");
+  ensemble->add_option("scenario", sweep_source, "scenario file (toml)")->required();
+  ensemble->add_option("--seeds", ensemble_seeds, "seeds: run.seed and the next N - 1")
+      ->required()
+      ->check(CLI::Range(1, 100000));
+  add_pool_options(ensemble);
+  auto* sweep_app = app.add_subcommand(
+      "sweep", "run the grid of a sweep file (keys x values, seeds per point) and its statistics");
+  sweep_app->add_option("sweep", sweep_source, "sweep file (toml)")->required();
+  add_pool_options(sweep_app);
+
   app.add_subcommand("keys", "print every scenario key with its default, unit and range");
 
   try {
@@ -207,6 +268,19 @@ int main(int argc, char** argv) {
       }
       calibration.log = &std::cout;
       return guarded(calibration.scenario.string(), [&] { talus::runner::calibrate(calibration); });
+    }
+    if (app.got_subcommand("ensemble") || app.got_subcommand("sweep")) {
+      sweep.pool.log = &std::cout;
+      const bool jobs_given =
+          (app.got_subcommand("ensemble") ? ensemble : sweep_app)->count("--jobs") > 0;
+      if (app.got_subcommand("ensemble"))
+        return sweep_command(
+            sweep_source,
+            [&] { return talus::campaign::ensemble_plan(sweep_source, overrides, ensemble_seeds); },
+            sweep, jobs_given);
+      return sweep_command(
+          sweep_source, [&] { return talus::campaign::read_sweep(sweep_source, overrides); },
+          sweep, jobs_given);
     }
     if (app.got_subcommand("report")) {
       if (!compare_dir.empty()) report.compare_dir = compare_dir;

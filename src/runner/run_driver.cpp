@@ -296,20 +296,22 @@ void install_signal_handlers() {
   std::signal(SIGTERM, remember_signal);
 }
 
+int stop_signal() { return pending_signal; }
+
+void clear_stop_signal() { pending_signal = 0; }
+
 RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   return run_kind(make_kind(spec), spec, options);
 }
 
 RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const ScenarioSpec& spec,
                    const RunOptions& options) {
-  pending_signal = 0;
   RunDriver run(spec, options, std::move(kind));
   run.start();
   return run.run();
 }
 
 RunResult resume_run(const RunOptions& options) {
-  pending_signal = 0;
   Checkpoint checkpoint = read_checkpoint(options.out / "checkpoint.bin");
   const ScenarioSpec spec =
       scenario::spec_from_json(nlohmann::json::parse(checkpoint.scenario_json));

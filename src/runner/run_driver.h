@@ -50,6 +50,11 @@ RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const scenario::ScenarioS
 RunResult resume_run(const RunOptions& options);
 
 // SIGINT and SIGTERM make a running run checkpoint and stop at the next sampling interval.
+// the request stays until cleared: every run of the process (a sweep's cases) stops on it.
 void install_signal_handlers();
+
+// the signal a stop was asked for with (0: none), and its reset.
+int stop_signal();
+void clear_stop_signal();
 
 }  // namespace talus::runner

@@ -1,0 +1,281 @@
+#include "campaign/case_plan.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "scenario/keys.h"
+#include "scenario/scenario_file.h"
+
+namespace talus::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using scenario::ScenarioError;
+
+std::string position(const fs::path& file, const toml::source_region& where) {
+  return fmt::format("{}:{}:{}", file.string(), where.begin.line, where.begin.column);
+}
+
+// a value as --set takes it: numbers in their shortest exact form, strings quoted.
+std::string toml_text(const toml::node& node) {
+  if (const auto* v = node.as_floating_point()) return fmt::format("{}", v->get());
+  if (const auto* v = node.as_integer()) return fmt::format("{}", v->get());
+  if (const auto* v = node.as_boolean()) return v->get() ? "true" : "false";
+  if (const auto* v = node.as_string()) {
+    std::ostringstream text;
+    text << *v;  // toml++ quotes and escapes it
+    return text.str();
+  }
+  std::string text = "[";
+  if (const auto* list = node.as_array())
+    for (const toml::node& item : *list) text += (text.size() > 1 ? ", " : "") + toml_text(item);
+  return text + "]";
+}
+
+// a label or folder name: the value without quotes.
+std::string bare(const std::string& value) {
+  if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
+    return value.substr(1, value.size() - 2);
+  return value;
+}
+
+struct Leaf {
+  std::string key;
+  const toml::node* node;
+};
+
+bool is_range(const toml::table& t) {
+  return t.contains("from") && t.contains("to") && t.contains("step") && t.size() == 3;
+}
+
+// the keys of a [set] or [grid] table, dotted, in the file's order. a table that is a range
+// ({from, to, step}) is a leaf of the grid.
+void leaves(const toml::table& table, const std::string& prefix, bool ranges,
+            std::vector<Leaf>& out) {
+  for (const auto& [name, node] : table) {
+    const std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    const toml::table* sub = node.as_table();
+    if (sub && !(ranges && is_range(*sub)) && !scenario::find_key(key)) {
+      leaves(*sub, key, ranges, out);
+      continue;
+    }
+    out.push_back({key, &node});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Leaf& a, const Leaf& b) {
+    const auto& x = a.node->source().begin;
+    const auto& y = b.node->source().begin;
+    return x.line != y.line ? x.line < y.line : x.column < y.column;
+  });
+}
+
+const scenario::Key& known_key(const std::string& key, const std::string& where) {
+  const scenario::Key* k = scenario::find_key(key);
+  if (!k)
+    throw ScenarioError(fmt::format("{}: unknown key '{}' (did you mean '{}'? `talus keys` lists "
+                                    "them all)",
+                                    where, key, scenario::nearest_key(key)),
+                        key);
+  if (key == "run.seed")
+    throw ScenarioError(fmt::format("{}: run.seed is set per case: give `seeds` (and the first "
+                                    "seed as run.seed in the scenario or [set])",
+                                    where),
+                        key);
+  return *k;
+}
+
+double number(const toml::table& range, const char* field, const std::string& key,
+              const fs::path& file) {
+  const toml::node* n = range.get(field);
+  if (!n->is_number())
+    throw ScenarioError(fmt::format("{}: {}.{} must be a number", position(file, n->source()), key,
+                                    field),
+                        key);
+  return n->value<double>().value();
+}
+
+// the values of one grid key, each checked against the key's type and range.
+std::vector<std::string> grid_values(const Leaf& leaf, const fs::path& file) {
+  const std::string where = position(file, leaf.node->source());
+  const scenario::Key& key = known_key(leaf.key, where);
+  std::vector<std::string> values;
+  scenario::ScenarioSpec scratch;
+  auto check = [&](const toml::node& value, const std::string& at) {
+    scenario::set_key(scratch, key, value, at);
+    values.push_back(toml_text(value));
+  };
+  if (const toml::array* list = leaf.node->as_array()) {
+    if (key.kind == scenario::KeyKind::number_list)
+      throw ScenarioError(fmt::format("{}: {} takes a list itself: a grid of lists is not "
+                                      "supported",
+                                      where, leaf.key),
+                          leaf.key);
+    for (const toml::node& value : *list) check(value, position(file, value.source()));
+  } else if (const toml::table* range = leaf.node->as_table()) {
+    const double from = number(*range, "from", leaf.key, file);
+    const double to = number(*range, "to", leaf.key, file);
+    const double step = number(*range, "step", leaf.key, file);
+    if (!(step > 0) || !(to >= from))
+      throw ScenarioError(fmt::format("{}: {} = {{ from = {}, to = {}, step = {} }}: needs step > 0 "
+                                      "and to >= from",
+                                      where, leaf.key, from, to, step),
+                          leaf.key);
+    for (double v : range_values(from, to, step)) check(toml::value<double>(v), where);
+  } else {
+    throw ScenarioError(fmt::format("{}: {} in [grid] takes a list of values or "
+                                    "{{ from, to, step }}",
+                                    where, leaf.key),
+                        leaf.key);
+  }
+  if (values.empty())
+    throw ScenarioError(fmt::format("{}: {} has no values", where, leaf.key), leaf.key);
+  return values;
+}
+
+// the cases of the plan's points and seeds, each loaded and validated as `talus run` would.
+void resolve_cases(Plan& plan) {
+  const scenario::ScenarioSpec base = scenario::load_scenario(plan.scenario, plan.overrides);
+  plan.first_seed = base.run.seed;
+  for (std::size_t p = 0; p < plan.points.size(); ++p) {
+    for (int s = 0; s < plan.seeds; ++s) {
+      Case c;
+      c.point = p;
+      c.seed = plan.first_seed + s;
+      std::vector<std::string> overrides = plan.overrides;
+      for (const Assignment& a : plan.points[p].overrides) overrides.push_back(a.text());
+      overrides.push_back(fmt::format("run.seed={}", c.seed));
+      const fs::path seed_dir = fmt::format("seed{}", c.seed);
+      c.dir = plan.points[p].label.empty() ? fs::path("cases") / seed_dir
+                                           : fs::path("cases") / plan.points[p].label / seed_dir;
+      try {
+        c.spec = scenario::load_scenario(plan.scenario, overrides);
+      } catch (const ScenarioError& e) {
+        throw ScenarioError(fmt::format("case {}: {}", c.name(), e.what()), e.key);
+      }
+      plan.cases.push_back(std::move(c));
+    }
+  }
+}
+
+void check_seeds(int seeds, const std::string& where) {
+  if (seeds < 1 || seeds > 100000)
+    throw ScenarioError(fmt::format("{}: seeds = {}: must be 1 to 100000", where, seeds), "seeds");
+}
+
+}  // namespace
+
+std::vector<double> range_values(double from, double to, double step) {
+  std::vector<double> values;
+  const double count = std::floor((to - from) / step + 1e-9);
+  for (long long i = 0; i <= static_cast<long long>(count); ++i)
+    values.push_back(std::stod(fmt::format("{:.12g}", from + static_cast<double>(i) * step)));
+  return values;
+}
+
+nlohmann::json Plan::json() const {
+  nlohmann::json points_json = nlohmann::json::array();
+  for (const Point& p : points) {
+    nlohmann::json set = nlohmann::json::array();
+    for (const Assignment& a : p.overrides) set.push_back(a.text());
+    points_json.push_back({{"label", p.label}, {"set", set}});
+  }
+  return {{"scenario", fs::absolute(scenario).lexically_normal().string()},
+          {"set", overrides},
+          {"points", points_json},
+          {"seeds", seeds},
+          {"first_seed", first_seed},
+          {"cases", cases.size()}};
+}
+
+Plan ensemble_plan(const fs::path& scenario, const std::vector<std::string>& overrides,
+                   int seeds) {
+  check_seeds(seeds, "--seeds");
+  for (const std::string& o : overrides)
+    if (o.rfind("run.seed=", 0) == 0)
+      throw ScenarioError(fmt::format("--set {}: the first seed is the scenario's run.seed; "
+                                      "the cases take it and the next --seeds - 1",
+                                      o),
+                          "run.seed");
+  Plan plan;
+  plan.scenario = scenario;
+  plan.overrides = overrides;
+  plan.points = {Point{}};
+  plan.seeds = seeds;
+  resolve_cases(plan);
+  return plan;
+}
+
+Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides) {
+  toml::table table;
+  try {
+    table = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(fmt::format("{}: {}", position(file, e.source()), e.description()), "");
+  }
+  for (const auto& [name, node] : table) {
+    const std::string key(name.str());
+    if (key != "scenario" && key != "seeds" && key != "set" && key != "grid")
+      throw ScenarioError(fmt::format("{}: unknown sweep key '{}' (a sweep has scenario, seeds, "
+                                      "[set] and [grid])",
+                                      position(file, node.source()), key),
+                          key);
+  }
+  Plan plan;
+  const auto scenario_name = table["scenario"].value<std::string>();
+  if (!scenario_name)
+    throw ScenarioError(fmt::format("{}: scenario = \"FILE.toml\" is missing", file.string()),
+                        "scenario");
+  plan.scenario = fs::path(*scenario_name).is_absolute()
+                      ? fs::path(*scenario_name)
+                      : file.parent_path() / *scenario_name;
+  if (const toml::node* seeds = table.get("seeds")) {
+    if (!seeds->is_integer())
+      throw ScenarioError(fmt::format("{}: seeds must be a whole number",
+                                      position(file, seeds->source())),
+                          "seeds");
+    const long long n = seeds->value<long long>().value();
+    check_seeds(n > 100000 ? 100001 : static_cast<int>(n), position(file, seeds->source()));
+    plan.seeds = static_cast<int>(n);
+  }
+  if (const toml::table* set = table["set"].as_table()) {
+    std::vector<Leaf> fixed;
+    leaves(*set, "", false, fixed);
+    for (const Leaf& leaf : fixed) {
+      const std::string where = position(file, leaf.node->source());
+      scenario::ScenarioSpec scratch;
+      scenario::set_key(scratch, known_key(leaf.key, where), *leaf.node, where);
+      plan.overrides.push_back(leaf.key + "=" + toml_text(*leaf.node));
+    }
+  }
+  for (const std::string& o : overrides) {
+    if (o.rfind("run.seed=", 0) == 0)
+      throw ScenarioError(fmt::format("--set {}: set the first seed in the sweep's [set]", o),
+                          "run.seed");
+    plan.overrides.push_back(o);
+  }
+  plan.points = {Point{}};
+  if (const toml::table* grid = table["grid"].as_table()) {
+    std::vector<Leaf> axes;
+    leaves(*grid, "", true, axes);
+    for (const Leaf& axis : axes) {
+      const std::vector<std::string> values = grid_values(axis, file);
+      std::vector<Point> product;
+      for (const Point& p : plan.points) {
+        for (const std::string& v : values) {
+          Point q = p;
+          q.overrides.push_back({axis.key, v});
+          q.label += (q.label.empty() ? "" : ",") + axis.key + "=" + bare(v);
+          product.push_back(std::move(q));
+        }
+      }
+      plan.points = std::move(product);
+    }
+  }
+  resolve_cases(plan);
+  return plan;
+}
+
+}  // namespace talus::campaign

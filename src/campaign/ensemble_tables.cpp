@@ -1,0 +1,213 @@
+#include "campaign/ensemble_tables.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "analysis/atomic_write.h"
+#include "analysis/csv_table.h"
+#include "analysis/python.h"
+#include "scenario/keys.h"
+
+namespace talus::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+ordered_json read_summary(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw analysis::InputError(fmt::format("{}: cannot read it", file.string()));
+  try {
+    return ordered_json::parse(in);
+  } catch (const ordered_json::exception& e) {
+    throw analysis::InputError(fmt::format("{}: {}", file.string(), e.what()));
+  }
+}
+
+// 9 significant digits: the same text from the same doubles, and enough to compare runs.
+std::string number(double x) { return std::isnan(x) ? "" : fmt::format("{:.9g}", x); }
+
+ordered_json json_number(double x) { return std::isnan(x) ? ordered_json() : ordered_json(x); }
+
+std::string file_stem(const PointTable& t) { return t.label.empty() ? "ensemble" : t.label; }
+
+// the mean smoothed curves of a point with the 95 % interval of the mean at every row; empty
+// when the cases' records do not line up (then the point has no curve file).
+std::string mean_curves(const fs::path& root, const Plan& plan, const PointTable& t,
+                        std::string& why_not) {
+  std::vector<analysis::CsvTable> runs;
+  for (const std::string& name : t.cases) runs.push_back(analysis::read_csv(root / name / "smoothed.csv"));
+  (void)plan;
+  if (runs.empty()) return why_not = "no finished case", "";
+  const analysis::CsvTable& first = runs.front();
+  for (const analysis::CsvTable& r : runs)
+    if (r.names() != first.names() || r.rows() != first.rows() || r.column("t") != first.column("t"))
+      return why_not = fmt::format("{} and {} have different rows", first.source().string(),
+                                   r.source().string()),
+             "";
+  std::string text = "t";
+  std::vector<std::string> curves;
+  for (const std::string& n : first.names())
+    if (n != "t") curves.push_back(n), text += fmt::format(",{0}_mean,{0}_low,{0}_high", n);
+  text += "\n";
+  const std::vector<double>& time = first.column("t");
+  for (std::size_t row = 0; row < first.rows(); ++row) {
+    text += number(time[row]);
+    for (const std::string& c : curves) {
+      std::vector<double> x;
+      for (const analysis::CsvTable& r : runs) x.push_back(r.column(c)[row]);
+      const Statistics s = describe(x);
+      const double half = s.n < 2 ? 0 : s.ci95_half;
+      text += "," + number(s.mean) + "," + number(s.mean - half) + "," + number(s.mean + half);
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+std::vector<Metric> metrics_of(const ordered_json& summary) {
+  std::vector<Metric> m;
+  if (summary.contains("curves"))
+    for (const auto& [curve, fields] : summary.at("curves").items()) {
+      const std::string unit = fields.value("unit", "");
+      m.push_back({"curves." + curve + ".peak", unit});
+      m.push_back({"curves." + curve + ".peak_time_s", "s"});
+      m.push_back({"curves." + curve + ".first_load_time_s", "s"});
+      m.push_back({"curves." + curve + ".residual", unit});
+    }
+  m.push_back({"impulse_N_s_per_m", "N*s/m"});
+  m.push_back({"flow_state.thickness_m", "m"});
+  m.push_back({"flow_state.velocity_mps", "m/s"});
+  m.push_back({"flow_state.froude", "-"});
+  return m;
+}
+
+double metric_value(const ordered_json& summary, const std::string& name) {
+  const ordered_json::json_pointer at(scenario::json_pointer_of(name).to_string());
+  if (!summary.contains(at) || !summary.at(at).is_number()) return nan;
+  return summary.at(at).get<double>();
+}
+
+std::vector<PointTable> point_tables(const fs::path& root, const Plan& plan,
+                                     const std::vector<CaseOutcome>& outcomes) {
+  std::vector<PointTable> tables(plan.points.size());
+  std::vector<std::vector<ordered_json>> summaries(plan.points.size());
+  for (std::size_t p = 0; p < plan.points.size(); ++p) tables[p].label = plan.points[p].label;
+  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+    const Case& c = plan.cases[i];
+    PointTable& t = tables[c.point];
+    const CaseOutcome* o = i < outcomes.size() ? &outcomes[i] : nullptr;
+    const bool ok = !o || o->status == CaseStatus::ran || o->status == CaseStatus::finished_before;
+    std::error_code ec;
+    if (ok && fs::exists(root / c.dir / "summary.json", ec)) {
+      t.cases.push_back(c.name());
+      summaries[c.point].push_back(read_summary(root / c.dir / "summary.json"));
+    } else {
+      t.failed.push_back(c.name() + ": " +
+                         (o && !o->error.empty()         ? o->error
+                          : o && o->status == CaseStatus::interrupted ? "stopped by a signal"
+                                                                     : "not run"));
+    }
+  }
+  for (std::size_t p = 0; p < tables.size(); ++p) {
+    PointTable& t = tables[p];
+    if (summaries[p].empty()) continue;
+    t.metrics = metrics_of(summaries[p].front());
+    for (const Metric& m : t.metrics) {
+      std::vector<double> x;
+      for (const ordered_json& s : summaries[p]) x.push_back(metric_value(s, m.name));
+      t.stats.push_back(describe(x));
+      t.values.push_back(std::move(x));
+    }
+  }
+  return tables;
+}
+
+void write_tables(const fs::path& root, const Plan& plan, const std::vector<PointTable>& tables,
+                  std::ostream* log) {
+  std::string csv = "point,metric,unit,n,mean,sd,ci95_low,ci95_high,cv,min,max\n";
+  std::string variability = "point,curve,peak_mean,peak_cv,residual_mean,residual_cv\n";
+  ordered_json points = ordered_json::array();
+  fs::create_directories(root / "curves");
+  for (std::size_t p = 0; p < tables.size(); ++p) {
+    const PointTable& t = tables[p];
+    ordered_json metrics = ordered_json::object();
+    for (std::size_t k = 0; k < t.metrics.size(); ++k) {
+      const Metric& m = t.metrics[k];
+      const Statistics& s = t.stats[k];
+      csv += fmt::format("\"{}\",{},{},{},{},{},{},{},{},{},{}\n", t.label, m.name, m.unit, s.n,
+                         number(s.mean), number(s.sd), number(s.mean - s.ci95_half),
+                         number(s.mean + s.ci95_half), number(s.cv), number(s.min), number(s.max));
+      ordered_json values = ordered_json::array();
+      for (double v : t.values[k]) values.push_back(json_number(v));
+      metrics[m.name] = {{"unit", m.unit},
+                         {"n", s.n},
+                         {"mean", json_number(s.mean)},
+                         {"sd", json_number(s.sd)},
+                         {"ci95", {json_number(s.mean - s.ci95_half), json_number(s.mean + s.ci95_half)}},
+                         {"cv", json_number(s.cv)},
+                         {"min", json_number(s.min)},
+                         {"max", json_number(s.max)},
+                         {"values", values}};
+    }
+    // the paper's question: how much more a segment's load varies than the total's.
+    ordered_json table = ordered_json::array();
+    for (std::size_t k = 0; k + 3 < t.metrics.size(); ++k) {
+      const std::string& name = t.metrics[k].name;
+      if (name.rfind("curves.", 0) != 0 || name.size() < 5 || name.substr(name.size() - 5) != ".peak")
+        continue;
+      const std::string curve = name.substr(7, name.size() - 12);
+      const Statistics& peak = t.stats[k];
+      const Statistics& residual = t.stats[k + 3];
+      variability += fmt::format("\"{}\",{},{},{},{},{}\n", t.label, curve, number(peak.mean),
+                                 number(peak.cv), number(residual.mean), number(residual.cv));
+      table.push_back({{"curve", curve},
+                       {"peak_mean", json_number(peak.mean)},
+                       {"peak_cv", json_number(peak.cv)},
+                       {"residual_mean", json_number(residual.mean)},
+                       {"residual_cv", json_number(residual.cv)}});
+    }
+    std::string why_not;
+    const std::string curves = mean_curves(root, plan, t, why_not);
+    const fs::path curve_file = fs::path("curves") / (file_stem(t) + ".csv");
+    if (!curves.empty()) analysis::write_atomically(root / curve_file, curves);
+    ordered_json set = ordered_json::array();
+    for (const Assignment& a : plan.points[p].overrides) set.push_back(a.text());
+    std::string test;
+    if (!t.cases.empty()) test = read_summary(root / t.cases.front() / "summary.json").value("test", "");
+    points.push_back({{"label", t.label},
+                      {"set", set},
+                      {"test", test},
+                      {"cases", t.cases},
+                      {"failed", t.failed},
+                      {"curves", curves.empty() ? ordered_json() : ordered_json(curve_file.string())},
+                      {"curves_missing", why_not.empty() ? ordered_json() : ordered_json(why_not)},
+                      {"figure", "figures/" + file_stem(t) + ".png"},
+                      {"metrics", metrics},
+                      {"variability", table}});
+  }
+  const ordered_json plan_json = ordered_json::parse(plan.json().dump());
+  const ordered_json all = {{"plan", plan_json},
+                            {"interval", "95 % interval of the mean (student t, n - 1 dof)"},
+                            {"points", points}};
+  analysis::write_atomically(root / "ensemble.csv", csv);
+  analysis::write_atomically(root / "variability.csv", variability);
+  analysis::write_atomically(root / "ensemble.json", all.dump(2) + "\n");
+  try {
+    fs::create_directories(root / "figures");
+    analysis::run_python(analysis::find_python(),
+                         analysis::share_dir() / "tools" / "plot_ensemble.py",
+                         {(root / "ensemble.json").string(),
+                          (analysis::share_dir() / "data" / "paper-values.json").string()});
+  } catch (const analysis::PythonError& e) {
+    if (log) *log << "talus: ensemble figures not drawn: " << e.what() << "\n";
+  }
+}
+
+}  // namespace talus::campaign

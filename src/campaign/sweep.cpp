@@ -1,0 +1,131 @@
+#include "campaign/sweep.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "analysis/atomic_write.h"
+#include "campaign/ensemble_tables.h"
+#include "campaign/mpi_pool.h"
+#include "runner/output_files.h"
+
+namespace talus::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr const char* sweep_marker = ".talus-sweep";
+
+// what must match for a rerun to continue a sweep: all but the number of seeds.
+json identity(const json& plan) {
+  return {plan.at("scenario"), plan.at("set"), plan.at("points"), plan.at("first_seed")};
+}
+
+void remove_folder(const fs::path& out) {
+  std::error_code ec;
+  fs::remove_all(out, ec);
+  if (ec)
+    throw runner::OutputError(
+        fmt::format("--out {}: cannot remove the previous sweep: {}", out.string(), ec.message()));
+}
+
+}  // namespace
+
+void prepare_sweep_folder(const fs::path& out, const Plan& plan, bool force) {
+  std::error_code ec;
+  const json wanted = plan.json();
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec))
+      throw runner::OutputError(fmt::format("--out {}: exists and is not a folder", out.string()));
+    if (fs::exists(out / "sweep.json", ec)) {
+      json found;
+      try {
+        std::ifstream in(out / "sweep.json");
+        found = json::parse(in);
+      } catch (const json::exception& e) {
+        throw runner::OutputError(
+            fmt::format("{}: unreadable: {}", (out / "sweep.json").string(), e.what()));
+      }
+      if (identity(found) != identity(wanted)) {
+        if (!force)
+          throw runner::OutputError(fmt::format(
+              "--out {}: holds a sweep of another plan (scenario, --set, grid or first seed "
+              "differ); give --force to replace it, or another folder",
+              out.string()));
+        remove_folder(out);
+      } else if (force) {
+        remove_folder(out);
+      }
+    } else {
+      for (const auto& entry : fs::directory_iterator(out, ec))
+        if (entry.path().filename() != "cases")
+          throw runner::OutputError(fmt::format(
+              "--out {}: the folder holds files that are not a talus sweep ({}); choose another "
+              "folder",
+              out.string(), entry.path().filename().string()));
+      if (force) remove_folder(out);
+    }
+  }
+  fs::create_directories(out, ec);
+  if (ec)
+    throw runner::OutputError(
+        fmt::format("--out {}: cannot create the folder: {}", out.string(), ec.message()));
+  // a case folder holding another scenario's run is refused now, before anything runs.
+  for (const Case& c : plan.cases) case_state(out / c.dir, c);
+  std::ofstream(out / sweep_marker) << "talus sweep folder\n";
+  try {
+    analysis::write_atomically(out / "sweep.json", wanted.dump(2) + "\n");
+  } catch (const std::runtime_error& e) {
+    throw runner::OutputError(e.what());
+  }
+}
+
+int run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* world) {
+  const bool root_rank = !world || world->rank() == 0;
+  int ready = 0;
+  if (root_rank) {
+    try {
+      prepare_sweep_folder(o.out, plan, o.force);
+    } catch (const runner::OutputError& e) {
+      std::cerr << "talus: " << e.what() << "\n";
+      ready = 2;
+    }
+  }
+  if (world) ready = world->broadcast(ready);
+  if (ready != 0) return ready;
+
+  const std::vector<CaseOutcome> outcomes =
+      world ? run_cases_mpi(o.out, plan.cases, o.pool, *world) : run_cases(o.out, plan.cases, o.pool);
+  int code = 0;
+  if (root_rank) {
+    for (const CaseOutcome& c : outcomes) {
+      if (c.status == CaseStatus::interrupted) code = 128 + c.signal;
+      if (c.status == CaseStatus::failed && code < 128) code = std::max(code, c.exit_code);
+    }
+    const std::vector<PointTable> tables = point_tables(o.out, plan, outcomes);
+    write_tables(o.out, plan, tables, o.pool.log);
+    if (o.pool.log) {
+      for (const PointTable& t : tables) {
+        for (std::size_t k = 0; k < t.metrics.size(); ++k) {
+          if (t.metrics[k].name != "curves.F_total.peak") continue;
+          const Statistics& s = t.stats[k];
+          *o.pool.log << fmt::format("  {}: F_total peak {:.4g} ± {:.2g} {} (95 % of the mean, {} "
+                                     "cases, cv {:.1f} %)\n",
+                                     t.label.empty() ? "ensemble" : t.label, s.mean,
+                                     s.n > 1 ? s.ci95_half : NAN, t.metrics[k].unit, s.n,
+                                     100 * s.cv);
+        }
+      }
+      *o.pool.log << fmt::format("  tables: {}\n", (o.out / "ensemble.csv").string());
+      if (code >= 128)
+        *o.pool.log << "talus: stopped by a signal; run the same command again to continue\n";
+    }
+  }
+  if (world) code = world->broadcast(code);
+  return code;
+}
+
+}  // namespace talus::campaign

@@ -1,0 +1,33 @@
+#pragma once
+// a sweep or an ensemble from start to tables: its folder checked and marked, its cases run
+// (a local pool, or over mpi ranks), then the tables of every point. rerun into the same
+// folder, it skips finished cases and resumes stopped ones, so the tables come out the same
+// however often it was stopped.
+#include <filesystem>
+#include <ostream>
+
+#include "campaign/case_plan.h"
+#include "campaign/case_pool.h"
+
+namespace talus::campaign {
+
+class MpiWorld;
+
+struct SweepOptions {
+  std::filesystem::path out;
+  bool force = false;  // replace a sweep of another plan in `out`
+  PoolOptions pool;
+};
+
+// DIR/sweep.json records the plan. a folder is taken when it is new, empty, holds a sweep of
+// the same plan (seeds may differ: the cases common to both are kept), or holds only cases/
+// (cases made by `talus run` into the layout count when their scenario is the case's).
+// throws runner::OutputError otherwise, or for a case folder holding another scenario's run.
+void prepare_sweep_folder(const std::filesystem::path& out, const Plan& plan, bool force);
+
+// the exit code: 0 all cases finished, 128 + signal when stopped (run it again to continue),
+// else the worst case's (1 failed, 2 bad input, 3 diverged); the tables cover the finished
+// cases either way. `world` null: the local pool.
+int run_sweep(const Plan& plan, const SweepOptions& options, const MpiWorld* world);
+
+}  // namespace talus::campaign
