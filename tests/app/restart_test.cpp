@@ -1,10 +1,7 @@
 // interrupted runs resumed from their checkpoint give the uninterrupted run's bytes: a SIGTERM
 // at some step, and kill -9 after a periodic checkpoint. bad checkpoints are refused.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -15,6 +12,7 @@
 #include <thread>
 
 #include "support/file_bytes.h"
+#include "support/process.h"
 #include "support/small_flume.h"
 
 namespace {
@@ -25,33 +23,12 @@ const fs::path work = fs::temp_directory_path() / "talus-restart";
 
 using talus::testing::file_bytes;
 
-// starts talus with these arguments, its output to a log file; returns the pid.
 pid_t start(const std::vector<std::string>& arguments, const fs::path& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv{const_cast<char*>(TALUS_BINARY)};
-    for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(TALUS_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
+  return talus::testing::start(TALUS_BINARY, arguments, log);
 }
 
-int finish(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return WEXITSTATUS(status);
-}
-
-void wait_for(const std::function<bool()>& ready) {
-  for (int i = 0; i < 6000 && !ready(); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-}
+using talus::testing::finish;
+using talus::testing::wait_for;
 
 class Restart : public ::testing::Test {
  protected:
