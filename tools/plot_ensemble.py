@@ -71,8 +71,10 @@ def draw(point, root, paper, out):
         band(seg, c, name, color, name)
         mark(seg, point, name, model.get(name), color, "o", None)
         mark(seg, point, name, experiment.get(name), color, "s", None)
-    seg.plot([], [], "ko", mfc="none", label="paper model peak")
-    seg.plot([], [], "ks", mfc="none", label="experiment peak")
+    if any(model.get(name) is not None for name in segments):
+        seg.plot([], [], "ko", mfc="none", label="paper model peak")
+    if any(experiment.get(name) is not None for name in segments):
+        seg.plot([], [], "ks", mfc="none", label="experiment peak")
     seg.set_title(f"segment forces: mean of {n} seeds, 95 % band of the mean")
     band(tot, c, "F_total", "C3", "F_total")
     mark(tot, point, "F_total", model.get("F_total"), "k", "o", "paper model peak")

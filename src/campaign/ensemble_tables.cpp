@@ -81,6 +81,11 @@ std::vector<Metric> metrics_of(const ordered_json& summary) {
       m.push_back({"curves." + curve + ".first_load_time_s", "s"});
       m.push_back({"curves." + curve + ".residual", unit});
     }
+  // the paper's lags: each curve's time of peak after the total's, per run (its time origin is
+  // not the gate release, so the paper compares lags, not times).
+  if (summary.contains("curves") && summary.at("curves").contains("F_total"))
+    for (const auto& [curve, fields] : summary.at("curves").items())
+      if (curve != "F_total") m.push_back({"curves." + curve + ".peak_lag_ms", "ms"});
   m.push_back({"impulse_N_s_per_m", "N*s/m"});
   m.push_back({"flow_state.thickness_m", "m"});
   m.push_back({"flow_state.velocity_mps", "m/s"});
@@ -89,6 +94,12 @@ std::vector<Metric> metrics_of(const ordered_json& summary) {
 }
 
 double metric_value(const ordered_json& summary, const std::string& name) {
+  const std::string lag = ".peak_lag_ms";
+  if (name.size() > lag.size() && name.compare(name.size() - lag.size(), lag.size(), lag) == 0) {
+    const std::string curve = name.substr(0, name.size() - lag.size());  // "curves.F3"
+    return 1000 * (metric_value(summary, curve + ".peak_time_s") -
+                   metric_value(summary, "curves.F_total.peak_time_s"));
+  }
   const ordered_json::json_pointer at(scenario::json_pointer_of(name).to_string());
   if (!summary.contains(at) || !summary.at(at).is_number()) return nan;
   return summary.at(at).get<double>();

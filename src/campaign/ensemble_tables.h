@@ -21,7 +21,8 @@ struct Metric {
 };
 
 // the metrics of a summary, in its order: each curve's peak, time of peak, first load and
-// residual; the impulse; the flow thickness, velocity and froude number.
+// residual; each curve's lag behind the total's peak (ms); the impulse; the flow thickness,
+// velocity and froude number.
 std::vector<Metric> metrics_of(const nlohmann::ordered_json& summary);
 
 // NaN where the summary has null (e.g. no grain in the flow window) or lacks the metric.

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# the readme's ensemble of L44-H15-a40, end to end: tools/ensemble-tables.sh [--run] [RESULTS]
+#   --run   first make (or continue) the 8-seed ensemble in RESULTS/L44-H15-a40-ensemble (default
+#           results/): two cases at a time, one thread each, about 30 min a pair on this 2-core
+#           machine. without --run the tables are written from what the folder holds.
+# then copies its figure to docs/images and writes the tables into README.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+run=0
+if [ "${1:-}" = "--run" ]; then run=1; shift; fi
+results=${1:-results}
+export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
+talus=build/talus
+[ -x "$talus" ] || tools/build.sh
+folder="$results/L44-H15-a40-ensemble"
+if [ "$run" = 1 ] || [ -f "$folder/sweep.json" ]; then
+  # a rerun skips the finished cases and only rewrites the tables.
+  "$talus" ensemble scenarios/L44-H15-a40.toml --seeds 8 --out "$folder" --jobs 2 --threads 1
+fi
+if [ -f "$folder/figures/ensemble.png" ]; then
+  cp "$folder/figures/ensemble.png" docs/images/L44-H15-a40-ensemble.png
+fi
+"$TALUS_PYTHON" tools/ensemble_tables.py "$folder" --readme README.md --out "$folder/tables.md"
+echo "ensemble-tables: README.md and $folder/tables.md written"
