@@ -85,7 +85,6 @@ target_compile_definitions(talus_analysis PUBLIC TALUS_SOURCE_DIR="${PROJECT_SOU
 
 # runner: the run driver, the scenario kinds it runs, and the files they write.
 add_library(talus_runner
-  src/runner/calibration.cpp
   src/runner/checkpoint.cpp
   src/runner/flume_kind.cpp
   src/runner/kinds.cpp
@@ -104,7 +103,8 @@ add_library(talus_campaign
   src/campaign/case_pool.cpp
   src/campaign/mpi_pool.cpp
   src/campaign/ensemble_tables.cpp
-  src/campaign/sweep.cpp)
+  src/campaign/sweep.cpp
+  src/campaign/calibration.cpp)
 target_link_libraries(talus_campaign PUBLIC talus_runner Boost::headers MPI::MPI_CXX)
 
 add_executable(talus app/main.cpp)

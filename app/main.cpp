@@ -10,10 +10,10 @@
 #include "analysis/csv_table.h"
 #include "analysis/python.h"
 #include "analysis/report.h"
+#include "campaign/calibration.h"
 #include "campaign/case_plan.h"
 #include "campaign/mpi_pool.h"
 #include "campaign/sweep.h"
-#include "runner/calibration.h"
 #include "runner/checkpoint.h"
 #include "runner/run_driver.h"
 #include "runner/output_files.h"
@@ -118,7 +118,7 @@ int sweep_command(const std::string& source, MakePlan make_plan,
     if (root) std::cerr << "talus: " << e.what() << "\n";
     return bad_input;
   }
-  return talus::campaign::run_sweep(plan, options, world.get());
+  return talus::campaign::run_sweep(plan, options, world.get()).exit_code;
 }
 
 }  // namespace
@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
   report_app->add_option("--flow-time", report.flow_state_time_s,
                          "s: flow state at this time instead of the total-force peak");
 
-  talus::runner::CalibrationOptions calibration;
+  talus::campaign::CalibrationOptions calibration;
   std::string calibration_values, calibration_target;
   auto* calibrate = app.add_subcommand(
       "calibrate",
@@ -193,10 +193,13 @@ int main(int argc, char** argv) {
   calibrate->add_option("--out", calibration.out, "folder of the sweep")->required();
   calibrate->add_option("--seeds", calibration.seeds, "seeds per value")
       ->check(CLI::Range(1, 1000));
-  calibrate->add_option("--threads", calibration.threads, "cases run at once")
+  calibrate->add_option("--jobs", calibration.jobs, "cases at once on this machine (default: "
+                        "cores / threads; one per rank under mpirun)")
+      ->check(CLI::Range(1, 1024));
+  calibrate->add_option("--threads", calibration.threads, "threads of each case (default 1)")
       ->check(CLI::Range(1, 1024));
   calibrate->add_option("--set", calibration.overrides, "override a scenario key")->take_all();
-  calibrate->add_flag("--force", calibration.force, "replace a previous sweep in --out");
+  calibrate->add_flag("--force", calibration.force, "replace a sweep of another plan in --out");
 
   talus::campaign::SweepOptions sweep;
   std::string sweep_source;
@@ -267,7 +270,18 @@ int main(int argc, char** argv) {
         start = comma + 1;
       }
       calibration.log = &std::cout;
-      return guarded(calibration.scenario.string(), [&] { talus::runner::calibrate(calibration); });
+      std::unique_ptr<talus::campaign::MpiWorld> world;
+      if (talus::campaign::mpi_launched())
+        world = std::make_unique<talus::campaign::MpiWorld>(nullptr, nullptr);
+      if (world && world->rank() != 0) calibration.log = nullptr;
+      if (!world && calibrate->count("--jobs") == 0)
+        calibration.jobs = std::max(1u, std::thread::hardware_concurrency() /
+                                            static_cast<unsigned>(calibration.threads));
+      int code = 0;
+      const int guard = guarded(calibration.scenario.string(), [&] {
+        code = talus::campaign::calibrate(calibration, world.get()).exit_code;
+      });
+      return guard != 0 ? guard : code;
     }
     if (app.got_subcommand("ensemble") || app.got_subcommand("sweep")) {
       sweep.pool.log = &std::cout;

@@ -41,7 +41,6 @@ set(TALUS_TEST_LIBS talus_runner)
 talus_suite(runner_tests runner/flume_kind_test.cpp)
 talus_test(run_driver_tests runner/run_driver_test.cpp)
 talus_suite(determinism_tests runner/determinism_test.cpp)
-talus_suite(calibration_tests runner/calibration_test.cpp)
 
 set(TALUS_TEST_LIBS talus_analysis)
 talus_test(analysis_tests
@@ -72,3 +71,4 @@ add_dependencies(vtk_output_tests talus)
 
 set(TALUS_TEST_LIBS talus_campaign)
 talus_test(campaign_tests campaign/statistics_test.cpp campaign/case_plan_test.cpp)
+talus_suite(calibration_tests campaign/calibration_test.cpp)

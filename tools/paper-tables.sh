@@ -56,7 +56,9 @@ report() {  # folder [talus report flags]
   fi
 }
 for test in L34-H15-a45 L44-H20-a40 L44-H15-a40-spheres; do report "$results/$test"; done
-for case in "$results"/calibration*/cases/*/; do report "${case%/}"; done
+for run in $(find "$results"/calibration*/cases -name run.json 2>/dev/null | sort); do
+  report "$(dirname "$run")"
+done
 # the readme's pictures: the calibration test alone, then spheres against clumps.
 main="$results/L44-H15-a40"
 report "$main"

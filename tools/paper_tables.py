@@ -80,18 +80,20 @@ def test_table(results, test):
 
 
 def calibration_cases(folder):
+    # the cases of a talus calibrate folder: cases/<key>=<value>/seed<S>/ (older folders:
+    # cases/<key>=<value>_seed<S>/).
     cases_dir = os.path.join(folder, "cases")
     out = []
     if not os.path.isdir(cases_dir):
         return out
-    for name in sorted(os.listdir(cases_dir)):
-        case = os.path.join(cases_dir, name)
-        if not os.path.exists(os.path.join(case, "summary.json")):
+    for here, dirs, files in sorted(os.walk(cases_dir)):
+        dirs.sort()
+        if "summary.json" not in files or "run.json" not in files:
             continue
-        run = load(os.path.join(case, "run.json"))
-        summary = load(os.path.join(case, "summary.json"))
+        run = load(os.path.join(here, "run.json"))
+        summary = load(os.path.join(here, "summary.json"))
         out.append((run["scenario"]["contact"]["restitution"],
-                    run["scenario"]["contact"]["damping_mass"], case, run, summary))
+                    run["scenario"]["contact"]["damping_mass"], here, run, summary))
     return out
 
 

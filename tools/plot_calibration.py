@@ -30,7 +30,16 @@ where = {v: p for v, p in zip(summary["values"], positions)}
 fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
 ax.plot([where[r[key]] for r in rows], [float(r[metric]) for r in rows], "o", color="0.6",
         label="each seed")
-ax.plot(positions, summary["mean"], "-s", color="tab:blue", label="mean")
+mean = [v if v is not None else float("nan") for v in summary["mean"]]
+per_value = summary.get("per_value", [])
+low = [p["ci95"][0] for p in per_value]
+high = [p["ci95"][1] for p in per_value]
+if per_value and all(x is not None for x in low + high):
+    ax.errorbar(positions, mean, yerr=[[m - lo for m, lo in zip(mean, low)],
+                                       [hi - m for m, hi in zip(mean, high)]],
+                fmt="-s", color="tab:blue", capsize=4, label="mean, 95 % interval")
+else:
+    ax.plot(positions, mean, "-s", color="tab:blue", label="mean")
 ax.axhline(summary["target"], color="tab:red", linestyle="--", label=f"target {summary['target']:g}")
 if not numeric:
     ax.set_xticks(positions, summary["values"])

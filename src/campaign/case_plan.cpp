@@ -190,13 +190,13 @@ nlohmann::json Plan::json() const {
           {"cases", cases.size()}};
 }
 
-Plan ensemble_plan(const fs::path& scenario, const std::vector<std::string>& overrides,
-                   int seeds) {
-  check_seeds(seeds, "--seeds");
+Plan grid_plan(const fs::path& scenario, const std::vector<std::string>& overrides,
+               const std::vector<Axis>& axes, int seeds) {
+  check_seeds(seeds, "seeds");
   for (const std::string& o : overrides)
     if (o.rfind("run.seed=", 0) == 0)
       throw ScenarioError(fmt::format("--set {}: the first seed is the scenario's run.seed; "
-                                      "the cases take it and the next --seeds - 1",
+                                      "the cases take it and the next seeds - 1",
                                       o),
                           "run.seed");
   Plan plan;
@@ -204,8 +204,27 @@ Plan ensemble_plan(const fs::path& scenario, const std::vector<std::string>& ove
   plan.overrides = overrides;
   plan.points = {Point{}};
   plan.seeds = seeds;
+  for (const Axis& axis : axes) {
+    known_key(axis.key, "grid");
+    std::vector<Point> product;
+    for (const Point& p : plan.points) {
+      for (const std::string& v : axis.values) {
+        Point q = p;
+        q.overrides.push_back({axis.key, v});
+        q.label += (q.label.empty() ? "" : ",") + axis.key + "=" + bare(v);
+        product.push_back(std::move(q));
+      }
+    }
+    plan.points = std::move(product);
+  }
   resolve_cases(plan);
   return plan;
+}
+
+Plan ensemble_plan(const fs::path& scenario, const std::vector<std::string>& overrides,
+                   int seeds) {
+  check_seeds(seeds, "--seeds");
+  return grid_plan(scenario, overrides, {}, seeds);
 }
 
 Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides) {
@@ -223,23 +242,23 @@ Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides)
                                       position(file, node.source()), key),
                           key);
   }
-  Plan plan;
   const auto scenario_name = table["scenario"].value<std::string>();
   if (!scenario_name)
     throw ScenarioError(fmt::format("{}: scenario = \"FILE.toml\" is missing", file.string()),
                         "scenario");
-  plan.scenario = fs::path(*scenario_name).is_absolute()
-                      ? fs::path(*scenario_name)
-                      : file.parent_path() / *scenario_name;
-  if (const toml::node* seeds = table.get("seeds")) {
-    if (!seeds->is_integer())
-      throw ScenarioError(fmt::format("{}: seeds must be a whole number",
-                                      position(file, seeds->source())),
-                          "seeds");
-    const long long n = seeds->value<long long>().value();
-    check_seeds(n > 100000 ? 100001 : static_cast<int>(n), position(file, seeds->source()));
-    plan.seeds = static_cast<int>(n);
+  const fs::path scenario = fs::path(*scenario_name).is_absolute()
+                                ? fs::path(*scenario_name)
+                                : file.parent_path() / *scenario_name;
+  int seeds = 1;
+  if (const toml::node* n = table.get("seeds")) {
+    if (!n->is_integer())
+      throw ScenarioError(
+          fmt::format("{}: seeds must be a whole number", position(file, n->source())), "seeds");
+    const long long count = n->value<long long>().value();
+    check_seeds(count > 100000 ? 100001 : static_cast<int>(count), position(file, n->source()));
+    seeds = static_cast<int>(count);
   }
+  std::vector<std::string> fixed_overrides;
   if (const toml::table* set = table["set"].as_table()) {
     std::vector<Leaf> fixed;
     leaves(*set, "", false, fixed);
@@ -247,35 +266,22 @@ Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides)
       const std::string where = position(file, leaf.node->source());
       scenario::ScenarioSpec scratch;
       scenario::set_key(scratch, known_key(leaf.key, where), *leaf.node, where);
-      plan.overrides.push_back(leaf.key + "=" + toml_text(*leaf.node));
+      fixed_overrides.push_back(leaf.key + "=" + toml_text(*leaf.node));
     }
   }
   for (const std::string& o : overrides) {
     if (o.rfind("run.seed=", 0) == 0)
       throw ScenarioError(fmt::format("--set {}: set the first seed in the sweep's [set]", o),
                           "run.seed");
-    plan.overrides.push_back(o);
+    fixed_overrides.push_back(o);
   }
-  plan.points = {Point{}};
+  std::vector<Axis> axes;
   if (const toml::table* grid = table["grid"].as_table()) {
-    std::vector<Leaf> axes;
-    leaves(*grid, "", true, axes);
-    for (const Leaf& axis : axes) {
-      const std::vector<std::string> values = grid_values(axis, file);
-      std::vector<Point> product;
-      for (const Point& p : plan.points) {
-        for (const std::string& v : values) {
-          Point q = p;
-          q.overrides.push_back({axis.key, v});
-          q.label += (q.label.empty() ? "" : ",") + axis.key + "=" + bare(v);
-          product.push_back(std::move(q));
-        }
-      }
-      plan.points = std::move(product);
-    }
+    std::vector<Leaf> leaves_in_order;
+    leaves(*grid, "", true, leaves_in_order);
+    for (const Leaf& leaf : leaves_in_order) axes.push_back({leaf.key, grid_values(leaf, file)});
   }
-  resolve_cases(plan);
-  return plan;
+  return grid_plan(scenario, fixed_overrides, axes, seeds);
 }
 
 }  // namespace talus::campaign

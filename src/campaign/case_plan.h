@@ -42,6 +42,17 @@ struct Plan {
   nlohmann::json json() const;           // what DIR/sweep.json records
 };
 
+// one key of a grid and its values (toml text).
+struct Axis {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+// the product of the axes (in their order), `seeds` seeds a point from the scenario's run.seed
+// (after `overrides`); every case resolved and validated. no axes: one point, an ensemble.
+Plan grid_plan(const std::filesystem::path& scenario, const std::vector<std::string>& overrides,
+               const std::vector<Axis>& axes, int seeds);
+
 // an ensemble: one point, `seeds` seeds from the scenario's run.seed.
 Plan ensemble_plan(const std::filesystem::path& scenario, const std::vector<std::string>& overrides,
                    int seeds);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -129,7 +130,13 @@ std::vector<PointTable> point_tables(const fs::path& root, const Plan& plan,
   for (std::size_t p = 0; p < tables.size(); ++p) {
     PointTable& t = tables[p];
     if (summaries[p].empty()) continue;
-    t.metrics = metrics_of(summaries[p].front());
+    // every metric any case gives, in the order of the first that gives it: a case reported
+    // by an older build may lack a newer one (it counts as missing there).
+    for (const ordered_json& summary : summaries[p])
+      for (const Metric& m : metrics_of(summary))
+        if (std::none_of(t.metrics.begin(), t.metrics.end(),
+                         [&](const Metric& known) { return known.name == m.name; }))
+          t.metrics.push_back(m);
     for (const Metric& m : t.metrics) {
       std::vector<double> x;
       for (const ordered_json& s : summaries[p]) x.push_back(metric_value(s, m.name));

@@ -7,7 +7,6 @@
 #include <iostream>
 
 #include "analysis/atomic_write.h"
-#include "campaign/ensemble_tables.h"
 #include "campaign/mpi_pool.h"
 #include "runner/output_files.h"
 
@@ -83,7 +82,7 @@ void prepare_sweep_folder(const fs::path& out, const Plan& plan, bool force) {
   }
 }
 
-int run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* world) {
+SweepResult run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* world) {
   const bool root_rank = !world || world->rank() == 0;
   int ready = 0;
   if (root_rank) {
@@ -95,17 +94,18 @@ int run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* world) {
     }
   }
   if (world) ready = world->broadcast(ready);
-  if (ready != 0) return ready;
+  if (ready != 0) return {ready, {}};
 
   const std::vector<CaseOutcome> outcomes =
       world ? run_cases_mpi(o.out, plan.cases, o.pool, *world) : run_cases(o.out, plan.cases, o.pool);
   int code = 0;
+  std::vector<PointTable> tables;
   if (root_rank) {
     for (const CaseOutcome& c : outcomes) {
       if (c.status == CaseStatus::interrupted) code = 128 + c.signal;
       if (c.status == CaseStatus::failed && code < 128) code = std::max(code, c.exit_code);
     }
-    const std::vector<PointTable> tables = point_tables(o.out, plan, outcomes);
+    tables = point_tables(o.out, plan, outcomes);
     write_tables(o.out, plan, tables, o.pool.log);
     if (o.pool.log) {
       for (const PointTable& t : tables) {
@@ -125,7 +125,7 @@ int run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* world) {
     }
   }
   if (world) code = world->broadcast(code);
-  return code;
+  return {code, std::move(tables)};
 }
 
 }  // namespace talus::campaign

@@ -8,6 +8,7 @@
 
 #include "campaign/case_plan.h"
 #include "campaign/case_pool.h"
+#include "campaign/ensemble_tables.h"
 
 namespace talus::campaign {
 
@@ -25,9 +26,14 @@ struct SweepOptions {
 // throws runner::OutputError otherwise, or for a case folder holding another scenario's run.
 void prepare_sweep_folder(const std::filesystem::path& out, const Plan& plan, bool force);
 
-// the exit code: 0 all cases finished, 128 + signal when stopped (run it again to continue),
-// else the worst case's (1 failed, 2 bad input, 3 diverged); the tables cover the finished
-// cases either way. `world` null: the local pool.
-int run_sweep(const Plan& plan, const SweepOptions& options, const MpiWorld* world);
+struct SweepResult {
+  // 0 all cases finished, 128 + signal when stopped (run it again to continue), else the
+  // worst case's (1 failed, 2 bad input, 3 diverged).
+  int exit_code = 0;
+  std::vector<PointTable> tables;  // of the finished cases; empty on ranks other than 0
+};
+
+// `world` null: the local pool.
+SweepResult run_sweep(const Plan& plan, const SweepOptions& options, const MpiWorld* world);
 
 }  // namespace talus::campaign
