@@ -174,6 +174,11 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   report_app->add_option("--flow-time", report.flow_state_time_s,
                          "s: flow state at this time instead of the total-force peak");
+  report_app
+      ->add_option("--flow-pool", report.flow_pool_half_window_s,
+                   "s: the pooled flow state averages the records within +-S of that time "
+                   "(default 0.05)")
+      ->check(CLI::NonNegativeNumber);
 
   talus::campaign::CalibrationOptions calibration;
   std::string calibration_values, calibration_target;

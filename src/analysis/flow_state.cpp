@@ -8,6 +8,7 @@
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
+#include <tuple>
 
 namespace talus::analysis {
 
@@ -98,6 +99,36 @@ FlowState flow_state(const WindowRecord& record, double requested_time_s,
     s.profile.push_back(b);
   }
   return s;
+}
+
+std::optional<PooledFlowState> pooled_flow_state(const std::vector<WindowRecord>& records,
+                                                 double centre_s, double half_window_s,
+                                                 const FlowStateOptions& options) {
+  std::vector<double> thickness, velocity;
+  for (const WindowRecord& r : records) {
+    if (std::abs(r.t_s - centre_s) > half_window_s * (1 + 1e-9)) continue;
+    const FlowState s = flow_state(r, centre_s, options);
+    thickness.push_back(s.thickness_m);
+    velocity.push_back(s.velocity_mps);
+  }
+  if (thickness.empty()) return std::nullopt;
+  auto mean_and_se = [](const std::vector<double>& x) {
+    const double n = static_cast<double>(x.size());
+    const double mean = std::accumulate(x.begin(), x.end(), 0.0) / n;
+    if (x.size() < 2) return std::pair{mean, std::nan("")};
+    double squares = 0;
+    for (double v : x) squares += (v - mean) * (v - mean);
+    return std::pair{mean, std::sqrt(squares / (n - 1) / n)};
+  };
+  PooledFlowState p;
+  p.centre_s = centre_s;
+  p.half_window_s = half_window_s;
+  p.records = thickness.size();
+  std::tie(p.thickness_m, p.thickness_se_m) = mean_and_se(thickness);
+  std::tie(p.velocity_mps, p.velocity_se_mps) = mean_and_se(velocity);
+  const double cos_slope = std::cos(options.slope_deg * std::numbers::pi / 180);
+  p.froude = p.velocity_mps / std::sqrt(options.gravity_mps2 * p.thickness_m * cos_slope);
+  return p;
 }
 
 }  // namespace talus::analysis

@@ -2,6 +2,7 @@
 // the flow's thickness and velocity as the paper measures them (DESIGN 3): from the grains whose
 // centres lie 0.40-0.50 m upstream of the end wall, recorded every 5 ms (flow_window.csv).
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "analysis/csv_table.h"
@@ -57,5 +58,24 @@ struct FlowState {
 // slope outside [0, 90).
 FlowState flow_state(const WindowRecord& record, double requested_time_s,
                      const FlowStateOptions& options);
+
+// the flow state pooled over every record within +-half_window_s of a time: the mean of each
+// record's thickness and velocity and the standard error of those means (sd / sqrt(records)).
+// one record is one look at ~100-200 grains, and the thickness read from it jumps by a grain
+// (3.0, 2.4, 3.2, 4.0, 4.5 cm over five epsilons of one seed); records 5 ms apart are about
+// one grain passage (d50 / v ~ 6 ms) apart, so their scatter is near independent and the error
+// an estimate, not a bound.
+struct PooledFlowState {
+  double centre_s = 0, half_window_s = 0;
+  std::size_t records = 0;
+  double thickness_m = 0, thickness_se_m = 0;  // se: NaN for one record
+  double velocity_mps = 0, velocity_se_mps = 0;
+  double froude = 0;  // of the pooled thickness and velocity
+};
+
+// none when no record lies in the window. throws as flow_state does.
+std::optional<PooledFlowState> pooled_flow_state(const std::vector<WindowRecord>& records,
+                                                 double centre_s, double half_window_s,
+                                                 const FlowStateOptions& options);
 
 }  // namespace talus::analysis

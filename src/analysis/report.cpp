@@ -252,6 +252,17 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const Pape
   };
   if (a.flow) {
     s["flow_state"] = flow_state_json(*a.flow, options.flow_state_time_s.has_value());
+    if (a.pooled_flow) {
+      const PooledFlowState& p = *a.pooled_flow;
+      s["flow_state"]["pooled"] = {{"window_s", {reported(p.centre_s - p.half_window_s),
+                                                 reported(p.centre_s + p.half_window_s)}},
+                                   {"records", p.records},
+                                   {"thickness_m", reported(p.thickness_m)},
+                                   {"thickness_se_m", reported(p.thickness_se_m)},
+                                   {"velocity_mps", reported(p.velocity_mps)},
+                                   {"velocity_se_mps", reported(p.velocity_se_mps)},
+                                   {"froude", reported(p.froude)}};
+    }
   } else {
     s["flow_state"] = nullptr;
     s["flow_state_note"] = "no flow window record";
@@ -616,6 +627,7 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   ImpactMetrics impact = impact_metrics(wall_forces, impact_options(options));
 
   std::optional<FlowState> flow;
+  std::optional<PooledFlowState> pooled_flow;
   if (fs::exists(dir / "flow_window.csv")) {
     const auto records = window_records(read_csv(dir / "flow_window.csv"));
     if (!records.empty()) {
@@ -625,6 +637,7 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
       const double wanted = options.flow_state_time_s.value_or(impact.curve("F_total").peak_time_s);
       try {
         flow = flow_state(nearest_record(records, wanted), wanted, o);
+        pooled_flow = pooled_flow_state(records, wanted, options.flow_pool_half_window_s, o);
       } catch (const std::invalid_argument& e) {
         throw InputError(fmt::format("{}: {}", (dir / "flow_window.csv").string(), e.what()));
       }
@@ -660,6 +673,7 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
                 std::move(wall_forces),
                 std::move(impact),
                 std::move(flow),
+                std::move(pooled_flow),
                 std::move(energy),
                 std::move(barriers),
                 std::move(overflow)};

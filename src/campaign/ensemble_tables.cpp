@@ -91,6 +91,9 @@ std::vector<Metric> metrics_of(const ordered_json& summary) {
   m.push_back({"flow_state.thickness_m", "m"});
   m.push_back({"flow_state.velocity_mps", "m/s"});
   m.push_back({"flow_state.froude", "-"});
+  m.push_back({"flow_state.pooled.thickness_m", "m"});
+  m.push_back({"flow_state.pooled.velocity_mps", "m/s"});
+  m.push_back({"flow_state.pooled.froude", "-"});
   return m;
 }
 

@@ -132,5 +132,36 @@ TEST(WindowRecords, GroupedByTimeAndNearestChosen) {
   EXPECT_THROW(window_records(read_csv(dir / "no_z.csv")), InputError);
 }
 
+TEST(PooledFlowState, MeansAndStandardErrorsOfTheRecordsInTheWindow) {
+  // three records 5 ms apart: ten grains at 1..10 cm, raised by 0, 2 and 4 mm, all moving at
+  // 1, 2 and 3 m/s; a fourth record 0.2 s later lies outside the +-50 ms window.
+  std::vector<WindowRecord> records;
+  for (int r = 0; r < 4; ++r) {
+    WindowRecord w;
+    w.t_s = r < 3 ? 1.000 + 0.005 * r : 1.2;
+    for (int k = 1; k <= 10; ++k) {
+      w.z_m.push_back(0.01 * k + 0.002 * r);
+      w.v_x_mps.push_back(1.0 + r);
+    }
+    records.push_back(w);
+  }
+  FlowStateOptions o;
+  o.d50_m = 0.015;
+  o.slope_deg = 40;
+  const auto p = pooled_flow_state(records, 1.005, 0.05, o);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->records, 3u);
+  // the 90 % height is the ninth grain: 9 cm + the raise, plus d50 / 2.
+  EXPECT_NEAR(p->thickness_m, 0.09 + 0.002 + 0.0075, 1e-12);
+  EXPECT_NEAR(p->thickness_se_m, 0.002 / std::sqrt(3.0), 1e-12);  // sd 2 mm over 3 records
+  EXPECT_NEAR(p->velocity_mps, 2.0, 1e-12);
+  EXPECT_NEAR(p->velocity_se_mps, 1.0 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(p->froude, 2.0 / std::sqrt(9.81 * p->thickness_m * std::cos(40 * M_PI / 180)), 1e-12);
+  EXPECT_FALSE(pooled_flow_state(records, 2.0, 0.05, o).has_value());
+  const auto one = pooled_flow_state(records, 1.2, 0.05, o);
+  ASSERT_TRUE(one.has_value());
+  EXPECT_TRUE(std::isnan(one->thickness_se_m));
+}
+
 }  // namespace
 }  // namespace talus::analysis
