@@ -13,9 +13,16 @@ export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
 talus=build/talus
 [ -x "$talus" ] || tools/build.sh
 folder="$results/L44-H15-a40-ensemble"
-if [ "$run" = 1 ] || [ -f "$folder/sweep.json" ]; then
-  # a rerun skips the finished cases and only rewrites the tables.
-  "$talus" ensemble scenarios/L44-H15-a40.toml --seeds 8 --out "$folder" --jobs 2 --threads 1
+ensemble=("$talus" ensemble scenarios/L44-H15-a40.toml --seeds 8 --out "$folder" --jobs 2
+          --threads 1)
+if [ "$run" = 1 ]; then "${ensemble[@]}"; fi
+if [ -f "$folder/sweep.json" ]; then
+  # every case analysed by this build (a case finished by an older one lacks what it added),
+  # then the tables again: the finished cases are skipped.
+  for case in $(find "$folder/cases" -name summary.json | sort); do
+    "$talus" report "$(dirname "$case")" >/dev/null
+  done
+  "${ensemble[@]}" >/dev/null
 fi
 if [ -f "$folder/figures/ensemble.png" ]; then
   cp "$folder/figures/ensemble.png" docs/images/L44-H15-a40-ensemble.png
