@@ -97,7 +97,7 @@ int run_command(const std::string& scenario_file, const std::vector<std::string>
 // takes part and only rank 0 prints.
 template <class MakePlan>
 int sweep_command(const std::string& source, MakePlan make_plan,
-                  talus::campaign::SweepOptions options, bool jobs_given) {
+                  talus::campaign::SweepOptions options, bool jobs_given, bool dry_run) {
   std::unique_ptr<talus::campaign::MpiWorld> world;
   if (talus::campaign::mpi_launched())
     world = std::make_unique<talus::campaign::MpiWorld>(nullptr, nullptr);
@@ -117,6 +117,14 @@ int sweep_command(const std::string& source, MakePlan make_plan,
   } catch (const talus::runner::OutputError& e) {
     if (root) std::cerr << "talus: " << e.what() << "\n";
     return bad_input;
+  }
+  if (dry_run) {
+    if (root) {
+      for (const talus::campaign::Case& c : plan.cases) std::cout << c.name() << "\n";
+      std::cout << fmt::format("{} points x {} seeds = {} cases, every one checked; nothing run\n",
+                               plan.points.size(), plan.seeds, plan.cases.size());
+    }
+    return 0;
   }
   return talus::campaign::run_sweep(plan, options, world.get()).exit_code;
 }
@@ -209,6 +217,7 @@ int main(int argc, char** argv) {
   talus::campaign::SweepOptions sweep;
   std::string sweep_source;
   int ensemble_seeds = 0;
+  bool dry_run = false;
   auto add_pool_options = [&](CLI::App* command) {
     command->add_option("--out", sweep.out, "folder of the cases and their tables")->required();
     command->add_option("--jobs", sweep.pool.jobs, "cases at once on this machine (default: "
@@ -221,6 +230,7 @@ int main(int argc, char** argv) {
                         "simulated s between a case's checkpoints (default 0.5)")
         ->check(CLI::PositiveNumber);
     command->add_flag("--force", sweep.force, "replace a sweep of another plan in --out");
+    command->add_flag("--dry-run", dry_run, "list the cases (each one checked) and run nothing");
   };
   auto* ensemble = app.add_subcommand(
       "ensemble", "run a scenario for N seeds and write the statistics of every metric");
@@ -296,10 +306,10 @@ int main(int argc, char** argv) {
         return sweep_command(
             sweep_source,
             [&] { return talus::campaign::ensemble_plan(sweep_source, overrides, ensemble_seeds); },
-            sweep, jobs_given);
+            sweep, jobs_given, dry_run);
       return sweep_command(
           sweep_source, [&] { return talus::campaign::read_sweep(sweep_source, overrides); },
-          sweep, jobs_given);
+          sweep, jobs_given, dry_run);
     }
     if (app.got_subcommand("report")) {
       if (!compare_dir.empty()) report.compare_dir = compare_dir;

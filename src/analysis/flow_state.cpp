@@ -104,12 +104,16 @@ FlowState flow_state(const WindowRecord& record, double requested_time_s,
 std::optional<PooledFlowState> pooled_flow_state(const std::vector<WindowRecord>& records,
                                                  double centre_s, double half_window_s,
                                                  const FlowStateOptions& options) {
-  std::vector<double> thickness, velocity;
+  std::vector<double> thickness, velocity, density;
+  const bool weighed = options.grain_mass_kg > 0 && options.window_area_m2 > 0;
   for (const WindowRecord& r : records) {
     if (std::abs(r.t_s - centre_s) > half_window_s * (1 + 1e-9)) continue;
     const FlowState s = flow_state(r, centre_s, options);
     thickness.push_back(s.thickness_m);
     velocity.push_back(s.velocity_mps);
+    density.push_back(weighed ? static_cast<double>(s.grains) * options.grain_mass_kg /
+                                    (options.window_area_m2 * s.thickness_m)
+                              : std::nan(""));
   }
   if (thickness.empty()) return std::nullopt;
   auto mean_and_se = [](const std::vector<double>& x) {
@@ -126,6 +130,7 @@ std::optional<PooledFlowState> pooled_flow_state(const std::vector<WindowRecord>
   p.records = thickness.size();
   std::tie(p.thickness_m, p.thickness_se_m) = mean_and_se(thickness);
   std::tie(p.velocity_mps, p.velocity_se_mps) = mean_and_se(velocity);
+  std::tie(p.density_kg_m3, p.density_se_kg_m3) = mean_and_se(density);
   const double cos_slope = std::cos(options.slope_deg * std::numbers::pi / 180);
   p.froude = p.velocity_mps / std::sqrt(options.gravity_mps2 * p.thickness_m * cos_slope);
   return p;

@@ -29,6 +29,10 @@ struct FlowStateOptions {
   double slope_deg = 0;
   double quantile = 0.9;  // the cumulative frequency read for the flow surface
   double gravity_mps2 = 9.81;
+  // for the flow's bulk density: the sample's mean grain mass and the window's plan area
+  // (its length along the flume times the width); 0: no density.
+  double grain_mass_kg = 0;
+  double window_area_m2 = 0;
 };
 
 // mean downslope velocity of the grains whose centres lie in [z_low_m, z_high_m).
@@ -71,6 +75,9 @@ struct PooledFlowState {
   double thickness_m = 0, thickness_se_m = 0;  // se: NaN for one record
   double velocity_mps = 0, velocity_se_mps = 0;
   double froude = 0;  // of the pooled thickness and velocity
+  // grains in the window times the mean grain mass over the window's area times the thickness;
+  // NaN without a grain mass. the mean mass, not each grain's: a record lists grains by id.
+  double density_kg_m3 = 0, density_se_kg_m3 = 0;
 };
 
 // none when no record lies in the window. throws as flow_state does.

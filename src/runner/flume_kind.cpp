@@ -131,7 +131,10 @@ class FlumeKind : public ScenarioKind {
             {"sample_mass_over_eq6", mass / eq6_mass},
             {"dt_s", step.dt},
             {"dt_margin", step.margin()},
-            {"steps_per_interval", step.steps_per_interval}};
+            {"steps_per_interval", step.steps_per_interval},
+            {"flow_window", {{"upstream_far_m", window_upstream_far},
+                             {"upstream_near_m", window_upstream_near},
+                             {"interval_s", window_interval}}}};
   }
 
   std::vector<std::pair<std::string, std::string>> part_files() const override {

@@ -157,6 +157,14 @@ TEST(PooledFlowState, MeansAndStandardErrorsOfTheRecordsInTheWindow) {
   EXPECT_NEAR(p->velocity_mps, 2.0, 1e-12);
   EXPECT_NEAR(p->velocity_se_mps, 1.0 / std::sqrt(3.0), 1e-12);
   EXPECT_NEAR(p->froude, 2.0 / std::sqrt(9.81 * p->thickness_m * std::cos(40 * M_PI / 180)), 1e-12);
+  EXPECT_TRUE(std::isnan(p->density_kg_m3));  // no grain mass given
+  // ten grains of 10 g in a window of 0.03 m^2 and thickness h_r: 0.1 / (0.03 h_r) kg/m^3.
+  o.grain_mass_kg = 0.01;
+  o.window_area_m2 = 0.03;
+  const auto weighed = pooled_flow_state(records, 1.005, 0.05, o);
+  double sum = 0;
+  for (int r = 0; r < 3; ++r) sum += 0.1 / (0.03 * (0.0975 + 0.002 * r));
+  EXPECT_NEAR(weighed->density_kg_m3, sum / 3, 1e-9);
   EXPECT_FALSE(pooled_flow_state(records, 2.0, 0.05, o).has_value());
   const auto one = pooled_flow_state(records, 1.2, 0.05, o);
   ASSERT_TRUE(one.has_value());
