@@ -70,5 +70,6 @@ target_compile_definitions(vtk_output_tests PRIVATE TALUS_BINARY="$<TARGET_FILE:
 add_dependencies(vtk_output_tests talus)
 
 set(TALUS_TEST_LIBS talus_campaign)
-talus_test(campaign_tests campaign/statistics_test.cpp campaign/case_plan_test.cpp)
+talus_test(campaign_tests campaign/statistics_test.cpp campaign/case_plan_test.cpp
+  campaign/ensemble_tables_test.cpp)
 talus_suite(calibration_tests campaign/calibration_test.cpp)

@@ -112,11 +112,15 @@ SweepResult run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* w
         for (std::size_t k = 0; k < t.metrics.size(); ++k) {
           if (t.metrics[k].name != "curves.F_total.peak") continue;
           const Statistics& s = t.stats[k];
-          *o.pool.log << fmt::format("  {}: F_total peak {:.4g} ± {:.2g} {} (95 % of the mean, {} "
-                                     "cases, cv {:.1f} %)\n",
-                                     t.label.empty() ? "ensemble" : t.label, s.mean,
-                                     s.n > 1 ? s.ci95_half : NAN, t.metrics[k].unit, s.n,
-                                     100 * s.cv);
+          const std::string name = t.label.empty() ? "ensemble" : t.label;
+          if (s.n < 2)
+            *o.pool.log << fmt::format("  {}: F_total peak {:.4g} {} ({} case)\n", name, s.mean,
+                                       t.metrics[k].unit, s.n);
+          else
+            *o.pool.log << fmt::format("  {}: F_total peak {:.4g} ± {:.2g} {} (95 % of the mean, "
+                                       "{} cases, cv {:.1f} %)\n",
+                                       name, s.mean, s.ci95_half, t.metrics[k].unit, s.n,
+                                       100 * s.cv);
         }
       }
       *o.pool.log << fmt::format("  tables: {}\n", (o.out / "ensemble.csv").string());

@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""the readme's campaign table and figure, from a talus sweep folder over the campaign grid.
+
+usage: campaign_tables.py SWEEP_DIR [--readme README.md] [--out FILE.md] [--figure FILE.png]
+
+reads SWEEP_DIR/ensemble.json (talus sweep scenarios/campaign*.toml) and writes, per point, the
+F_total peak and residual beside the wall design formulas per unit width: hydrodynamic
+F = alpha_d rho v^2 h and hydrostatic F = k rho g h^2 / 2, with h, v and rho talus's own flow
+thickness, velocity and bulk density pooled over the records around the F_total peak, 0.40-0.50
+m upstream of the wall; alpha_d and k against the Froude number in the figure. with --readme,
+between <!-- campaign-tables:begin --> and <!-- campaign-tables:end -->.
+"""
+import argparse
+import json
+import os
+import sys
+
+BEGIN, END = "<!-- campaign-tables:begin -->", "<!-- campaign-tables:end -->"
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def fmt(x, digits=3):
+    if x is None:
+        return "–"
+    if abs(x) >= 100:
+        return f"{x:.0f}"
+    return f"{x:.{digits}g}"
+
+
+def mean(point, name):
+    m = point["metrics"].get(name)
+    return None if m is None else m["mean"]
+
+
+def rows(folder, ensemble):
+    out = []
+    for p in ensemble["points"]:
+        if not p["cases"]:
+            continue
+        # the point's geometry as its first case resolved it (grid keys or the base's).
+        scenario = load(os.path.join(folder, p["cases"][0], "run.json"))["scenario"]
+        out.append({
+            "L": scenario["sample"]["length"], "H": scenario["sample"]["height"],
+            "slope": scenario["flume"]["slope_deg"], "n": len(p["cases"]),
+            "peak": mean(p, "curves.F_total.peak"), "residual": mean(p, "curves.F_total.residual"),
+            "h": mean(p, "flow_state.pooled.thickness_m"), "v": mean(p, "flow_state.pooled.velocity_mps"),
+            "rho": mean(p, "flow_state.pooled.density_kg_m3"), "fr": mean(p, "flow_state.pooled.froude"),
+            "alpha": mean(p, "design.alpha_d"), "k": mean(p, "design.k_hydrostatic")})
+    return out
+
+
+def figure(table, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    good = [r for r in table if r["alpha"] is not None and r["fr"] is not None]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for r in good:
+        color = {30: "C0", 35: "C1", 40: "C2", 45: "C3"}.get(int(r["slope"]), "k")
+        a.plot(r["fr"], r["alpha"], "o", color=color)
+        b.plot(r["fr"], r["k"], "o", color=color)
+    for slope, color in [(30, "C0"), (35, "C1"), (40, "C2"), (45, "C3")]:
+        if any(int(r["slope"]) == slope for r in good):
+            a.plot([], [], "o", color=color, label=f"{slope}°")
+    a.set_ylabel("α_d = F_peak / (ρ v² h)")
+    b.set_ylabel("k = 2 F_peak / (ρ g h²)")
+    for ax in (a, b):
+        ax.set_xlabel("Froude number v / √(g h cos α), 0.40–0.50 m upstream")
+        ax.grid(alpha=0.3)
+    if good:
+        a.legend(title="slope")
+    fig.suptitle("design coefficients of the total-force peak, talus campaign")
+    fig.tight_layout()
+    fig.savefig(path + ".part", format="png", dpi=120)
+    os.replace(path + ".part", path)
+
+
+def markdown(folder, ensemble, table):
+    plan = ensemble["plan"]
+    lines = [f"**{len(table)} points of the campaign** (`{os.path.relpath(plan['scenario'])}` with "
+             f"{', '.join('`' + s + '`' for s in plan['set']) or 'no --set'}; {plan['seeds']} seed(s) "
+             "a point; h, v, ρ pooled over the 5 ms records within ±50 ms of the F_total peak, "
+             "0.40–0.50 m upstream; ρ = grains in the window × the sample's mean grain mass / "
+             "the window's volume up to h):", "",
+             "| L (cm) | H (cm) | slope | F_total peak (N/m) | residual (N/m) | h (cm) | v (m/s) | "
+             "ρ (kg/m³) | Fr | α_d | k |",
+             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in sorted(table, key=lambda r: (r["slope"], r["L"], r["H"])):
+        lines.append(f"| {100 * r['L']:.0f} | {100 * r['H']:.0f} | {r['slope']:.0f}° | "
+                     f"{fmt(r['peak'])} | {fmt(r['residual'])} | "
+                     f"{fmt(r['h'] and 100 * r['h'])} | {fmt(r['v'])} | {fmt(r['rho'])} | "
+                     f"{fmt(r['fr'])} | {fmt(r['alpha'])} | {fmt(r['k'])} |")
+    failed = [f for p in ensemble["points"] for f in p["failed"]]
+    if failed:
+        lines += ["", "Not in the table: " + "; ".join(failed)]
+    lines.append("")
+    return lines
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folder")
+    parser.add_argument("--readme")
+    parser.add_argument("--out")
+    parser.add_argument("--figure")
+    args = parser.parse_args()
+    path = os.path.join(args.folder, "ensemble.json")
+    lines = [BEGIN, "<!-- written by tools/campaign-tables.sh: do not edit by hand -->", ""]
+    if os.path.exists(path):
+        ensemble = load(path)
+        table = rows(args.folder, ensemble)
+        lines += markdown(args.folder, ensemble, table)
+        if args.figure:
+            figure(table, args.figure)
+    else:
+        lines += [f"**campaign**: no `talus sweep` folder in `{args.folder}`.", ""]
+    lines.append(END)
+    text = "\n".join(lines) + "\n"
+    if args.out:
+        with open(args.out + ".part", "w") as f:
+            f.write(text)
+        os.replace(args.out + ".part", args.out)
+    if args.readme:
+        with open(args.readme) as f:
+            readme = f.read()
+        if BEGIN not in readme or END not in readme:
+            sys.exit(f"campaign_tables.py: {args.readme} has no {BEGIN} ... {END} lines")
+        head, rest = readme.split(BEGIN, 1)
+        tail = rest.split(END, 1)[1]
+        with open(args.readme + ".part", "w") as f:
+            f.write(head + text.rstrip("\n") + tail)
+        os.replace(args.readme + ".part", args.readme)
+    if not args.out and not args.readme:
+        sys.stdout.write(text)
+
+
+if __name__ == "__main__":
+    main()
