@@ -124,7 +124,8 @@ CaseQueue::CaseQueue(const std::vector<Case>& cases, const fs::path& root, const
   }
   if (o_.log)
     *o_.log << fmt::format("sweep: {} cases, {} finished before; {} at a time, {} thread{} each\n",
-                           cases.size(), finished, slots_, o_.threads, o_.threads == 1 ? "" : "s");
+                           cases.size(), finished, slots_, o_.threads, o_.threads == 1 ? "" : "s")
+            << std::flush;
 }
 
 std::optional<std::size_t> CaseQueue::next() {
