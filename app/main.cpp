@@ -15,8 +15,8 @@
 #include "campaign/mpi_pool.h"
 #include "campaign/sweep.h"
 #include "runner/checkpoint.h"
-#include "runner/run_driver.h"
 #include "runner/output_files.h"
+#include "runner/run_driver.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
 
@@ -106,8 +106,8 @@ int sweep_command(const std::string& source, MakePlan make_plan,
   if (world && jobs_given && root)
     std::cerr << "talus: under mpirun each rank runs one case at a time: --jobs is ignored\n";
   if (!world && !jobs_given)
-    options.pool.jobs = std::max(1u, std::thread::hardware_concurrency() /
-                                         static_cast<unsigned>(options.pool.threads));
+    options.pool.jobs = std::max(
+        1u, std::thread::hardware_concurrency() / static_cast<unsigned>(options.pool.threads));
   talus::campaign::Plan plan;
   try {
     plan = make_plan();
@@ -139,7 +139,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   talus::runner::RunOptions options;
   std::string out;
-  auto* run = app.add_subcommand("run", "run a scenario (a flume test, ...) and write its results folder");
+  auto* run =
+      app.add_subcommand("run", "run a scenario (a flume test, ...) and write its results folder");
   run->add_option("scenario", scenario_file, "scenario file (toml)")->required();
   run->add_option("--out", out, "results folder")->required();
   run->add_option("--threads", options.threads, "threads (default: all cores)")
@@ -206,8 +207,10 @@ int main(int argc, char** argv) {
   calibrate->add_option("--out", calibration.out, "folder of the sweep")->required();
   calibrate->add_option("--seeds", calibration.seeds, "seeds per value")
       ->check(CLI::Range(1, 1000));
-  calibrate->add_option("--jobs", calibration.jobs, "cases at once on this machine (default: "
-                        "cores / threads; one per rank under mpirun)")
+  calibrate
+      ->add_option("--jobs", calibration.jobs,
+                   "cases at once on this machine (default: "
+                   "cores / threads; one per rank under mpirun)")
       ->check(CLI::Range(1, 1024));
   calibrate->add_option("--threads", calibration.threads, "threads of each case (default 1)")
       ->check(CLI::Range(1, 1024));
@@ -220,14 +223,17 @@ int main(int argc, char** argv) {
   bool dry_run = false;
   auto add_pool_options = [&](CLI::App* command) {
     command->add_option("--out", sweep.out, "folder of the cases and their tables")->required();
-    command->add_option("--jobs", sweep.pool.jobs, "cases at once on this machine (default: "
-                        "cores / threads; one per rank under mpirun)")
+    command
+        ->add_option("--jobs", sweep.pool.jobs,
+                     "cases at once on this machine (default: "
+                     "cores / threads; one per rank under mpirun)")
         ->check(CLI::Range(1, 1024));
     command->add_option("--threads", sweep.pool.threads, "threads of each case (default 1)")
         ->check(CLI::Range(1, 1024));
     command->add_option("--set", overrides, "override a key of every case")->take_all();
-    command->add_option("--checkpoint-every", sweep.pool.checkpoint_every,
-                        "simulated s between a case's checkpoints (default 0.5)")
+    command
+        ->add_option("--checkpoint-every", sweep.pool.checkpoint_every,
+                     "simulated s between a case's checkpoints (default 0.5)")
         ->check(CLI::PositiveNumber);
     command->add_flag("--force", sweep.force, "replace a sweep of another plan in --out");
     command->add_flag("--dry-run", dry_run, "list the cases (each one checked) and run nothing");
@@ -290,8 +296,8 @@ int main(int argc, char** argv) {
         world = std::make_unique<talus::campaign::MpiWorld>(nullptr, nullptr);
       if (world && world->rank() != 0) calibration.log = nullptr;
       if (!world && calibrate->count("--jobs") == 0)
-        calibration.jobs = std::max(1u, std::thread::hardware_concurrency() /
-                                            static_cast<unsigned>(calibration.threads));
+        calibration.jobs = std::max(
+            1u, std::thread::hardware_concurrency() / static_cast<unsigned>(calibration.threads));
       int code = 0;
       const int guard = guarded(calibration.scenario.string(), [&] {
         code = talus::campaign::calibrate(calibration, world.get()).exit_code;
@@ -308,8 +314,8 @@ int main(int argc, char** argv) {
             [&] { return talus::campaign::ensemble_plan(sweep_source, overrides, ensemble_seeds); },
             sweep, jobs_given, dry_run);
       return sweep_command(
-          sweep_source, [&] { return talus::campaign::read_sweep(sweep_source, overrides); },
-          sweep, jobs_given, dry_run);
+          sweep_source, [&] { return talus::campaign::read_sweep(sweep_source, overrides); }, sweep,
+          jobs_given, dry_run);
     }
     if (app.got_subcommand("report")) {
       if (!compare_dir.empty()) report.compare_dir = compare_dir;

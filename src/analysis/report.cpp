@@ -254,16 +254,17 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const Pape
     s["flow_state"] = flow_state_json(*a.flow, options.flow_state_time_s.has_value());
     if (a.pooled_flow) {
       const PooledFlowState& p = *a.pooled_flow;
-      s["flow_state"]["pooled"] = {{"window_s", {reported(p.centre_s - p.half_window_s),
-                                                 reported(p.centre_s + p.half_window_s)}},
-                                   {"records", p.records},
-                                   {"thickness_m", reported(p.thickness_m)},
-                                   {"thickness_se_m", reported(p.thickness_se_m)},
-                                   {"velocity_mps", reported(p.velocity_mps)},
-                                   {"velocity_se_mps", reported(p.velocity_se_mps)},
-                                   {"froude", reported(p.froude)},
-                                   {"density_kg_m3", reported(p.density_kg_m3)},
-                                   {"density_se_kg_m3", reported(p.density_se_kg_m3)}};
+      s["flow_state"]["pooled"] = {
+          {"window_s",
+           {reported(p.centre_s - p.half_window_s), reported(p.centre_s + p.half_window_s)}},
+          {"records", p.records},
+          {"thickness_m", reported(p.thickness_m)},
+          {"thickness_se_m", reported(p.thickness_se_m)},
+          {"velocity_mps", reported(p.velocity_mps)},
+          {"velocity_se_mps", reported(p.velocity_se_mps)},
+          {"froude", reported(p.froude)},
+          {"density_kg_m3", reported(p.density_kg_m3)},
+          {"density_se_kg_m3", reported(p.density_se_kg_m3)}};
     }
   } else {
     s["flow_state"] = nullptr;
@@ -637,11 +638,10 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
       o.d50_m = required_as<double>(run, dir, "/d50_m");
       o.slope_deg = required_as<double>(run, dir, "/scenario/flume/slope_deg");
       // the window's length: run.json's (older runs: the paper's 0.40-0.50 m upstream).
-      const double window_m =
-          run.contains("flow_window")
-              ? run.at("flow_window").value("upstream_far_m", 0.5) -
-                    run.at("flow_window").value("upstream_near_m", 0.4)
-              : 0.1;
+      const double window_m = run.contains("flow_window")
+                                  ? run.at("flow_window").value("upstream_far_m", 0.5) -
+                                        run.at("flow_window").value("upstream_near_m", 0.4)
+                                  : 0.1;
       o.window_area_m2 = window_m * required_as<double>(run, dir, "/scenario/flume/width");
       o.grain_mass_kg = required_as<double>(run, dir, "/sample_mass_kg") /
                         static_cast<double>(required_as<long long>(run, dir, "/grains"));

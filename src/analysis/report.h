@@ -21,8 +21,8 @@ struct ReportOptions {
   std::optional<double> lambda_s3;           // one smoothing for every curve; wins over df
   std::optional<double> degrees_of_freedom;  // neither given: gcv per curve
   std::optional<double> residual_window_s;
-  std::optional<double> flow_state_time_s;            // unset: the smoothed F_total peak
-  double flow_pool_half_window_s = 0.05;  // records pooled around that time: +-50 ms, 21 of them
+  std::optional<double> flow_state_time_s;  // unset: the smoothed F_total peak
+  double flow_pool_half_window_s = 0.05;    // records pooled around that time: +-50 ms, 21 of them
   std::optional<std::filesystem::path> compare_dir;   // a second run overlaid (e.g. spheres)
   std::optional<std::filesystem::path> paper_values;  // unset: share_dir()/data/paper-values.json
 };
@@ -67,7 +67,7 @@ struct RunAnalysis {
   std::string test;      // run.json "test"
   CsvTable wall_forces;  // the raw record
   ImpactMetrics impact;
-  std::optional<FlowState> flow;  // none without a (non-empty) flow_window.csv
+  std::optional<FlowState> flow;               // none without a (non-empty) flow_window.csv
   std::optional<PooledFlowState> pooled_flow;  // the records around the same time
   EnergyRatio energy;
   std::vector<BarrierAnalysis> barriers;  // upstream of the end wall; none in the paper's tests

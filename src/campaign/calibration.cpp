@@ -28,8 +28,9 @@ Difference difference(const Statistics& a, const Statistics& b) {
     d.low = d.high = d.mean;
     return d;
   }
-  const double dof = (va + vb) * (va + vb) /
-                     (va * va / static_cast<double>(a.n - 1) + vb * vb / static_cast<double>(b.n - 1));
+  const double dof =
+      (va + vb) * (va + vb) /
+      (va * va / static_cast<double>(a.n - 1) + vb * vb / static_cast<double>(b.n - 1));
   const double t = boost::math::quantile(boost::math::students_t(dof), 0.975);
   d.low = d.mean - t * se;
   d.high = d.mean + t * se;
@@ -92,14 +93,15 @@ CalibrationResult calibrate(const CalibrationOptions& o, const MpiWorld* world) 
     for (std::size_t s = 0; s < v.metric.size(); ++s)
       table += fmt::format("{},{},{:.9g}\n", v.value, plan.first_seed + static_cast<long long>(s),
                            v.metric[s]);
-    values.push_back({{"value", v.value},
-                      {"n", v.stats.n},
-                      {"mean", number(v.stats.mean)},
-                      {"ci95", {number(v.stats.mean - v.stats.ci95_half),
-                                number(v.stats.mean + v.stats.ci95_half)}},
-                      {"sd", number(v.stats.sd)},
-                      {"minus_best", {number(v.against_best.low), number(v.against_best.high)}},
-                      {"target_inside", v.target_inside}});
+    values.push_back(
+        {{"value", v.value},
+         {"n", v.stats.n},
+         {"mean", number(v.stats.mean)},
+         {"ci95",
+          {number(v.stats.mean - v.stats.ci95_half), number(v.stats.mean + v.stats.ci95_half)}},
+         {"sd", number(v.stats.sd)},
+         {"minus_best", {number(v.against_best.low), number(v.against_best.high)}},
+         {"target_inside", v.target_inside}});
   }
   std::vector<double> means;
   for (const CalibrationValue& v : result.values) means.push_back(v.stats.mean);
@@ -128,10 +130,12 @@ CalibrationResult calibrate(const CalibrationOptions& o, const MpiWorld* world) 
       *o.log << fmt::format("  {} = {}: {} = {:.4g} ± {:.2g} ({} seeds){}\n", o.key, v.value,
                             o.metric, v.stats.mean, v.stats.n > 1 ? v.stats.ci95_half : NAN,
                             v.stats.n, v.target_inside ? ", the target inside" : "");
-    *o.log << fmt::format("  closest to {} = {:g}: {} = {}", o.metric, o.target, o.key, result.best);
+    *o.log << fmt::format("  closest to {} = {:g}: {} = {}", o.metric, o.target, o.key,
+                          result.best);
     if (!result.not_distinguishable.empty()) {
       std::string others;
-      for (const std::string& v : result.not_distinguishable) others += (others.empty() ? "" : ", ") + v;
+      for (const std::string& v : result.not_distinguishable)
+        others += (others.empty() ? "" : ", ") + v;
       *o.log << fmt::format("; not distinguishable from it at {} seeds: {}", o.seeds, others);
     } else if (o.seeds < 2) {
       *o.log << " (one seed: no interval; give --seeds N to compare on means)";

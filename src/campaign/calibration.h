@@ -49,9 +49,9 @@ struct CalibrationValue {
 };
 
 struct CalibrationResult {
-  int exit_code = 0;  // the sweep's (sweep.h)
-  std::vector<CalibrationValue> values;  // in the order given
-  std::string best;                      // the value whose mean is closest to the target
+  int exit_code = 0;                             // the sweep's (sweep.h)
+  std::vector<CalibrationValue> values;          // in the order given
+  std::string best;                              // the value whose mean is closest to the target
   std::vector<std::string> not_distinguishable;  // others the seeds cannot tell from the best
 };
 

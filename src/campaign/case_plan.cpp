@@ -1,11 +1,11 @@
 #include "campaign/case_plan.h"
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
@@ -57,7 +57,8 @@ bool is_range(const toml::table& t) {
 void leaves(const toml::table& table, const std::string& prefix, bool ranges,
             std::vector<Leaf>& out) {
   for (const auto& [name, node] : table) {
-    const std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    const std::string key =
+        prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
     const toml::table* sub = node.as_table();
     if (sub && !(ranges && is_range(*sub)) && !scenario::find_key(key)) {
       leaves(*sub, key, ranges, out);
@@ -91,9 +92,8 @@ double number(const toml::table& range, const char* field, const std::string& ke
               const fs::path& file) {
   const toml::node* n = range.get(field);
   if (!n->is_number())
-    throw ScenarioError(fmt::format("{}: {}.{} must be a number", position(file, n->source()), key,
-                                    field),
-                        key);
+    throw ScenarioError(
+        fmt::format("{}: {}.{} must be a number", position(file, n->source()), key, field), key);
   return n->value<double>().value();
 }
 
@@ -119,10 +119,11 @@ std::vector<std::string> grid_values(const Leaf& leaf, const fs::path& file) {
     const double to = number(*range, "to", leaf.key, file);
     const double step = number(*range, "step", leaf.key, file);
     if (!(step > 0) || !(to >= from))
-      throw ScenarioError(fmt::format("{}: {} = {{ from = {}, to = {}, step = {} }}: needs step > 0 "
-                                      "and to >= from",
-                                      where, leaf.key, from, to, step),
-                          leaf.key);
+      throw ScenarioError(
+          fmt::format("{}: {} = {{ from = {}, to = {}, step = {} }}: needs step > 0 "
+                      "and to >= from",
+                      where, leaf.key, from, to, step),
+          leaf.key);
     for (double v : range_values(from, to, step)) check(toml::value<double>(v), where);
   } else {
     throw ScenarioError(fmt::format("{}: {} in [grid] takes a list of values or "
@@ -221,8 +222,7 @@ Plan grid_plan(const fs::path& scenario, const std::vector<std::string>& overrid
   return plan;
 }
 
-Plan ensemble_plan(const fs::path& scenario, const std::vector<std::string>& overrides,
-                   int seeds) {
+Plan ensemble_plan(const fs::path& scenario, const std::vector<std::string>& overrides, int seeds) {
   check_seeds(seeds, "--seeds");
   return grid_plan(scenario, overrides, {}, seeds);
 }

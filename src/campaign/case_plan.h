@@ -27,19 +27,19 @@ struct Point {
 struct Case {
   std::size_t point = 0;  // index into Plan::points
   long long seed = 0;
-  std::filesystem::path dir;      // relative to the sweep folder
-  scenario::ScenarioSpec spec;    // resolved and validated
+  std::filesystem::path dir;    // relative to the sweep folder
+  scenario::ScenarioSpec spec;  // resolved and validated
   std::string name() const { return dir.generic_string(); }
 };
 
 struct Plan {
-  std::filesystem::path scenario;        // the base scenario file
-  std::vector<std::string> overrides;    // applied to every case, before the point's
+  std::filesystem::path scenario;      // the base scenario file
+  std::vector<std::string> overrides;  // applied to every case, before the point's
   std::vector<Point> points;
   int seeds = 1;
-  long long first_seed = 0;              // the base scenario's run.seed
-  std::vector<Case> cases;               // point by point, seeds inside
-  nlohmann::json json() const;           // what DIR/sweep.json records
+  long long first_seed = 0;     // the base scenario's run.seed
+  std::vector<Case> cases;      // point by point, seeds inside
+  nlohmann::json json() const;  // what DIR/sweep.json records
 };
 
 // one key of a grid and its values (toml text).

@@ -53,7 +53,8 @@ CaseState case_state(const fs::path& dir, const Case& c) {
     try {
       run = read_json(dir / "run.json");
     } catch (const json::exception& e) {
-      throw runner::OutputError(fmt::format("{}: unreadable: {}", (dir / "run.json").string(), e.what()));
+      throw runner::OutputError(
+          fmt::format("{}: unreadable: {}", (dir / "run.json").string(), e.what()));
     }
     check_scenario(dir, run.value("scenario", json()), c);
     return fs::exists(dir / "summary.json", ec) ? CaseState::finished : CaseState::unreported;
@@ -108,14 +109,16 @@ CaseOutcome run_case(const fs::path& root, const Case& c, const PoolOptions& o) 
     outcome.error = e.what();
     outcome.exit_code = 1;
   }
-  outcome.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
 }
 
 CaseQueue::CaseQueue(const std::vector<Case>& cases, const fs::path& root, const PoolOptions& o,
                      int slots)
-    : cases_(cases), o_(o), slots_(std::max(1, slots)), outcomes_(cases.size()),
+    : cases_(cases),
+      o_(o),
+      slots_(std::max(1, slots)),
+      outcomes_(cases.size()),
       started_(cases.size()) {
   std::size_t finished = 0;
   for (const Case& c : cases) {
@@ -141,9 +144,11 @@ std::string CaseQueue::eta() const {
   double left = static_cast<double>(cases_.size() - next_) * mean;
   for (std::size_t i = 0; i < cases_.size(); ++i)
     if (started_[i])
-      left += std::max(0.0, mean - std::chrono::duration<double>(clock::now() - *started_[i]).count());
+      left +=
+          std::max(0.0, mean - std::chrono::duration<double>(clock::now() - *started_[i]).count());
   left /= slots_;
-  return left < 120 ? fmt::format("; eta {:.0f} s", left) : fmt::format("; eta {:.0f} min", left / 60);
+  return left < 120 ? fmt::format("; eta {:.0f} s", left)
+                    : fmt::format("; eta {:.0f} min", left / 60);
 }
 
 void CaseQueue::done(std::size_t i, const CaseOutcome& outcome) {

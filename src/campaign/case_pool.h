@@ -27,9 +27,9 @@ enum class CaseStatus { finished_before, ran, failed, interrupted };
 struct CaseOutcome {
   CaseStatus status = CaseStatus::failed;
   double wall_s = 0;
-  int exit_code = 0;   // as `talus run` would exit: 1 failure, 2 bad input, 3 diverged
-  std::string error;   // failed: the message
-  int signal = 0;      // interrupted: the signal
+  int exit_code = 0;  // as `talus run` would exit: 1 failure, 2 bad input, 3 diverged
+  std::string error;  // failed: the message
+  int signal = 0;     // interrupted: the signal
 };
 
 // what a case's folder holds. throws runner::OutputError when it holds a run of another
@@ -43,8 +43,8 @@ CaseOutcome run_case(const std::filesystem::path& root, const Case& c, const Poo
 // hands out the cases in plan order and prints the progress of the whole plan.
 class CaseQueue {
  public:
-  CaseQueue(const std::vector<Case>& cases, const std::filesystem::path& root,
-            const PoolOptions& o, int slots);
+  CaseQueue(const std::vector<Case>& cases, const std::filesystem::path& root, const PoolOptions& o,
+            int slots);
   std::optional<std::size_t> next();  // none once all are out or a stop is asked for
   void done(std::size_t i, const CaseOutcome& outcome);
   void stop() { stopped_ = true; }

@@ -31,23 +31,31 @@ ordered_json read_summary(const fs::path& file) {
 }
 
 // 9 significant digits: the same text from the same doubles, and enough to compare runs.
-std::string number(double x) { return std::isnan(x) ? "" : fmt::format("{:.9g}", x); }
+std::string number(double x) {
+  return std::isnan(x) ? "" : fmt::format("{:.9g}", x);
+}
 
-ordered_json json_number(double x) { return std::isnan(x) ? ordered_json() : ordered_json(x); }
+ordered_json json_number(double x) {
+  return std::isnan(x) ? ordered_json() : ordered_json(x);
+}
 
-std::string file_stem(const PointTable& t) { return t.label.empty() ? "ensemble" : t.label; }
+std::string file_stem(const PointTable& t) {
+  return t.label.empty() ? "ensemble" : t.label;
+}
 
 // the mean smoothed curves of a point with the 95 % interval of the mean at every row; empty
 // when the cases' records do not line up (then the point has no curve file).
 std::string mean_curves(const fs::path& root, const Plan& plan, const PointTable& t,
                         std::string& why_not) {
   std::vector<analysis::CsvTable> runs;
-  for (const std::string& name : t.cases) runs.push_back(analysis::read_csv(root / name / "smoothed.csv"));
+  for (const std::string& name : t.cases)
+    runs.push_back(analysis::read_csv(root / name / "smoothed.csv"));
   (void)plan;
   if (runs.empty()) return why_not = "no finished case", "";
   const analysis::CsvTable& first = runs.front();
   for (const analysis::CsvTable& r : runs)
-    if (r.names() != first.names() || r.rows() != first.rows() || r.column("t") != first.column("t"))
+    if (r.names() != first.names() || r.rows() != first.rows() ||
+        r.column("t") != first.column("t"))
       return why_not = fmt::format("{} and {} have different rows", first.source().string(),
                                    r.source().string()),
              "";
@@ -110,7 +118,8 @@ double metric_value(const ordered_json& summary, const std::string& name) {
     const double h = metric_value(summary, "flow_state.pooled.thickness_m");
     const double v = metric_value(summary, "flow_state.pooled.velocity_mps");
     const double rho = metric_value(summary, "flow_state.pooled.density_kg_m3");
-    return name == "design.alpha_d" ? f / (rho * v * v * h) : 2 * f / (rho * design_gravity * h * h);
+    return name == "design.alpha_d" ? f / (rho * v * v * h)
+                                    : 2 * f / (rho * design_gravity * h * h);
   }
   const std::string lag = ".peak_lag_ms";
   if (name.size() > lag.size() && name.compare(name.size() - lag.size(), lag.size(), lag) == 0) {
@@ -139,9 +148,9 @@ std::vector<PointTable> point_tables(const fs::path& root, const Plan& plan,
       summaries[c.point].push_back(read_summary(root / c.dir / "summary.json"));
     } else {
       t.failed.push_back(c.name() + ": " +
-                         (o && !o->error.empty()         ? o->error
+                         (o && !o->error.empty()                      ? o->error
                           : o && o->status == CaseStatus::interrupted ? "stopped by a signal"
-                                                                     : "not run"));
+                                                                      : "not run"));
     }
   }
   for (std::size_t p = 0; p < tables.size(); ++p) {
@@ -181,21 +190,23 @@ void write_tables(const fs::path& root, const Plan& plan, const std::vector<Poin
                          number(s.mean + s.ci95_half), number(s.cv), number(s.min), number(s.max));
       ordered_json values = ordered_json::array();
       for (double v : t.values[k]) values.push_back(json_number(v));
-      metrics[m.name] = {{"unit", m.unit},
-                         {"n", s.n},
-                         {"mean", json_number(s.mean)},
-                         {"sd", json_number(s.sd)},
-                         {"ci95", {json_number(s.mean - s.ci95_half), json_number(s.mean + s.ci95_half)}},
-                         {"cv", json_number(s.cv)},
-                         {"min", json_number(s.min)},
-                         {"max", json_number(s.max)},
-                         {"values", values}};
+      metrics[m.name] = {
+          {"unit", m.unit},
+          {"n", s.n},
+          {"mean", json_number(s.mean)},
+          {"sd", json_number(s.sd)},
+          {"ci95", {json_number(s.mean - s.ci95_half), json_number(s.mean + s.ci95_half)}},
+          {"cv", json_number(s.cv)},
+          {"min", json_number(s.min)},
+          {"max", json_number(s.max)},
+          {"values", values}};
     }
     // the paper's question: how much more a segment's load varies than the total's.
     ordered_json table = ordered_json::array();
     for (std::size_t k = 0; k + 3 < t.metrics.size(); ++k) {
       const std::string& name = t.metrics[k].name;
-      if (name.rfind("curves.", 0) != 0 || name.size() < 5 || name.substr(name.size() - 5) != ".peak")
+      if (name.rfind("curves.", 0) != 0 || name.size() < 5 ||
+          name.substr(name.size() - 5) != ".peak")
         continue;
       const std::string curve = name.substr(7, name.size() - 12);
       const Statistics& peak = t.stats[k];
@@ -215,17 +226,19 @@ void write_tables(const fs::path& root, const Plan& plan, const std::vector<Poin
     ordered_json set = ordered_json::array();
     for (const Assignment& a : plan.points[p].overrides) set.push_back(a.text());
     std::string test;
-    if (!t.cases.empty()) test = read_summary(root / t.cases.front() / "summary.json").value("test", "");
-    points.push_back({{"label", t.label},
-                      {"set", set},
-                      {"test", test},
-                      {"cases", t.cases},
-                      {"failed", t.failed},
-                      {"curves", curves.empty() ? ordered_json() : ordered_json(curve_file.string())},
-                      {"curves_missing", why_not.empty() ? ordered_json() : ordered_json(why_not)},
-                      {"figure", "figures/" + file_stem(t) + ".png"},
-                      {"metrics", metrics},
-                      {"variability", table}});
+    if (!t.cases.empty())
+      test = read_summary(root / t.cases.front() / "summary.json").value("test", "");
+    points.push_back(
+        {{"label", t.label},
+         {"set", set},
+         {"test", test},
+         {"cases", t.cases},
+         {"failed", t.failed},
+         {"curves", curves.empty() ? ordered_json() : ordered_json(curve_file.string())},
+         {"curves_missing", why_not.empty() ? ordered_json() : ordered_json(why_not)},
+         {"figure", "figures/" + file_stem(t) + ".png"},
+         {"metrics", metrics},
+         {"variability", table}});
   }
   const ordered_json plan_json = ordered_json::parse(plan.json().dump());
   const ordered_json all = {{"plan", plan_json},

@@ -33,7 +33,7 @@ struct PointTable {
   std::vector<std::string> cases;   // those that gave a summary
   std::vector<std::string> failed;  // those that did not, with why
   std::vector<Metric> metrics;
-  std::vector<Statistics> stats;    // per metric
+  std::vector<Statistics> stats;            // per metric
   std::vector<std::vector<double>> values;  // per metric, per case
 };
 

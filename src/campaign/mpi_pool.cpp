@@ -18,9 +18,9 @@ constexpr int answer_tag = 2;   // 0 -> worker: the next case's index, or -1: st
 constexpr auto poll_interval = std::chrono::milliseconds(20);
 
 nlohmann::json outcome_json(long long index, const CaseOutcome& o) {
-  return {{"index", index},          {"status", static_cast<int>(o.status)},
-          {"wall_s", o.wall_s},      {"exit_code", o.exit_code},
-          {"error", o.error},        {"signal", o.signal}};
+  return {{"index", index},     {"status", static_cast<int>(o.status)},
+          {"wall_s", o.wall_s}, {"exit_code", o.exit_code},
+          {"error", o.error},   {"signal", o.signal}};
 }
 
 CaseOutcome outcome_of(const nlohmann::json& j) {
@@ -63,8 +63,7 @@ void coordinate(const std::filesystem::path& root, const std::vector<Case>& case
   own.join();
 }
 
-void work(const std::filesystem::path& root, const std::vector<Case>& cases,
-          const PoolOptions& o) {
+void work(const std::filesystem::path& root, const std::vector<Case>& cases, const PoolOptions& o) {
   std::string report = outcome_json(-1, {}).dump();
   for (;;) {
     MPI_Send(report.data(), static_cast<int>(report.size()), MPI_CHAR, 0, request_tag,
@@ -92,7 +91,9 @@ MpiWorld::MpiWorld(int* argc, char*** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-MpiWorld::~MpiWorld() { MPI_Finalize(); }
+MpiWorld::~MpiWorld() {
+  MPI_Finalize();
+}
 
 int MpiWorld::broadcast(int value) const {
   MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD);

@@ -10,9 +10,9 @@ namespace talus::campaign {
 struct Statistics {
   std::size_t n = 0;
   double mean = 0;
-  double sd = 0;          // sample standard deviation (n - 1); NaN for n < 2
-  double ci95_half = 0;   // half width of the mean's 95 % interval; NaN for n < 2
-  double cv = 0;          // sd / |mean|; NaN for n < 2 or a zero mean
+  double sd = 0;         // sample standard deviation (n - 1); NaN for n < 2
+  double ci95_half = 0;  // half width of the mean's 95 % interval; NaN for n < 2
+  double cv = 0;         // sd / |mean|; NaN for n < 2 or a zero mean
   double min = 0, max = 0;
 };
 

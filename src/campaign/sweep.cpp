@@ -96,8 +96,8 @@ SweepResult run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* w
   if (world) ready = world->broadcast(ready);
   if (ready != 0) return {ready, {}};
 
-  const std::vector<CaseOutcome> outcomes =
-      world ? run_cases_mpi(o.out, plan.cases, o.pool, *world) : run_cases(o.out, plan.cases, o.pool);
+  const std::vector<CaseOutcome> outcomes = world ? run_cases_mpi(o.out, plan.cases, o.pool, *world)
+                                                  : run_cases(o.out, plan.cases, o.pool);
   int code = 0;
   std::vector<PointTable> tables;
   if (root_rank) {
@@ -117,10 +117,10 @@ SweepResult run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* w
             *o.pool.log << fmt::format("  {}: F_total peak {:.4g} {} ({} case)\n", name, s.mean,
                                        t.metrics[k].unit, s.n);
           else
-            *o.pool.log << fmt::format("  {}: F_total peak {:.4g} ± {:.2g} {} (95 % of the mean, "
-                                       "{} cases, cv {:.1f} %)\n",
-                                       name, s.mean, s.ci95_half, t.metrics[k].unit, s.n,
-                                       100 * s.cv);
+            *o.pool.log << fmt::format(
+                "  {}: F_total peak {:.4g} ± {:.2g} {} (95 % of the mean, "
+                "{} cases, cv {:.1f} %)\n",
+                name, s.mean, s.ci95_half, t.metrics[k].unit, s.n, 100 * s.cv);
         }
       }
       *o.pool.log << fmt::format("  tables: {}\n", (o.out / "ensemble.csv").string());

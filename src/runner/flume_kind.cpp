@@ -132,9 +132,10 @@ class FlumeKind : public ScenarioKind {
             {"dt_s", step.dt},
             {"dt_margin", step.margin()},
             {"steps_per_interval", step.steps_per_interval},
-            {"flow_window", {{"upstream_far_m", window_upstream_far},
-                             {"upstream_near_m", window_upstream_near},
-                             {"interval_s", window_interval}}}};
+            {"flow_window",
+             {{"upstream_far_m", window_upstream_far},
+              {"upstream_near_m", window_upstream_near},
+              {"interval_s", window_interval}}}};
   }
 
   std::vector<std::pair<std::string, std::string>> part_files() const override {

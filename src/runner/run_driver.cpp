@@ -296,9 +296,9 @@ void install_signal_handlers() {
   std::signal(SIGTERM, remember_signal);
 }
 
-int stop_signal() { return pending_signal; }
-
-void clear_stop_signal() { pending_signal = 0; }
+int stop_signal() {
+  return pending_signal;
+}
 
 RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   return run_kind(make_kind(spec), spec, options);

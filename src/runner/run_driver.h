@@ -53,8 +53,7 @@ RunResult resume_run(const RunOptions& options);
 // the request stays until cleared: every run of the process (a sweep's cases) stops on it.
 void install_signal_handlers();
 
-// the signal a stop was asked for with (0: none), and its reset.
+// the signal a stop was asked for with (0: none): a sweep hands out no case after one.
 int stop_signal();
-void clear_stop_signal();
 
 }  // namespace talus::runner

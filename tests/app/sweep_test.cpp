@@ -43,13 +43,14 @@ class Sweep : public ::testing::Test {
   static fs::path scenario() { return work / "small.toml"; }
   static std::vector<std::string> ensemble(const std::string& out,
                                            std::vector<std::string> more = {}) {
-    std::vector<std::string> a{"ensemble", scenario().string(), "--seeds", "3", "--out",
-                               (work / out).string()};
+    std::vector<std::string> a{"ensemble", scenario().string(),  "--seeds", "3",
+                               "--out",    (work / out).string()};
     a.insert(a.end(), more.begin(), more.end());
     return a;
   }
   static void expect_reference_tables(const std::string& out) {
-    for (const char* table : {"ensemble.csv", "variability.csv", "ensemble.json", "curves/ensemble.csv"})
+    for (const char* table :
+         {"ensemble.csv", "variability.csv", "ensemble.json", "curves/ensemble.csv"})
       EXPECT_TRUE(file_bytes(work / out / table) == file_bytes(work / "reference" / table))
           << out << "/" << table;
     for (const char* seed : {"seed1", "seed2", "seed3"})
@@ -64,7 +65,8 @@ TEST_F(Sweep, ACaseIsTheSameRunAloneAndTheTablesAreItsNumbers) {
                    (work / "alone").string(), "--threads", "2"},
                   "alone.log"),
             0);
-  for (const char* file : {"wall_forces.csv", "energy.csv", "flow_window.csv", "run.json", "smoothed.csv"})
+  for (const char* file :
+       {"wall_forces.csv", "energy.csv", "flow_window.csv", "run.json", "smoothed.csv"})
     EXPECT_TRUE(file_bytes(work / "alone" / file) ==
                 file_bytes(work / "reference" / "cases" / "seed2" / file))
         << file;
@@ -76,7 +78,8 @@ TEST_F(Sweep, ACaseIsTheSameRunAloneAndTheTablesAreItsNumbers) {
   // the mean and spread in ensemble.json are those of the three summaries.
   std::vector<double> peak;
   for (const char* seed : {"seed1", "seed2", "seed3"})
-    peak.push_back(json_of(work / "reference" / "cases" / seed / "summary.json")["curves"]["F_total"]["peak"]);
+    peak.push_back(
+        json_of(work / "reference" / "cases" / seed / "summary.json")["curves"]["F_total"]["peak"]);
   const double mean = (peak[0] + peak[1] + peak[2]) / 3;
   double squares = 0;
   for (double p : peak) squares += (p - mean) * (p - mean);
@@ -87,7 +90,7 @@ TEST_F(Sweep, ACaseIsTheSameRunAloneAndTheTablesAreItsNumbers) {
   EXPECT_NEAR(m["sd"].get<double>(), std::sqrt(squares / 2), 1e-9 * mean);
   EXPECT_NEAR(m["ci95"][1].get<double>() - mean, 4.3027 * std::sqrt(squares / 2) / std::sqrt(3.0),
               1e-3 * mean);  // t(0.975, 2 dof) = 4.3027
-  EXPECT_GT(mean, 10.0);  // the wall was loaded
+  EXPECT_GT(mean, 10.0);     // the wall was loaded
 }
 
 TEST_F(Sweep, ARerunSkipsFinishedCasesAndWritesTheSameTables) {
@@ -150,8 +153,9 @@ TEST_F(Sweep, FoldersOfAnotherPlanOrOtherFilesAreRefused) {
                   "by-hand-run.log"),
             0);
   EXPECT_EQ(talus(ensemble("by-hand"), "by-hand.log"), 2);
-  EXPECT_NE(file_bytes(work / "by-hand.log").find("contact.restitution = 0.5 where the case has 0.3"),
-            std::string::npos)
+  EXPECT_NE(
+      file_bytes(work / "by-hand.log").find("contact.restitution = 0.5 where the case has 0.3"),
+      std::string::npos)
       << file_bytes(work / "by-hand.log");
 }
 

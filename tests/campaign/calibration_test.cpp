@@ -54,8 +54,8 @@ TEST(Calibration, ComparesValuesOnTheirMeansAndRunsCasesInParallelAlike) {
   ASSERT_EQ(serial.values.size(), 2u);
   for (const CalibrationValue& v : serial.values) {
     ASSERT_EQ(v.metric.size(), 2u);
-    EXPECT_GT(v.metric[0], 10.0);           // the wall was loaded
-    EXPECT_NE(v.metric[0], v.metric[1]);    // the seed changed the run
+    EXPECT_GT(v.metric[0], 10.0);         // the wall was loaded
+    EXPECT_NE(v.metric[0], v.metric[1]);  // the seed changed the run
     EXPECT_DOUBLE_EQ(v.stats.mean, 0.5 * (v.metric[0] + v.metric[1]));
   }
   const double gap0 = std::abs(serial.values[0].stats.mean - 100);
@@ -65,7 +65,8 @@ TEST(Calibration, ComparesValuesOnTheirMeansAndRunsCasesInParallelAlike) {
   const CalibrationValue& other = serial.values[gap0 < gap1 ? 1 : 0];
   EXPECT_EQ(serial.not_distinguishable.size(), other.against_best.distinguishable() ? 0u : 1u);
   EXPECT_TRUE(fs::exists(o.out / "calibration.png"));
-  EXPECT_TRUE(fs::exists(o.out / "cases" / "contact.restitution=0.9" / "seed2" / "wall_forces.csv"));
+  EXPECT_TRUE(
+      fs::exists(o.out / "cases" / "contact.restitution=0.9" / "seed2" / "wall_forces.csv"));
   EXPECT_TRUE(fs::exists(o.out / "ensemble.csv"));
   o.out = work / "parallel";
   o.jobs = 2;

@@ -60,10 +60,11 @@ TEST_F(CasePlan, AnEnsembleTakesTheScenarioSeedAndTheNext) {
 }
 
 TEST_F(CasePlan, TheGridIsTheProductOfItsKeysInTheFilesOrder) {
-  const Plan plan = read_sweep(sweep("seeds = 2\n[set]\nrun.flow_time = 0.05\n"
-                                     "[grid]\nsample.length = { from = 0.06, to = 0.10, step = 0.02 }\n"
-                                     "flume.slope_deg = [35, 45]\n"),
-                               {"contact.restitution=0.6"});
+  const Plan plan =
+      read_sweep(sweep("seeds = 2\n[set]\nrun.flow_time = 0.05\n"
+                       "[grid]\nsample.length = { from = 0.06, to = 0.10, step = 0.02 }\n"
+                       "flume.slope_deg = [35, 45]\n"),
+                 {"contact.restitution=0.6"});
   ASSERT_EQ(plan.points.size(), 6u);
   ASSERT_EQ(plan.cases.size(), 12u);
   EXPECT_EQ(plan.points[0].label, "sample.length=0.06,flume.slope_deg=35");
@@ -72,15 +73,16 @@ TEST_F(CasePlan, TheGridIsTheProductOfItsKeysInTheFilesOrder) {
   EXPECT_EQ(c.name(), "cases/sample.length=0.06,flume.slope_deg=45/seed8");
   EXPECT_EQ(c.spec.sample.length, 0.06);
   EXPECT_EQ(c.spec.flume.slope_deg, 45);
-  EXPECT_EQ(c.spec.run.flow_time, 0.05);         // [set]
-  EXPECT_EQ(c.spec.contact.restitution, 0.6);    // --set
+  EXPECT_EQ(c.spec.run.flow_time, 0.05);       // [set]
+  EXPECT_EQ(c.spec.contact.restitution, 0.6);  // --set
   EXPECT_EQ(c.spec.run.seed, 8);
 }
 
 TEST_F(CasePlan, BadSweepsAreRefusedNamingTheKeyAndLine) {
-  EXPECT_NE(error_of("[grid]\nflume.slop_deg = [30]\n").find("sweep.toml:3:18: unknown key "
-                                                             "'flume.slop_deg' (did you mean "
-                                                             "'flume.slope_deg'?"),
+  EXPECT_NE(error_of("[grid]\nflume.slop_deg = [30]\n")
+                .find("sweep.toml:3:18: unknown key "
+                      "'flume.slop_deg' (did you mean "
+                      "'flume.slope_deg'?"),
             std::string::npos)
       << error_of("[grid]\nflume.slop_deg = [30]\n");
   EXPECT_NE(error_of("[grid]\nflume.slope_deg = [30, 95]\n").find("sweep.toml:3:24"),
