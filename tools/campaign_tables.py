@@ -53,6 +53,23 @@ def rows(folder, ensemble):
     return out
 
 
+def power_fit(table, name):
+    """least squares of log(coefficient) on log(Fr): coefficient = a Fr^b; None below 3 points."""
+    import math
+    pts = [(math.log(r["fr"]), math.log(r[name])) for r in table
+           if r["fr"] and r[name] and r["fr"] > 0 and r[name] > 0]
+    if len(pts) < 3:
+        return None
+    n = len(pts)
+    mx = sum(x for x, _ in pts) / n
+    my = sum(y for _, y in pts) / n
+    sxx = sum((x - mx) ** 2 for x, _ in pts)
+    if sxx == 0:
+        return None
+    b = sum((x - mx) * (y - my) for x, y in pts) / sxx
+    return math.exp(my - b * mx), b, n
+
+
 def figure(table, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -66,6 +83,15 @@ def figure(table, path):
     for slope, color in [(30, "C0"), (35, "C1"), (40, "C2"), (45, "C3")]:
         if any(int(r["slope"]) == slope for r in good):
             a.plot([], [], "o", color=color, label=f"{slope}°")
+    import numpy as np
+    frs = [r["fr"] for r in good]
+    for ax, name in ((a, "alpha"), (b, "k")):
+        fit = power_fit(good, name)
+        if fit and frs:
+            x = np.linspace(min(frs), max(frs), 50)
+            ax.plot(x, fit[0] * x ** fit[1], "k--", lw=1,
+                    label=f"fit {fit[0]:.3g} Fr^{fit[1]:.2f}")
+            ax.legend(fontsize=8)
     a.set_ylabel("α_d = F_peak / (ρ v² h)")
     b.set_ylabel("k = 2 F_peak / (ρ g h²)")
     for ax in (a, b):
@@ -94,6 +120,11 @@ def markdown(folder, ensemble, table):
                      f"{fmt(r['peak'])} | {fmt(r['residual'])} | "
                      f"{fmt(r['h'] and 100 * r['h'])} | {fmt(r['v'])} | {fmt(r['rho'])} | "
                      f"{fmt(r['fr'])} | {fmt(r['alpha'])} | {fmt(r['k'])} |")
+    for name, what in (("alpha", "α_d"), ("k", "k")):
+        fit = power_fit(table, name)
+        if fit:
+            lines += ["", f"Fitted over {fit[2]} points (least squares in logs): "
+                      f"{what} ≈ {fit[0]:.3g} Fr^{fit[1]:.2f}."]
     failed = [f for p in ensemble["points"] for f in p["failed"]]
     if failed:
         lines += ["", "Not in the table: " + "; ".join(failed)]
