@@ -6,8 +6,8 @@ usage: campaign_tables.py SWEEP_DIR [--readme README.md] [--out FILE.md] [--figu
 reads SWEEP_DIR/ensemble.json (talus sweep scenarios/campaign*.toml) and writes, per point, the
 F_total peak and residual beside the wall design formulas per unit width: hydrodynamic
 F = alpha_d rho v^2 h and hydrostatic F = k rho g h^2 / 2, with h, v and rho talus's own flow
-thickness, velocity and bulk density pooled over the records around the F_total peak, 0.40-0.50
-m upstream of the wall; alpha_d and k against the Froude number in the figure. with --readme,
+thickness, velocity and bulk density of the incoming flow (pooled over the records around the
+one with the most grains in the window 0.40-0.50 m upstream of the wall); alpha_d and k against the Froude number in the figure. with --readme,
 between <!-- campaign-tables:begin --> and <!-- campaign-tables:end -->.
 """
 import argparse
@@ -47,8 +47,11 @@ def rows(folder, ensemble):
             "L": scenario["sample"]["length"], "H": scenario["sample"]["height"],
             "slope": scenario["flume"]["slope_deg"], "n": len(p["cases"]),
             "peak": mean(p, "curves.F_total.peak"), "residual": mean(p, "curves.F_total.residual"),
-            "h": mean(p, "flow_state.pooled.thickness_m"), "v": mean(p, "flow_state.pooled.velocity_mps"),
-            "rho": mean(p, "flow_state.pooled.density_kg_m3"), "fr": mean(p, "flow_state.pooled.froude"),
+            "t": mean(p, "flow_state.incoming.time_s"),
+            "h": mean(p, "flow_state.incoming.thickness_m"),
+            "v": mean(p, "flow_state.incoming.velocity_mps"),
+            "rho": mean(p, "flow_state.incoming.density_kg_m3"),
+            "fr": mean(p, "flow_state.incoming.froude"),
             "alpha": mean(p, "design.alpha_d"), "k": mean(p, "design.k_hydrostatic")})
     return out
 
@@ -95,7 +98,7 @@ def figure(table, path):
     a.set_ylabel("α_d = F_peak / (ρ v² h)")
     b.set_ylabel("k = 2 F_peak / (ρ g h²)")
     for ax in (a, b):
-        ax.set_xlabel("Froude number v / √(g h cos α), 0.40–0.50 m upstream")
+        ax.set_xlabel("Froude number v / √(g h cos α) of the incoming flow")
         ax.grid(alpha=0.3)
     if good:
         a.legend(title="slope")
@@ -109,15 +112,16 @@ def markdown(folder, ensemble, table):
     plan = ensemble["plan"]
     lines = [f"**{len(table)} points of the campaign** (`{os.path.relpath(plan['scenario'])}` with "
              f"{', '.join('`' + s + '`' for s in plan['set']) or 'no --set'}; {plan['seeds']} seed(s) "
-             "a point; h, v, ρ pooled over the 5 ms records within ±50 ms of the F_total peak, "
-             "0.40–0.50 m upstream; ρ = grains in the window × the sample's mean grain mass / "
-             "the window's volume up to h):", "",
-             "| L (cm) | H (cm) | slope | F_total peak (N/m) | residual (N/m) | h (cm) | v (m/s) | "
-             "ρ (kg/m³) | Fr | α_d | k |",
-             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "a point; the incoming flow 0.40–0.50 m upstream: h, v, ρ pooled over the 5 ms "
+             "records within ±50 ms of the one with the most grains in the window, at t; ρ = "
+             "grains in the window × the sample's mean grain mass / the window's volume up to h):",
+             "",
+             "| L (cm) | H (cm) | slope | F_total peak (N/m) | residual (N/m) | t (s) | h (cm) | "
+             "v (m/s) | ρ (kg/m³) | Fr | α_d | k |",
+             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in sorted(table, key=lambda r: (r["slope"], r["L"], r["H"])):
         lines.append(f"| {100 * r['L']:.0f} | {100 * r['H']:.0f} | {r['slope']:.0f}° | "
-                     f"{fmt(r['peak'])} | {fmt(r['residual'])} | "
+                     f"{fmt(r['peak'])} | {fmt(r['residual'])} | {fmt(r['t'])} | "
                      f"{fmt(r['h'] and 100 * r['h'])} | {fmt(r['v'])} | {fmt(r['rho'])} | "
                      f"{fmt(r['fr'])} | {fmt(r['alpha'])} | {fmt(r['k'])} |")
     for name, what in (("alpha", "α_d"), ("k", "k")):

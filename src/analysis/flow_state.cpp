@@ -39,6 +39,14 @@ const WindowRecord& nearest_record(const std::vector<WindowRecord>& records, dou
   return *best;
 }
 
+const WindowRecord& fullest_record(const std::vector<WindowRecord>& records) {
+  if (records.empty()) throw std::invalid_argument("flow window: no record to choose from");
+  const WindowRecord* fullest = &records.front();
+  for (const WindowRecord& r : records)
+    if (r.z_m.size() > fullest->z_m.size()) fullest = &r;
+  return *fullest;
+}
+
 FlowState flow_state(const WindowRecord& record, double requested_time_s,
                      const FlowStateOptions& options) {
   const std::size_t n = record.z_m.size();

@@ -24,6 +24,10 @@ std::vector<WindowRecord> window_records(const CsvTable& flow_window);
 // when there is none.
 const WindowRecord& nearest_record(const std::vector<WindowRecord>& records, double time_s);
 
+// the record with the most grains in the window (the earliest of equals): the body of the flow
+// passing it. throws std::invalid_argument when there is none.
+const WindowRecord& fullest_record(const std::vector<WindowRecord>& records);
+
 struct FlowStateOptions {
   double d50_m = 0.015;
   double slope_deg = 0;

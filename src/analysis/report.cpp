@@ -252,9 +252,8 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const Pape
   };
   if (a.flow) {
     s["flow_state"] = flow_state_json(*a.flow, options.flow_state_time_s.has_value());
-    if (a.pooled_flow) {
-      const PooledFlowState& p = *a.pooled_flow;
-      s["flow_state"]["pooled"] = {
+    auto pooled_json = [](const PooledFlowState& p) {
+      return ordered_json{
           {"window_s",
            {reported(p.centre_s - p.half_window_s), reported(p.centre_s + p.half_window_s)}},
           {"records", p.records},
@@ -265,6 +264,11 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const Pape
           {"froude", reported(p.froude)},
           {"density_kg_m3", reported(p.density_kg_m3)},
           {"density_se_kg_m3", reported(p.density_se_kg_m3)}};
+    };
+    if (a.pooled_flow) s["flow_state"]["pooled"] = pooled_json(*a.pooled_flow);
+    if (a.incoming_flow) {
+      s["flow_state"]["incoming"] = pooled_json(*a.incoming_flow);
+      s["flow_state"]["incoming"]["time_s"] = reported(a.incoming_flow->centre_s);
     }
   } else {
     s["flow_state"] = nullptr;
@@ -630,7 +634,7 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   ImpactMetrics impact = impact_metrics(wall_forces, impact_options(options));
 
   std::optional<FlowState> flow;
-  std::optional<PooledFlowState> pooled_flow;
+  std::optional<PooledFlowState> pooled_flow, incoming_flow;
   if (fs::exists(dir / "flow_window.csv")) {
     const auto records = window_records(read_csv(dir / "flow_window.csv"));
     if (!records.empty()) {
@@ -649,6 +653,8 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
       try {
         flow = flow_state(nearest_record(records, wanted), wanted, o);
         pooled_flow = pooled_flow_state(records, wanted, options.flow_pool_half_window_s, o);
+        incoming_flow = pooled_flow_state(records, fullest_record(records).t_s,
+                                          options.flow_pool_half_window_s, o);
       } catch (const std::invalid_argument& e) {
         throw InputError(fmt::format("{}: {}", (dir / "flow_window.csv").string(), e.what()));
       }
@@ -685,6 +691,7 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
                 std::move(impact),
                 std::move(flow),
                 std::move(pooled_flow),
+                std::move(incoming_flow),
                 std::move(energy),
                 std::move(barriers),
                 std::move(overflow)};

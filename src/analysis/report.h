@@ -69,6 +69,10 @@ struct RunAnalysis {
   ImpactMetrics impact;
   std::optional<FlowState> flow;               // none without a (non-empty) flow_window.csv
   std::optional<PooledFlowState> pooled_flow;  // the records around the same time
+  // the incoming flow: pooled around the record with the most grains in the window (the
+  // flow's body passing it), what the wall design formulas take for h, v and rho. at the
+  // total-force peak of a short sample the window may hold a last grain or two.
+  std::optional<PooledFlowState> incoming_flow;
   EnergyRatio energy;
   std::vector<BarrierAnalysis> barriers;  // upstream of the end wall; none in the paper's tests
   std::optional<Overflow> overflow;       // runs with barriers

@@ -104,8 +104,13 @@ std::vector<Metric> metrics_of(const ordered_json& summary) {
   m.push_back({"flow_state.pooled.velocity_mps", "m/s"});
   m.push_back({"flow_state.pooled.froude", "-"});
   m.push_back({"flow_state.pooled.density_kg_m3", "kg/m^3"});
+  m.push_back({"flow_state.incoming.time_s", "s"});
+  m.push_back({"flow_state.incoming.thickness_m", "m"});
+  m.push_back({"flow_state.incoming.velocity_mps", "m/s"});
+  m.push_back({"flow_state.incoming.froude", "-"});
+  m.push_back({"flow_state.incoming.density_kg_m3", "kg/m^3"});
   // the wall design formulas per unit width, solved for their coefficient from each run's
-  // F_total peak and its pooled flow: hydrodynamic F = alpha_d rho v^2 h, hydrostatic
+  // F_total peak and its incoming flow: hydrodynamic F = alpha_d rho v^2 h, hydrostatic
   // F = k rho g h^2 / 2.
   m.push_back({"design.alpha_d", "-"});
   m.push_back({"design.k_hydrostatic", "-"});
@@ -115,9 +120,9 @@ std::vector<Metric> metrics_of(const ordered_json& summary) {
 double metric_value(const ordered_json& summary, const std::string& name) {
   if (name == "design.alpha_d" || name == "design.k_hydrostatic") {
     const double f = metric_value(summary, "curves.F_total.peak");
-    const double h = metric_value(summary, "flow_state.pooled.thickness_m");
-    const double v = metric_value(summary, "flow_state.pooled.velocity_mps");
-    const double rho = metric_value(summary, "flow_state.pooled.density_kg_m3");
+    const double h = metric_value(summary, "flow_state.incoming.thickness_m");
+    const double v = metric_value(summary, "flow_state.incoming.velocity_mps");
+    const double rho = metric_value(summary, "flow_state.incoming.density_kg_m3");
     return name == "design.alpha_d" ? f / (rho * v * v * h)
                                     : 2 * f / (rho * design_gravity * h * h);
   }

@@ -166,6 +166,9 @@ TEST(PooledFlowState, MeansAndStandardErrorsOfTheRecordsInTheWindow) {
   for (int r = 0; r < 3; ++r) sum += 0.1 / (0.03 * (0.0975 + 0.002 * r));
   EXPECT_NEAR(weighed->density_kg_m3, sum / 3, 1e-9);
   EXPECT_FALSE(pooled_flow_state(records, 2.0, 0.05, o).has_value());
+  records[1].z_m.push_back(0.05);  // the second record now holds the most grains
+  records[1].v_x_mps.push_back(2.0);
+  EXPECT_EQ(fullest_record(records).t_s, 1.005);
   const auto one = pooled_flow_state(records, 1.2, 0.05, o);
   ASSERT_TRUE(one.has_value());
   EXPECT_TRUE(std::isnan(one->thickness_se_m));

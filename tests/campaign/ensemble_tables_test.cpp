@@ -17,14 +17,16 @@ nlohmann::ordered_json summary() {
                            "first_load_time_s": 0.88, "residual": 640}},
     "impulse_N_s_per_m": 2500,
     "flow_state": {"thickness_m": 0.039, "velocity_mps": 2.5, "froude": 4.4,
-                   "pooled": {"thickness_m": 0.04, "velocity_mps": 2.5, "froude": 4.3,
-                              "density_kg_m3": 600}}})");
+                   "pooled": {"thickness_m": 0.02, "velocity_mps": 1.0, "froude": 2.3,
+                              "density_kg_m3": 100},
+                   "incoming": {"thickness_m": 0.04, "velocity_mps": 2.5, "froude": 4.3,
+                                "density_kg_m3": 600}}})");
 }
 
 TEST(EnsembleMetrics, LagsAndDesignCoefficientsFollowFromTheSummary) {
   const auto s = summary();
   EXPECT_NEAR(metric_value(s, "curves.F3.peak_lag_ms"), 80.0, 1e-9);  // 1.40 - 1.32 s
-  // hydrodynamic: 750 / (600 * 2.5^2 * 0.04) = 5; hydrostatic: 2 * 750 / (600 * 9.81 * 0.04^2).
+  // the incoming flow's: hydrodynamic 750 / (600 * 2.5^2 * 0.04) = 5; hydrostatic: 2 * 750 / (600 * 9.81 * 0.04^2).
   EXPECT_NEAR(metric_value(s, "design.alpha_d"), 5.0, 1e-12);
   EXPECT_NEAR(metric_value(s, "design.k_hydrostatic"), 1500 / (600 * 9.81 * 0.0016), 1e-9);
   EXPECT_EQ(metric_value(s, "curves.F_total.residual"), 640);
