@@ -62,6 +62,13 @@ def paper_rows(test):
     rows.append(("flow velocity", "flow_state.velocity_mps", "m/s", vel.get("model"),
                  vel.get("experiment"), 1))
     rows.append(("Froude number", "flow_state.froude", "–", None, None, 1))
+    rows.append(("flow thickness, pooled ±50 ms", "flow_state.pooled.thickness_m", "cm",
+                 thick.get("model") and 100 * thick["model"],
+                 thick.get("experiment") and 100 * thick["experiment"], 100))
+    rows.append(("flow velocity, pooled ±50 ms", "flow_state.pooled.velocity_mps", "m/s",
+                 vel.get("model"), vel.get("experiment"), 1))
+    rows.append(("flow bulk density, pooled ±50 ms", "flow_state.pooled.density_kg_m3", "kg/m³",
+                 None, None, 1))
     return rows
 
 

@@ -175,6 +175,12 @@ std::vector<CaseOutcome> run_cases(const fs::path& root, const std::vector<Case>
                                    const PoolOptions& o) {
   const int workers = std::max(1, std::min<int>(o.jobs, static_cast<int>(cases.size())));
   CaseQueue queue(cases, root, o, workers);
+  if (workers == 1) {
+    // one case at a time runs on this thread: openmp teams started from another thread ran a
+    // 2-thread case at 0.6 of its speed (1,215 against 1,989 steps/s, libgomp).
+    while (const auto i = queue.next()) queue.done(*i, run_case(root, cases[*i], o));
+    return queue.outcomes();
+  }
   std::vector<std::thread> pool;
   for (int w = 0; w < workers; ++w)
     pool.emplace_back([&] {

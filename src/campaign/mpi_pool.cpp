@@ -35,32 +35,34 @@ CaseOutcome outcome_of(const nlohmann::json& j) {
 
 void coordinate(const std::filesystem::path& root, const std::vector<Case>& cases,
                 const PoolOptions& o, CaseQueue& queue, int ranks) {
-  std::thread own([&] {
-    while (const auto i = queue.next()) queue.done(*i, run_case(root, cases[*i], o));
-  });
-  int working = ranks - 1;
-  while (working > 0) {
-    int waiting = 0;
-    MPI_Status status;
-    MPI_Iprobe(MPI_ANY_SOURCE, request_tag, MPI_COMM_WORLD, &waiting, &status);
-    if (!waiting) {
-      std::this_thread::sleep_for(poll_interval);
-      continue;
+  // the answers to the other ranks from a thread of their own; rank 0's own cases run on this
+  // thread, where openmp runs at full speed (case_pool.cpp).
+  std::thread answer([&] {
+    int working = ranks - 1;
+    while (working > 0) {
+      int waiting = 0;
+      MPI_Status status;
+      MPI_Iprobe(MPI_ANY_SOURCE, request_tag, MPI_COMM_WORLD, &waiting, &status);
+      if (!waiting) {
+        std::this_thread::sleep_for(poll_interval);
+        continue;
+      }
+      int length = 0;
+      MPI_Get_count(&status, MPI_CHAR, &length);
+      std::string text(static_cast<std::size_t>(length), '\0');
+      MPI_Recv(text.data(), length, MPI_CHAR, status.MPI_SOURCE, request_tag, MPI_COMM_WORLD,
+               MPI_STATUS_IGNORE);
+      const nlohmann::json report = nlohmann::json::parse(text);
+      const long long done = report.at("index").get<long long>();
+      if (done >= 0) queue.done(static_cast<std::size_t>(done), outcome_of(report));
+      const auto next = queue.next();
+      const long long reply = next ? static_cast<long long>(*next) : -1;
+      MPI_Send(&reply, 1, MPI_LONG_LONG, status.MPI_SOURCE, answer_tag, MPI_COMM_WORLD);
+      if (reply < 0) --working;
     }
-    int length = 0;
-    MPI_Get_count(&status, MPI_CHAR, &length);
-    std::string text(static_cast<std::size_t>(length), '\0');
-    MPI_Recv(text.data(), length, MPI_CHAR, status.MPI_SOURCE, request_tag, MPI_COMM_WORLD,
-             MPI_STATUS_IGNORE);
-    const nlohmann::json report = nlohmann::json::parse(text);
-    const long long done = report.at("index").get<long long>();
-    if (done >= 0) queue.done(static_cast<std::size_t>(done), outcome_of(report));
-    const auto next = queue.next();
-    const long long answer = next ? static_cast<long long>(*next) : -1;
-    MPI_Send(&answer, 1, MPI_LONG_LONG, status.MPI_SOURCE, answer_tag, MPI_COMM_WORLD);
-    if (answer < 0) --working;
-  }
-  own.join();
+  });
+  while (const auto i = queue.next()) queue.done(*i, run_case(root, cases[*i], o));
+  answer.join();
 }
 
 void work(const std::filesystem::path& root, const std::vector<Case>& cases, const PoolOptions& o) {
@@ -85,8 +87,9 @@ bool mpi_launched() {
 
 MpiWorld::MpiWorld(int* argc, char*** argv) {
   int provided = 0;
-  // only the main thread calls mpi; rank 0's own case runs beside it in a thread.
-  MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
+  // one thread at a time calls mpi: on rank 0 the answering thread while cases run, then the
+  // main thread.
+  MPI_Init_thread(argc, argv, MPI_THREAD_SERIALIZED, &provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
