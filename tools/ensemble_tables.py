@@ -100,7 +100,8 @@ def tables(folder, paper):
         elif unit == "ms":
             versus = f"{mean - model:+.0f} ms"
         else:
-            versus = f"{100 * (mean - model) / model:+.0f} %"
+            rel = round(100 * (mean - model) / model)
+            versus = f"{rel:+d} %" if rel != 0 else "0 %"
         lines.append(f"| {label} | {unit} | {fmt(model)} | {fmt(experiment)} | "
                      f"{fmt(mean)} ± {fmt(half, 2)} | {fmt(sd, 2)} | {cv} | {versus} |")
     lines += ["", "Lags are times of peak after the F_total peak, per run, then averaged (the "
