@@ -13,7 +13,8 @@ between <!-- campaign-tables:begin --> and <!-- campaign-tables:end -->.
 import argparse
 import json
 import os
-import sys
+
+from readme_block import write_block
 
 BEGIN, END = "<!-- campaign-tables:begin -->", "<!-- campaign-tables:end -->"
 
@@ -155,22 +156,7 @@ def main():
         lines += [f"**campaign**: no `talus sweep` folder in `{args.folder}`.", ""]
     lines.append(END)
     text = "\n".join(lines) + "\n"
-    if args.out:
-        with open(args.out + ".part", "w") as f:
-            f.write(text)
-        os.replace(args.out + ".part", args.out)
-    if args.readme:
-        with open(args.readme) as f:
-            readme = f.read()
-        if BEGIN not in readme or END not in readme:
-            sys.exit(f"campaign_tables.py: {args.readme} has no {BEGIN} ... {END} lines")
-        head, rest = readme.split(BEGIN, 1)
-        tail = rest.split(END, 1)[1]
-        with open(args.readme + ".part", "w") as f:
-            f.write(head + text.rstrip("\n") + tail)
-        os.replace(args.readme + ".part", args.readme)
-    if not args.out and not args.readme:
-        sys.stdout.write(text)
+    write_block(text, BEGIN, END, args.readme, args.out, "campaign_tables.py")
 
 
 if __name__ == "__main__":

@@ -14,7 +14,8 @@ import csv
 import json
 import math
 import os
-import sys
+
+from readme_block import write_block
 
 TESTS = ["L44-H15-a40", "L34-H15-a45", "L44-H20-a40"]
 BEGIN, END = "<!-- paper-tables:begin -->", "<!-- paper-tables:end -->"
@@ -182,22 +183,7 @@ def main():
     lines += spheres_table(args.results, paper)
     lines.append(END)
     text = "\n".join(lines) + "\n"
-    if args.out:
-        with open(args.out + ".part", "w") as f:
-            f.write(text)
-        os.replace(args.out + ".part", args.out)
-    if args.readme:
-        with open(args.readme) as f:
-            readme = f.read()
-        if BEGIN not in readme or END not in readme:
-            sys.exit(f"paper_tables.py: {args.readme} has no {BEGIN} ... {END} lines")
-        head, rest = readme.split(BEGIN, 1)
-        tail = rest.split(END, 1)[1]
-        with open(args.readme + ".part", "w") as f:
-            f.write(head + text.rstrip("\n") + tail)
-        os.replace(args.readme + ".part", args.readme)
-    if not args.out and not args.readme:
-        sys.stdout.write(text)
+    write_block(text, BEGIN, END, args.readme, args.out, "paper_tables.py")
 
 
 if __name__ == "__main__":
