@@ -11,25 +11,11 @@ one with the most grains in the window 0.40-0.50 m upstream of the wall); alpha_
 between <!-- campaign-tables:begin --> and <!-- campaign-tables:end -->.
 """
 import argparse
-import json
 import os
 
-from readme_block import write_block
+from readme_block import fmt, load, write_block
 
 BEGIN, END = "<!-- campaign-tables:begin -->", "<!-- campaign-tables:end -->"
-
-
-def load(path):
-    with open(path) as f:
-        return json.load(f)
-
-
-def fmt(x, digits=3):
-    if x is None:
-        return "–"
-    if abs(x) >= 100:
-        return f"{x:.0f}"
-    return f"{x:.{digits}g}"
 
 
 def mean(point, name):

@@ -10,25 +10,11 @@ readme's <!-- ensemble-tables:begin --> and <!-- ensemble-tables:end --> lines. 
 read from a file talus wrote; a missing folder is named in the tables' place.
 """
 import argparse
-import json
 import os
 
-from readme_block import write_block
+from readme_block import fmt, load, write_block
 
 BEGIN, END = "<!-- ensemble-tables:begin -->", "<!-- ensemble-tables:end -->"
-
-
-def load(path):
-    with open(path) as f:
-        return json.load(f)
-
-
-def fmt(x, digits=3):
-    if x is None:
-        return "–"
-    if abs(x) >= 100:
-        return f"{x:.0f}"
-    return f"{x:.{digits}g}"
 
 
 def paper_rows(test):

@@ -11,27 +11,13 @@ its table's place, never filled in. every number is read from a file talus wrote
 """
 import argparse
 import csv
-import json
 import math
 import os
 
-from readme_block import write_block
+from readme_block import fmt, load, write_block
 
 TESTS = ["L44-H15-a40", "L34-H15-a45", "L44-H20-a40"]
 BEGIN, END = "<!-- paper-tables:begin -->", "<!-- paper-tables:end -->"
-
-
-def load(path):
-    with open(path) as f:
-        return json.load(f)
-
-
-def fmt(x, digits=3):
-    if x is None or (isinstance(x, float) and math.isnan(x)):
-        return "–"
-    if abs(x) >= 100:
-        return f"{x:.0f}"
-    return f"{x:.{digits}g}"
 
 
 def pct(x):

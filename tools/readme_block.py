@@ -1,8 +1,24 @@
 """the generated blocks of the readme: a markdown text between its begin and end lines, written
-to a file of its own, into the readme, or to standard output. shared by paper_tables.py,
-ensemble_tables.py and campaign_tables.py."""
+to a file of its own, into the readme, or to standard output; and the number format of their
+tables. shared by paper_tables.py, ensemble_tables.py and campaign_tables.py."""
+import json
+import math
 import os
 import sys
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def fmt(x, digits=3):
+    """a table number: no value as a dash, 100 and above whole, else `digits` figures."""
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "–"
+    if abs(x) >= 100:
+        return f"{x:.0f}"
+    return f"{x:.{digits}g}"
 
 
 def write_block(text, begin, end, readme=None, out=None, program="tables"):
