@@ -95,19 +95,31 @@ int run_command(const std::string& scenario_file, const std::vector<std::string>
 
 // an ensemble or a sweep: the plan read (every case checked) and run; under mpirun every rank
 // takes part and only rank 0 prints.
+// what ensembles, sweeps and calibrations share: mpi when launched by mpirun (only rank 0
+// logs), and the cases at once on this machine, cores / threads unless --jobs was given.
+struct CasesSetup {
+  std::unique_ptr<talus::campaign::MpiWorld> world;
+  bool root = true;
+};
+CasesSetup cases_setup(int& jobs, int threads, bool jobs_given, std::ostream*& log) {
+  CasesSetup setup;
+  if (talus::campaign::mpi_launched())
+    setup.world = std::make_unique<talus::campaign::MpiWorld>(nullptr, nullptr);
+  setup.root = !setup.world || setup.world->rank() == 0;
+  if (!setup.root) log = nullptr;
+  if (setup.world && jobs_given && setup.root)
+    std::cerr << "talus: under mpirun each rank runs one case at a time: --jobs is ignored\n";
+  if (!setup.world && !jobs_given)
+    jobs = std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(threads));
+  return setup;
+}
+
 template <class MakePlan>
 int sweep_command(const std::string& source, MakePlan make_plan,
                   talus::campaign::SweepOptions options, bool jobs_given, bool dry_run) {
-  std::unique_ptr<talus::campaign::MpiWorld> world;
-  if (talus::campaign::mpi_launched())
-    world = std::make_unique<talus::campaign::MpiWorld>(nullptr, nullptr);
-  const bool root = !world || world->rank() == 0;
-  if (!root) options.pool.log = nullptr;
-  if (world && jobs_given && root)
-    std::cerr << "talus: under mpirun each rank runs one case at a time: --jobs is ignored\n";
-  if (!world && !jobs_given)
-    options.pool.jobs = std::max(
-        1u, std::thread::hardware_concurrency() / static_cast<unsigned>(options.pool.threads));
+  const CasesSetup setup =
+      cases_setup(options.pool.jobs, options.pool.threads, jobs_given, options.pool.log);
+  const bool root = setup.root;
   talus::campaign::Plan plan;
   try {
     plan = make_plan();
@@ -126,7 +138,7 @@ int sweep_command(const std::string& source, MakePlan make_plan,
     }
     return 0;
   }
-  return talus::campaign::run_sweep(plan, options, world.get()).exit_code;
+  return talus::campaign::run_sweep(plan, options, setup.world.get()).exit_code;
 }
 
 }  // namespace
@@ -291,16 +303,11 @@ int main(int argc, char** argv) {
         start = comma + 1;
       }
       calibration.log = &std::cout;
-      std::unique_ptr<talus::campaign::MpiWorld> world;
-      if (talus::campaign::mpi_launched())
-        world = std::make_unique<talus::campaign::MpiWorld>(nullptr, nullptr);
-      if (world && world->rank() != 0) calibration.log = nullptr;
-      if (!world && calibrate->count("--jobs") == 0)
-        calibration.jobs = std::max(
-            1u, std::thread::hardware_concurrency() / static_cast<unsigned>(calibration.threads));
+      const CasesSetup setup = cases_setup(calibration.jobs, calibration.threads,
+                                           calibrate->count("--jobs") > 0, calibration.log);
       int code = 0;
       const int guard = guarded(calibration.scenario.string(), [&] {
-        code = talus::campaign::calibrate(calibration, world.get()).exit_code;
+        code = talus::campaign::calibrate(calibration, setup.world.get()).exit_code;
       });
       return guard != 0 ? guard : code;
     }

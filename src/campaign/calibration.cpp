@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -31,7 +30,7 @@ Difference difference(const Statistics& a, const Statistics& b) {
   const double dof =
       (va + vb) * (va + vb) /
       (va * va / static_cast<double>(a.n - 1) + vb * vb / static_cast<double>(b.n - 1));
-  const double t = boost::math::quantile(boost::math::students_t(dof), 0.975);
+  const double t = t95(dof);
   d.low = d.mean - t * se;
   d.high = d.mean + t * se;
   return d;

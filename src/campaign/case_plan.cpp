@@ -81,8 +81,8 @@ const scenario::Key& known_key(const std::string& key, const std::string& where)
                                     where, key, scenario::nearest_key(key)),
                         key);
   if (key == "run.seed")
-    throw ScenarioError(fmt::format("{}: run.seed is set per case: give `seeds` (and the first "
-                                    "seed as run.seed in the scenario or [set])",
+    throw ScenarioError(fmt::format("{}: run.seed is set per case: give `seeds` (the first seed "
+                                    "is the scenario's run.seed)",
                                     where),
                         key);
   return *k;
@@ -223,7 +223,6 @@ Plan grid_plan(const fs::path& scenario, const std::vector<std::string>& overrid
 }
 
 Plan ensemble_plan(const fs::path& scenario, const std::vector<std::string>& overrides, int seeds) {
-  check_seeds(seeds, "--seeds");
   return grid_plan(scenario, overrides, {}, seeds);
 }
 
@@ -269,12 +268,8 @@ Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides)
       fixed_overrides.push_back(leaf.key + "=" + toml_text(*leaf.node));
     }
   }
-  for (const std::string& o : overrides) {
-    if (o.rfind("run.seed=", 0) == 0)
-      throw ScenarioError(fmt::format("--set {}: set the first seed in the sweep's [set]", o),
-                          "run.seed");
-    fixed_overrides.push_back(o);
-  }
+  // a --set run.seed is refused by grid_plan, as for an ensemble.
+  fixed_overrides.insert(fixed_overrides.end(), overrides.begin(), overrides.end());
   std::vector<Axis> axes;
   if (const toml::table* grid = table["grid"].as_table()) {
     std::vector<Leaf> leaves_in_order;

@@ -45,12 +45,10 @@ std::string file_stem(const PointTable& t) {
 
 // the mean smoothed curves of a point with the 95 % interval of the mean at every row; empty
 // when the cases' records do not line up (then the point has no curve file).
-std::string mean_curves(const fs::path& root, const Plan& plan, const PointTable& t,
-                        std::string& why_not) {
+std::string mean_curves(const fs::path& root, const PointTable& t, std::string& why_not) {
   std::vector<analysis::CsvTable> runs;
   for (const std::string& name : t.cases)
     runs.push_back(analysis::read_csv(root / name / "smoothed.csv"));
-  (void)plan;
   if (runs.empty()) return why_not = "no finished case", "";
   const analysis::CsvTable& first = runs.front();
   for (const analysis::CsvTable& r : runs)
@@ -161,6 +159,7 @@ std::vector<PointTable> point_tables(const fs::path& root, const Plan& plan,
   for (std::size_t p = 0; p < tables.size(); ++p) {
     PointTable& t = tables[p];
     if (summaries[p].empty()) continue;
+    t.test = summaries[p].front().value("test", "");
     // every metric any case gives, in the order of the first that gives it: a case reported
     // by an older build may lack a newer one (it counts as missing there).
     for (const ordered_json& summary : summaries[p])
@@ -225,18 +224,15 @@ void write_tables(const fs::path& root, const Plan& plan, const std::vector<Poin
                        {"residual_cv", json_number(residual.cv)}});
     }
     std::string why_not;
-    const std::string curves = mean_curves(root, plan, t, why_not);
+    const std::string curves = mean_curves(root, t, why_not);
     const fs::path curve_file = fs::path("curves") / (file_stem(t) + ".csv");
     if (!curves.empty()) analysis::write_atomically(root / curve_file, curves);
     ordered_json set = ordered_json::array();
     for (const Assignment& a : plan.points[p].overrides) set.push_back(a.text());
-    std::string test;
-    if (!t.cases.empty())
-      test = read_summary(root / t.cases.front() / "summary.json").value("test", "");
     points.push_back(
         {{"label", t.label},
          {"set", set},
-         {"test", test},
+         {"test", t.test},
          {"cases", t.cases},
          {"failed", t.failed},
          {"curves", curves.empty() ? ordered_json() : ordered_json(curve_file.string())},

@@ -30,6 +30,7 @@ double metric_value(const nlohmann::ordered_json& summary, const std::string& na
 
 struct PointTable {
   std::string label;
+  std::string test;                 // the first finished case's summary.json "test"
   std::vector<std::string> cases;   // those that gave a summary
   std::vector<std::string> failed;  // those that did not, with why
   std::vector<Metric> metrics;

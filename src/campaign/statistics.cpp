@@ -7,8 +7,8 @@
 
 namespace talus::campaign {
 
-double t95(std::size_t dof) {
-  return boost::math::quantile(boost::math::students_t(static_cast<double>(dof)), 0.975);
+double t95(double dof) {
+  return boost::math::quantile(boost::math::students_t(dof), 0.975);
 }
 
 Statistics describe(const std::vector<double>& values) {
@@ -32,7 +32,7 @@ Statistics describe(const std::vector<double>& values) {
   double squares = 0;
   for (double v : x) squares += (v - s.mean) * (v - s.mean);
   s.sd = std::sqrt(squares / static_cast<double>(s.n - 1));
-  s.ci95_half = t95(s.n - 1) * s.sd / std::sqrt(static_cast<double>(s.n));
+  s.ci95_half = t95(static_cast<double>(s.n - 1)) * s.sd / std::sqrt(static_cast<double>(s.n));
   s.cv = s.mean != 0 ? s.sd / std::abs(s.mean) : nan;
   return s;
 }

@@ -20,7 +20,8 @@ struct Statistics {
 // left: n = 0 and every field NaN.
 Statistics describe(const std::vector<double>& values);
 
-// t such that P(|T| < t) = 0.95 for student's t with `dof` degrees of freedom (dof >= 1).
-double t95(std::size_t dof);
+// t such that P(|T| < t) = 0.95 for student's t with `dof` degrees of freedom (dof > 0; not
+// a whole number for welch's interval).
+double t95(double dof);
 
 }  // namespace talus::campaign
