@@ -33,8 +33,11 @@ int guarded(const std::string& source, Work work) {
   try {
     work();
   } catch (const talus::runner::Interrupted& e) {
-    std::cerr << "talus: stopped by signal " << e.signal << "; a checkpoint was written: "
-              << "`talus resume` continues\n";
+    if (e.checkpointed)
+      std::cerr << "talus: stopped by signal " << e.signal << "; a checkpoint was written: "
+                << "`talus resume` continues\n";
+    else
+      std::cerr << "talus: stopped by signal " << e.signal << " before anything was written\n";
     return 128 + e.signal;
   } catch (const talus::runner::CheckpointError& e) {
     std::cerr << "talus: " << e.what() << "\n";

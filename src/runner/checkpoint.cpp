@@ -10,7 +10,8 @@ namespace talus::runner {
 namespace {
 
 constexpr char magic[8] = {'T', 'A', 'L', 'U', 'S', 'C', 'K', 'P'};
-constexpr std::uint32_t version = 2;  // 2: stable ids of bodies and spheres
+// 2: stable ids of bodies and spheres; 3: the sensors' sums (a stop between two steps).
+constexpr std::uint32_t version = 3;
 
 // fnv-1a, 64 bit: enough to catch truncation and flipped bytes.
 std::uint64_t checksum(const std::string& bytes) {
@@ -44,6 +45,11 @@ class Writer {
   }
   void item(const Vec3& x) { pod(x.x()), pod(x.y()), pod(x.z()); }
   void item(const Quat& q) { pod(q.w()), pod(q.x()), pod(q.y()), pod(q.z()); }
+  void item(const SensorReading& r) {
+    list(r.bin_load);
+    item(r.force);
+    pod(r.moment);
+  }
 };
 
 class Reader {
@@ -89,6 +95,11 @@ class Reader {
     const double w = pod<double>(), x = pod<double>(), y = pod<double>(), z = pod<double>();
     q = Quat(w, x, y, z);
   }
+  void item(SensorReading& r) {
+    list(r.bin_load);
+    item(r.force);
+    r.moment = pod<double>();
+  }
   const std::string& in;
   size_t at = 0;
 };
@@ -113,6 +124,9 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
   w.pod(c.state.step);
   w.pod(c.state.neighbour_builds);
   state_fields(w, c.state);
+  w.list(c.sensor_reading);
+  w.list(c.wall_force);
+  w.pod(c.sensor_steps);
   std::string bytes(magic, sizeof magic);
   bytes.append(reinterpret_cast<const char*>(&version), sizeof version);
   const std::uint64_t sum = checksum(w.out);
@@ -156,6 +170,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     c.state.step = r.pod<long long>();
     c.state.neighbour_builds = r.pod<long long>();
     state_fields(r, c.state);
+    r.list(c.sensor_reading);
+    r.list(c.wall_force);
+    c.sensor_steps = r.pod<long long>();
     if (!r.done()) throw CheckpointError("trailing bytes");
   } catch (const CheckpointError& e) {
     throw CheckpointError(fmt::format("{}: unreadable checkpoint ({})", file.string(), e.what()));

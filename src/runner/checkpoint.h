@@ -1,7 +1,8 @@
 #pragma once
 // DIR/checkpoint.bin: everything a run needs to continue as if never stopped — the resolved
-// scenario, the run's progress, the lengths of its growing .part files, and the engine state
-// (poses, momenta, forces, tangential springs). versioned and checksummed; written to a
+// scenario, the run's progress, the lengths of its growing .part files, the engine state
+// (poses, momenta, forces, tangential springs) and the sensors' sums of the interval under way
+// (a signal stops a run between two steps of an interval). versioned and checksummed; written to a
 // temporary file and renamed into place, so a kill leaves the previous checkpoint whole.
 #include <cstdint>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/sensors.h"
 #include "engine/state.h"
 
 namespace talus::runner {
@@ -22,6 +24,10 @@ struct Checkpoint {
   std::string progress_json;  // the runner's own counters (phase, intervals, accounts)
   std::vector<std::uint64_t> part_lengths;  // bytes of each .part file at the checkpoint
   State state;  // walls excluded: they follow from the scenario and the phase
+  // the sums since the interval began (sensor definitions follow from the phase, as walls do).
+  std::vector<SensorReading> sensor_reading;
+  std::vector<Vec3> wall_force;  // unit: N, summed over steps
+  long long sensor_steps = 0;
 };
 
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint);

@@ -45,8 +45,10 @@ struct Progression {
   std::vector<long long> phase_steps;  // the world's step count when each phase began
   nlohmann::json basics;               // the kind's set-up block of run.json
   std::vector<std::pair<double, std::string>> vtk_frames;  // (t, frame stem) written so far
+  long steps_in_interval = 0;  // of the interval under way: a signal stops a run between steps
 
-  NLOHMANN_DEFINE_TYPE_INTRUSIVE(Progression, phase, intervals, phase_steps, basics, vtk_frames)
+  NLOHMANN_DEFINE_TYPE_INTRUSIVE(Progression, phase, intervals, phase_steps, basics, vtk_frames,
+                                 steps_in_interval)
 };
 
 class RunDriver {
@@ -66,6 +68,8 @@ class RunDriver {
   void start() {
     const auto began = Clock::now();
     p_.basics = kind_->build(world_, options_.log);
+    // a signal while the bodies were built: nothing written yet, so nothing to resume.
+    if (pending_signal != 0) throw Interrupted(pending_signal, false);
     prepare_output_folder(options_.out, options_.force);  // bad input has left nothing behind
     configure_phase();
     open_parts({});
@@ -89,7 +93,9 @@ class RunDriver {
                                         spec_.scenario.kind));
     configure_phase();
     world_.restore_state(std::move(checkpoint.state));
-    resumed_at_ = interval() * spec_.run.sampling_interval;
+    restore_sensor_sums(checkpoint);
+    resumed_at_ = (interval() + static_cast<double>(p_.steps_in_interval) / steps_per_interval()) *
+                  spec_.run.sampling_interval;
     open_parts(checkpoint.part_lengths);
     if (options_.log)
       *options_.log << fmt::format("talus {}: resumed {} at {:.4f} s of simulated time\n",
@@ -172,7 +178,7 @@ class RunDriver {
     Progress progress(options_.log, phase.name, 0, phase.intervals * dt_sample);
     const long long phase_began = p_.phase_steps[p_.phase];
     while (done < phase.intervals) {
-      for (long s = 0; s < steps_per_interval(); ++s) world_.step();
+      step_interval();
       const long long k = ++done;
       const double t = k * dt_sample;
       const bool frame = vtk_every > 0 && k % vtk_every == 0;
@@ -187,6 +193,36 @@ class RunDriver {
                                     : fmt::format("{:.4f} s into {}", t, phase.name));
     }
     progress.finish(done * dt_sample, state.step - phase_began);
+  }
+
+  // the steps of one interval, from where a resumed run stood. a stop request is looked at
+  // after every step (a volatile read), so an interval of minutes does not delay it.
+  void step_interval() {
+    const long steps = steps_per_interval();
+    while (p_.steps_in_interval < steps) {
+      world_.step();
+      ++p_.steps_in_interval;
+      if (const int signal_number = pending_signal; signal_number != 0) {
+        save_checkpoint(options_.out / "checkpoint.bin");
+        throw Interrupted(signal_number);
+      }
+    }
+    p_.steps_in_interval = 0;
+  }
+
+  void restore_sensor_sums(const Checkpoint& c) {
+    SensorSums& sums = world_.sensors();
+    bool same = c.sensor_reading.size() == sums.reading.size() &&
+                c.wall_force.size() == sums.wall_force.size();
+    for (size_t i = 0; same && i < sums.reading.size(); ++i)
+      same = c.sensor_reading[i].bin_load.size() == sums.reading[i].bin_load.size();
+    if (!same)
+      throw CheckpointError(fmt::format("{}: its sensors are not those of this scenario's {}",
+                                        (options_.out / "checkpoint.bin").string(),
+                                        phases_[p_.phase].name));
+    sums.reading = c.sensor_reading;
+    sums.wall_force = c.wall_force;
+    sums.steps = c.sensor_steps;
   }
 
   // once per interval: the divergence guard, then a checkpoint when due or asked for.
@@ -217,6 +253,10 @@ class RunDriver {
     c.progress_json = nlohmann::json{{"driver", p_}, {"kind", kind_->progress_json()}}.dump();
     for (auto& part : parts_) c.part_lengths.push_back(part->length());
     c.state = world_.state();
+    const SensorSums& sums = world_.sensors();
+    c.sensor_reading = sums.reading;
+    c.wall_force = sums.wall_force;
+    c.sensor_steps = sums.steps;
     write_checkpoint(file, c);
   }
 

@@ -1,9 +1,9 @@
 #pragma once
 // the run driver: one loop for every scenario kind (scenario_kind.h). it builds the kind's
 // world, runs its phases as whole sampling intervals, checks each interval for divergence,
-// writes checkpoints when due or on SIGINT / SIGTERM, keeps the records as .part files until
-// the run is whole, takes paraview frames, and writes run.json (reproducible) and timing.json
-// (this machine's clock).
+// writes checkpoints when due or on SIGINT / SIGTERM (after the step under way), keeps the records
+// as .part files until the run is whole, takes paraview frames, and writes run.json (reproducible)
+// and timing.json (this machine's clock).
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -30,11 +30,13 @@ struct DivergenceError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// a signal stopped the run after writing a checkpoint (exit code 128 + signal).
+// a signal stopped the run (exit code 128 + signal): after writing a checkpoint, or before
+// the output folder was made (checkpointed false: nothing to resume).
 struct Interrupted : std::runtime_error {
-  explicit Interrupted(int signal_number)
-      : std::runtime_error("interrupted"), signal(signal_number) {}
+  explicit Interrupted(int signal_number, bool wrote_checkpoint = true)
+      : std::runtime_error("interrupted"), signal(signal_number), checkpointed(wrote_checkpoint) {}
   int signal;
+  bool checkpointed;
 };
 
 // a new run of the scenario's kind into options.out.
@@ -49,7 +51,7 @@ RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const scenario::ScenarioS
 // continues the run in options.out from its checkpoint.bin (options.force is ignored).
 RunResult resume_run(const RunOptions& options);
 
-// SIGINT and SIGTERM make a running run checkpoint and stop at the next sampling interval.
+// SIGINT and SIGTERM make a running run checkpoint and stop after the step under way.
 // the request stays until cleared: every run of the process (a sweep's cases) stops on it.
 void install_signal_handlers();
 

@@ -1,9 +1,11 @@
 // interrupted runs resumed from their checkpoint give the uninterrupted run's bytes: a SIGTERM
-// at some step, and kill -9 after a periodic checkpoint. bad checkpoints are refused.
+// at some step (inside a sampling interval too), and kill -9 after a periodic checkpoint. a
+// signal is seen within a long interval. bad checkpoints are refused.
 #include <gtest/gtest.h>
 #include <signal.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -63,6 +65,66 @@ TEST_F(Restart, SigtermWritesACheckpointAndResumeGivesTheSameBytes) {
   for (const char* name : {"wall_forces.csv", "energy.csv", "flow_window.csv", "run.json"})
     EXPECT_TRUE(file_bytes(out / name) == reference(name)) << name;
   EXPECT_FALSE(fs::exists(out / "checkpoint.bin"));  // a whole run has nothing to resume
+}
+
+// one sampling interval of 10 simulated s (minutes of wall time): the stop must not wait
+// for its end.
+TEST_F(Restart, ASignalStopsTheRunWithinALongInterval) {
+  const fs::path out = work / "long";
+  const fs::path scenario = work / "long.toml";
+  std::ofstream(scenario) << talus::testing::small_flume_toml(10) << "sampling_interval = 10\n";
+  const pid_t pid = start({"run", scenario.string(), "--out", out.string(), "--threads", "1",
+                           "--set", "settling.max_time=10"},
+                          work / "long.log");
+  wait_for([&] { return fs::exists(out / "wall_forces.csv.part"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // steps under way
+  const auto sent = std::chrono::steady_clock::now();
+  kill(pid, SIGTERM);
+  int code = -1;
+  wait_for([&] {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) != pid) return false;
+    code = WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
+    return true;
+  });
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  if (code == -1) kill(pid, SIGKILL), finish(pid);
+  EXPECT_EQ(code, 128 + SIGTERM) << file_bytes(work / "long.log");
+  EXPECT_LT(waited, 30.0);  // the interval alone lasts minutes on one thread
+  ASSERT_TRUE(fs::exists(out / "checkpoint.bin"));
+}
+
+// a stop between two steps of an interval: the checkpoint keeps the sensors' sums so far, and
+// the resumed run gives the uninterrupted bytes.
+TEST_F(Restart, AStopInsideAnIntervalResumesToTheSameBytes) {
+  const fs::path scenario = work / "coarse.toml";
+  std::ofstream(scenario) << talus::testing::small_flume_toml(0.15)
+                          << "sampling_interval = 0.025\n";
+  const fs::path whole = work / "coarse-whole", out = work / "coarse";
+  ASSERT_EQ(finish(start({"run", scenario.string(), "--out", whole.string(), "--threads", "1"},
+                         work / "coarse-whole.log")),
+            0)
+      << file_bytes(work / "coarse-whole.log");
+  // the periodic checkpoint at the end of settling (0.1 s), then a stop a little later.
+  const pid_t pid = start({"run", scenario.string(), "--out", out.string(), "--threads", "1",
+                           "--checkpoint-every", "0.1"},
+                          work / "coarse.log");
+  wait_for([&] { return fs::exists(out / "checkpoint.bin"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  kill(pid, SIGINT);
+  ASSERT_EQ(finish(pid), 128 + SIGINT) << file_bytes(work / "coarse.log");
+  ASSERT_EQ(finish(start({"resume", out.string(), "--threads", "2"}, work / "coarse-resume.log")),
+            0)
+      << file_bytes(work / "coarse-resume.log");
+  std::ifstream timing(out / "timing.json");
+  const double resumed_at = nlohmann::json::parse(timing)["resumed_at_s"].get<double>();
+  // inside an interval, not on its boundary.
+  const double into = std::fmod(resumed_at, 0.025);
+  EXPECT_GT(into, 1e-6) << resumed_at;
+  EXPECT_LT(into, 0.025 - 1e-6) << resumed_at;
+  for (const char* name : {"wall_forces.csv", "energy.csv", "flow_window.csv", "run.json"})
+    EXPECT_TRUE(file_bytes(out / name) == file_bytes(whole / name)) << name;
 }
 
 TEST_F(Restart, KillNineLosesOnlyTheWorkSinceThePeriodicCheckpoint) {
