@@ -61,6 +61,7 @@ target_link_libraries(talus_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # scenario: toml file -> validated spec -> sample and flume geometry.
 add_library(talus_scenario
   src/scenario/keys.cpp
+  src/scenario/key_rules.cpp
   src/scenario/scenario_file.cpp
   src/scenario/test_name.cpp
   src/scenario/sample.cpp

@@ -17,6 +17,7 @@
 #include "runner/checkpoint.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
+#include "scenario/key_rules.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
 
@@ -273,7 +274,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : bad_input;
   }
   if (app.got_subcommand("keys")) {
-    std::cout << talus::scenario::defaults_toml();
+    std::cout << talus::scenario::defaults_toml() << talus::scenario::key_rules_text();
     return 0;
   }
   options.log = &std::cout;

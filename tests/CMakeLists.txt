@@ -30,6 +30,7 @@ talus_test(engine_tests
 set(TALUS_TEST_LIBS talus_scenario)
 talus_test(scenario_tests
   scenario/scenario_file_test.cpp
+  scenario/key_rules_test.cpp
   scenario/sample_test.cpp
   scenario/stl_test.cpp)
 target_compile_definitions(scenario_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

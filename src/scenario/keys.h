@@ -56,7 +56,4 @@ ScenarioSpec spec_from_json(const nlohmann::json& resolved);
 // every key with its default, unit and range, as a commented toml file.
 std::string defaults_toml();
 
-// checks that span several keys (d_min < d_max, gate inside the flume, table sorted, ...).
-void validate(const ScenarioSpec& spec, const std::string& where);
-
 }  // namespace talus::scenario

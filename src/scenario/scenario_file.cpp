@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "scenario/key_rules.h"
+
 namespace talus::scenario {
 namespace {
 

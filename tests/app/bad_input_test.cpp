@@ -99,6 +99,10 @@ const BadScenario bad_scenarios[] = {
      "flume.barriers.segment_count"},
     {"[flume.barriers]\nx = [1.0]\nheight = [0.1]\nsegment_count = [3]\n",
      "flume.barriers.segment_count"},  // 3 x 5 cm on a 10 cm face
+    // contradictions between keys (the whole table: key_rules_test.cpp), refused before work.
+    {"[sample]\nunit_weight = 27000\n", "grain.unit_weight = 26500"},  // porosity below 0
+    {"[run]\nflow_time = 0.0015\n", "run.sampling_interval = 0.001 s"},
+    {"[run]\nsampling_interval = 2\nflow_time = 4\n", "settling.max_time = 1 s"},
 };
 
 class BadScenarioFile : public ::testing::TestWithParam<BadScenario> {};

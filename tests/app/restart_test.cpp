@@ -74,7 +74,7 @@ TEST_F(Restart, ASignalStopsTheRunWithinALongInterval) {
   const fs::path scenario = work / "long.toml";
   std::ofstream(scenario) << talus::testing::small_flume_toml(10) << "sampling_interval = 10\n";
   const pid_t pid = start({"run", scenario.string(), "--out", out.string(), "--threads", "1",
-                           "--set", "settling.max_time=10"},
+                           "--set", "settling.max_time=10", "report.residual_window=10"},
                           work / "long.log");
   wait_for([&] { return fs::exists(out / "wall_forces.csv.part"); });
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // steps under way

@@ -11,6 +11,7 @@
 
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
+#include "scenario/key_rules.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
 
