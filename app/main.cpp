@@ -14,6 +14,7 @@
 #include "campaign/case_plan.h"
 #include "campaign/mpi_pool.h"
 #include "campaign/sweep.h"
+#include "flag_checks.h"
 #include "runner/checkpoint.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
@@ -150,6 +151,9 @@ int sweep_command(const std::string& source, MakePlan make_plan,
 int main(int argc, char** argv) {
   CLI::App app{"talus: discrete element simulation of granular flows against structures"};
   app.require_subcommand(1);
+  const CLI::Validator threads_check = talus::app::whole_number(1, 1024, "threads");
+  const CLI::Validator jobs_check = talus::app::whole_number(1, 1024, "cases at once");
+  const CLI::Validator simulated_seconds = talus::app::seconds_above_zero("simulated time");
 
   std::string scenario_file;
   std::vector<std::string> overrides;
@@ -160,29 +164,29 @@ int main(int argc, char** argv) {
   run->add_option("scenario", scenario_file, "scenario file (toml)")->required();
   run->add_option("--out", out, "results folder")->required();
   run->add_option("--threads", options.threads, "threads (default: all cores)")
-      ->check(CLI::Range(1, 1024));
+      ->check(threads_check);
   run->add_option("--set", overrides, "override a scenario key: --set flume.slope_deg=45")
       ->take_all();
   run->add_flag("--force", options.force, "replace a previous talus run in --out");
   run->add_option("--checkpoint-every", options.checkpoint_every,
                   "write DIR/checkpoint.bin every T simulated seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(simulated_seconds);
   run->add_option(
          "--vtk-every", options.vtk_every,
          "write paraview frames (DIR/vtk, DIR/*.pvd) every T simulated seconds of the flow")
-      ->check(CLI::PositiveNumber);
+      ->check(simulated_seconds);
 
   std::string resume_dir;
   auto* resume = app.add_subcommand("resume", "continue an interrupted run from its checkpoint");
   resume->add_option("dir", resume_dir, "results folder of the interrupted run")->required();
   resume->add_option("--threads", options.threads, "threads (default: all cores)")
-      ->check(CLI::Range(1, 1024));
+      ->check(threads_check);
   resume
       ->add_option("--checkpoint-every", options.checkpoint_every,
                    "write DIR/checkpoint.bin every T simulated seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(simulated_seconds);
   resume->add_option("--vtk-every", options.vtk_every, "paraview frames every T simulated seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(simulated_seconds);
 
   std::string report_dir, compare_dir;
   talus::analysis::ReportOptions report;
@@ -191,19 +195,22 @@ int main(int argc, char** argv) {
   report_app->add_option("dir", report_dir, "results folder")->required();
   report_app->add_option("--compare", compare_dir, "a second results folder to overlay");
   report_app->add_option("--lambda", report.lambda_s3, "smoothing parameter (s^3) for every curve")
-      ->check(CLI::NonNegativeNumber);
-  report_app->add_option("--df", report.degrees_of_freedom, "effective degrees of freedom instead");
+      ->check(talus::app::number_above(0, true, "s^3"));
+  report_app->add_option("--df", report.degrees_of_freedom, "effective degrees of freedom instead")
+      ->check(talus::app::number_above(2, false, "degrees of freedom"));
   report_app
       ->add_option("--residual-window", report.residual_window_s,
                    "s at the end over which the residual is averaged")
-      ->check(CLI::PositiveNumber);
-  report_app->add_option("--flow-time", report.flow_state_time_s,
-                         "s: flow state at this time instead of the total-force peak");
+      ->check(talus::app::seconds_above_zero("flow"));
+  report_app
+      ->add_option("--flow-time", report.flow_state_time_s,
+                   "s: flow state at this time instead of the total-force peak")
+      ->check(talus::app::number_above(0, true, "s of flow"));
   report_app
       ->add_option("--flow-pool", report.flow_pool_half_window_s,
                    "s: the pooled flow state averages the records within +-S of that time "
                    "(default 0.05)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(talus::app::number_above(0, true, "s of flow"));
 
   talus::campaign::CalibrationOptions calibration;
   std::string calibration_values, calibration_target;
@@ -222,14 +229,14 @@ int main(int argc, char** argv) {
       ->required();
   calibrate->add_option("--out", calibration.out, "folder of the sweep")->required();
   calibrate->add_option("--seeds", calibration.seeds, "seeds per value")
-      ->check(CLI::Range(1, 1000));
+      ->check(talus::app::whole_number(1, 1000, "seeds"));
   calibrate
       ->add_option("--jobs", calibration.jobs,
                    "cases at once on this machine (default: "
                    "cores / threads; one per rank under mpirun)")
-      ->check(CLI::Range(1, 1024));
+      ->check(jobs_check);
   calibrate->add_option("--threads", calibration.threads, "threads of each case (default 1)")
-      ->check(CLI::Range(1, 1024));
+      ->check(threads_check);
   calibrate->add_option("--set", calibration.overrides, "override a scenario key")->take_all();
   calibrate->add_flag("--force", calibration.force, "replace a sweep of another plan in --out");
 
@@ -243,14 +250,14 @@ int main(int argc, char** argv) {
         ->add_option("--jobs", sweep.pool.jobs,
                      "cases at once on this machine (default: "
                      "cores / threads; one per rank under mpirun)")
-        ->check(CLI::Range(1, 1024));
+        ->check(jobs_check);
     command->add_option("--threads", sweep.pool.threads, "threads of each case (default 1)")
-        ->check(CLI::Range(1, 1024));
+        ->check(threads_check);
     command->add_option("--set", overrides, "override a key of every case")->take_all();
     command
         ->add_option("--checkpoint-every", sweep.pool.checkpoint_every,
                      "simulated s between a case's checkpoints (default 0.5)")
-        ->check(CLI::PositiveNumber);
+        ->check(simulated_seconds);
     command->add_flag("--force", sweep.force, "replace a sweep of another plan in --out");
     command->add_flag("--dry-run", dry_run, "list the cases (each one checked) and run nothing");
   };
@@ -259,7 +266,7 @@ int main(int argc, char** argv) {
   ensemble->add_option("scenario", sweep_source, "scenario file (toml)")->required();
   ensemble->add_option("--seeds", ensemble_seeds, "seeds: run.seed and the next N - 1")
       ->required()
-      ->check(CLI::Range(1, 100000));
+      ->check(talus::app::whole_number(1, 100000, "seeds"));
   add_pool_options(ensemble);
   auto* sweep_app = app.add_subcommand(
       "sweep", "run the grid of a sweep file (keys x values, seeds per point) and its statistics");

@@ -168,9 +168,10 @@ std::vector<Key> build_keys() {
           "report.smoothing_lambda",
           "s^3, smoothing spline lambda for every curve (unset: smoothing_df, else gcv)",
           [](S& s) -> std::optional<double>& { return s.report.smoothing_lambda; }),
-      optional_positive("report.smoothing_df",
-                        "effective degrees of freedom of every curve's spline instead",
-                        [](S& s) -> std::optional<double>& { return s.report.smoothing_df; }),
+      // a spline of 2 degrees of freedom is the straight line: it needs more.
+      make_key("report.smoothing_df", KeyKind::optional_number,
+               "effective degrees of freedom of every curve's spline instead", 2, inf, true, false,
+               {}, [](S& s) -> std::optional<double>& { return s.report.smoothing_df; }),
       positive("report.residual_window", "s, the residual is the mean over this final stretch",
                [](S& s) -> double& { return s.report.residual_window; }),
   };

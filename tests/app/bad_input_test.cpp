@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -133,7 +135,12 @@ const BadCommand bad_commands[] = {
     {"--set flume.slope_deg", "flume.slope_deg"},  // no value
     {"--set run.seed=1.5", "run.seed"},
     {"--set contact.damping_mass=heavy", "contact.damping_mass"},
-    {"--threads 0", "--threads"},
+    {"--threads 0", "--threads: got 0; must be a whole number from 1 to 1024 (threads)"},
+    {"--threads 2.5", "--threads: got 2.5; must be a whole number from 1 to 1024"},
+    {"--checkpoint-every 0", "--checkpoint-every: got 0; must be a number > 0 s of simulated time"},
+    {"--checkpoint-every abc", "--checkpoint-every: got abc; must be a number > 0 s"},
+    {"--vtk-every 1e400", "--vtk-every: got 1e400; must be a number > 0 s of simulated time"},
+    {"--set report.smoothing_df=2", "report.smoothing_df = 2: expected a number in (2, inf]"},
 };
 
 class BadCommandLine : public ::testing::TestWithParam<BadCommand> {};
@@ -153,6 +160,40 @@ TEST_P(BadCommandLine, IsRefusedNamingTheFlagOrKey) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadCommandLine, ::testing::ValuesIn(bad_commands));
+
+// every command's number flags: the flag, the value and the range in words, in a line or two.
+TEST(BadFlags, AreRefusedInWordsOnEveryCommand) {
+  const fs::path work = work_folder();
+  std::ofstream(work / "good.toml") << "[sample]\nlength = 0.1\n";
+  const std::string good = (work / "good.toml").string(), out = (work / "out").string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"resume " + out + " --threads 0", "--threads: got 0; must be a whole number from 1 to 1024"},
+      {"resume " + out + " --checkpoint-every -1",
+       "--checkpoint-every: got -1; must be a number > 0 s"},
+      {"report " + out + " --df 1", "--df: got 1; must be a number > 2 degrees of freedom"},
+      {"report " + out + " --lambda -1", "--lambda: got -1; must be a number >= 0 s^3"},
+      {"report " + out + " --residual-window 0",
+       "--residual-window: got 0; must be a number > 0 s"},
+      {"report " + out + " --flow-time -0.1", "--flow-time: got -0.1; must be a number >= 0 s"},
+      {"report " + out + " --flow-pool -1", "--flow-pool: got -1; must be a number >= 0 s"},
+      {"ensemble " + good + " --out " + out + " --seeds 0",
+       "--seeds: got 0; must be a whole number"},
+      {"ensemble " + good + " --out " + out + " --seeds 2 --jobs 0",
+       "--jobs: got 0; must be a whole number from 1 to 1024 (cases at once)"},
+      {"ensemble " + good + " --out " + out + " --seeds 2 --checkpoint-every 0",
+       "--checkpoint-every: got 0"},
+      {"calibrate " + good + " --param contact.restitution --values 0.3 --target a=1 --out " + out +
+           " --seeds 1001",
+       "--seeds: got 1001; must be a whole number from 1 to 1000 (seeds)"},
+  };
+  for (const auto& [arguments, named] : cases) {
+    const Outcome r = talus(arguments);
+    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(named), std::string::npos) << arguments << "\n" << r.output;
+    EXPECT_LT(r.output.size(), 200u) << r.output;  // no library limits with 300 digits
+    EXPECT_FALSE(fs::exists(out)) << arguments;
+  }
+}
 
 TEST(BadOutputFolder, ForeignFolderIsRefusedEvenWithForce) {
   const fs::path work = work_folder();
