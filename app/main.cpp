@@ -25,9 +25,11 @@
 namespace {
 
 // exit codes: 0 done, 1 failure inside the run, 2 bad input (scenario, flags, output folder,
-// checkpoint), 3 stopped by the divergence guard, 128 + signal after SIGINT / SIGTERM.
+// checkpoint), 3 stopped by the divergence guard, 4 a file of the run could not be written (a
+// full disk, the folder removed), 128 + signal after SIGINT / SIGTERM.
 constexpr int bad_input = 2;
 constexpr int diverged = 3;
+constexpr int write_failed = 4;
 
 // runs `work` and turns the run's failures into messages and exit codes.
 template <class Work>
@@ -47,6 +49,9 @@ int guarded(const std::string& source, Work work) {
   } catch (const talus::runner::DivergenceError& e) {
     std::cerr << "talus: " << e.what() << "\n";
     return diverged;
+  } catch (const talus::runner::WriteError& e) {
+    std::cerr << "talus: " << e.what() << "\n";
+    return write_failed;
   } catch (const talus::runner::OutputError& e) {
     std::cerr << "talus: " << e.what() << "\n";
     return bad_input;

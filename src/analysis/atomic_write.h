@@ -8,8 +8,10 @@
 
 namespace talus::analysis {
 
-// throws std::runtime_error naming the .part file when it cannot be written or renamed (the
-// .part then stays); the runner turns that into its OutputError.
+// throws std::runtime_error naming the .part file and the system's reason ("No space left on
+// device") when it cannot be written or renamed; the .part is removed, so a full disk is not
+// left fuller and a previous file of that name stays whole. the runner turns that into its
+// WriteError.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace talus::analysis

@@ -99,6 +99,9 @@ CaseOutcome run_case(const fs::path& root, const Case& c, const PoolOptions& o) 
   } catch (const runner::DivergenceError& e) {
     outcome.error = e.what();
     outcome.exit_code = 3;
+  } catch (const runner::WriteError& e) {
+    outcome.error = e.what();
+    outcome.exit_code = 4;
   } catch (const runner::OutputError& e) {
     outcome.error = e.what();
     outcome.exit_code = 2;

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <type_traits>
 
+#include "runner/output_files.h"
+
 namespace talus::runner {
 namespace {
 
@@ -132,14 +134,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
   const std::uint64_t sum = checksum(w.out);
   bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
   bytes += w.out;
-  const std::filesystem::path temporary = file.string() + ".part";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw CheckpointError(fmt::format("{}: cannot be written", temporary.string()));
-  }
-  std::filesystem::rename(temporary, file);
+  write_file(file, bytes);  // through checkpoint.bin.part: a failed write keeps the last one
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& file) {

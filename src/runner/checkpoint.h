@@ -30,6 +30,7 @@ struct Checkpoint {
   long long sensor_steps = 0;
 };
 
+// WriteError (output_files.h) when it cannot be written; a previous checkpoint stays whole.
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint);
 
 // throws CheckpointError for a missing, truncated, corrupted or foreign file.

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
+
 #include "analysis/atomic_write.h"
 
 namespace talus::runner {
@@ -59,9 +62,24 @@ PartFile::PartFile(fs::path final_path, std::uint64_t resume_length)
   if (!out_) throw OutputError(fmt::format("{}: cannot be written", part_path_.string()));
 }
 
+namespace {
+[[noreturn]] void write_failed(const fs::path& part) {
+  const std::string reason = std::strerror(errno);  // the failed write's
+  throw WriteError(fmt::format("{}: write failed: {}", part.string(), reason));
+}
+}  // namespace
+
+void PartFile::check() {
+  if (!out_) write_failed(part_path_);
+}
+
 std::uint64_t PartFile::length() {
   out_.flush();
-  return static_cast<std::uint64_t>(fs::file_size(part_path_));
+  if (!out_) write_failed(part_path_);
+  std::error_code ec;
+  const auto size = fs::file_size(part_path_, ec);
+  if (ec) throw WriteError(fmt::format("{}: {}", part_path_.string(), ec.message()));
+  return static_cast<std::uint64_t>(size);
 }
 
 PartFile::~PartFile() {
@@ -69,14 +87,12 @@ PartFile::~PartFile() {
 }
 
 void PartFile::finish() {
-  out_.flush();
-  const bool good = static_cast<bool>(out_);
   out_.close();
-  if (!good) throw OutputError(fmt::format("{}: write failed", part_path_.string()));
+  if (!out_) write_failed(part_path_);
   std::error_code ec;
   fs::rename(part_path_, final_path_, ec);
   if (ec)
-    throw OutputError(fmt::format("{}: cannot be renamed: {}", part_path_.string(), ec.message()));
+    throw WriteError(fmt::format("{}: cannot be renamed: {}", part_path_.string(), ec.message()));
   done_ = true;
 }
 
@@ -84,7 +100,7 @@ void write_file(const fs::path& path, const std::string& text) {
   try {
     analysis::write_atomically(path, text);
   } catch (const std::runtime_error& e) {
-    throw OutputError(e.what());  // an unwritable output is bad input (exit code 2)
+    throw WriteError(e.what());
   }
 }
 

@@ -14,6 +14,12 @@ struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// a file of a running run could not be written: a full disk, a folder removed under it (exit
+// code 4). the last checkpoint is kept whole: free space and resume.
+struct WriteError : OutputError {
+  using OutputError::OutputError;
+};
+
 // the file whose presence marks a folder as a talus run's.
 inline constexpr const char* run_marker = ".talus-run";
 
@@ -28,7 +34,10 @@ class PartFile {
   PartFile(std::filesystem::path final_path, std::uint64_t resume_length);
   ~PartFile();  // an unfinished file stays .part
   std::ofstream& stream() { return out_; }
-  std::uint64_t length();  // bytes written so far (flushes)
+  // throws WriteError once a write has failed (the stream's buffer fills before it reaches the
+  // disk, so a failure shows a few kB late; the checkpoint's lengths are checked by length()).
+  void check();
+  std::uint64_t length();  // bytes written so far (flushes; WriteError if they did not all go)
   void finish();           // flush, close, rename into place
 
  private:
@@ -37,7 +46,8 @@ class PartFile {
   bool done_ = false;
 };
 
-// the whole file at once, through a .part and a rename (analysis::write_atomically).
+// the whole file at once, through a .part and a rename (analysis::write_atomically); WriteError
+// when it cannot be written.
 void write_file(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace talus::runner

@@ -106,17 +106,32 @@ class RunDriver {
     const auto began = Clock::now();
     steps_at_start_ = world_.state().step;
     std::vector<double> phase_seconds(phases_.size(), 0.0);
-    while (true) {
-      const auto phase_began = Clock::now();
-      run_phase(phases_[p_.phase]);
-      phase_seconds[p_.phase] += seconds_since(phase_began);
-      kind_->end_phase(world_, phases_[p_.phase]);
-      if (p_.phase + 1 == phases_.size()) break;
-      ++p_.phase;
-      p_.phase_steps[p_.phase] = world_.state().step;
-      configure_phase();
+    try {
+      while (true) {
+        const auto phase_began = Clock::now();
+        run_phase(phases_[p_.phase]);
+        phase_seconds[p_.phase] += seconds_since(phase_began);
+        kind_->end_phase(world_, phases_[p_.phase]);
+        if (p_.phase + 1 == phases_.size()) break;
+        ++p_.phase;
+        p_.phase_steps[p_.phase] = world_.state().step;
+        configure_phase();
+      }
+      return finish(phase_seconds, seconds_since(began));
+    } catch (const WriteError& e) {
+      std::error_code ec;
+      const fs::path checkpoint = options_.out / "checkpoint.bin";
+      if (!fs::exists(options_.out, ec))
+        throw WriteError(fmt::format("{}; its checkpoint went with it: run again", e.what()));
+      throw WriteError(
+          fs::exists(checkpoint, ec)
+              ? fmt::format("{}; the last checkpoint, {}, is whole: make room, then `talus resume "
+                            "{}`",
+                            e.what(), checkpoint.string(), options_.out.string())
+              : fmt::format("{}; no checkpoint was written (--checkpoint-every makes them): make "
+                            "room and run again",
+                            e.what()));
     }
-    return finish(phase_seconds, seconds_since(began));
   }
 
  private:
@@ -185,6 +200,7 @@ class RunDriver {
       WallPatchLoads loads;
       if (frame) loads = kind_->frame_loads(world_);  // before the kind resets its sums
       const bool over = kind_->record(world_, phase, k, parts_);
+      check_output();
       if (frame) write_frame(t, loads);
       progress.update(t, state.step - phase_began);
       if (over) break;  // the phase ends on this interval: no guard, as before a next phase
@@ -208,6 +224,16 @@ class RunDriver {
       }
     }
     p_.steps_in_interval = 0;
+  }
+
+  // after each interval's records: a failed write (a full disk) or a folder removed under the
+  // run stops it here, a stat and a flag test an interval, not at the end of the run.
+  void check_output() {
+    for (auto& part : parts_) part->check();
+    std::error_code ec;
+    if (!fs::exists(options_.out / run_marker, ec))
+      throw WriteError(fmt::format("{}: the results folder (or its {}) was removed during the run",
+                                   options_.out.string(), run_marker));
   }
 
   void restore_sensor_sums(const Checkpoint& c) {

@@ -38,7 +38,8 @@ TEST(AtomicWrite, AMissingFolderNamesThePartFile) {
     write_atomically(file, "text");
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), file.string() + ".part: cannot be written");
+    EXPECT_EQ(std::string(e.what()),
+              file.string() + ".part: cannot be written: No such file or directory");
   }
   EXPECT_FALSE(fs::exists(file));
   fs::remove_all(file.parent_path().parent_path());
