@@ -58,6 +58,10 @@ int guarded(const std::string& source, Work work) {
   } catch (const talus::scenario::ScenarioError& e) {
     std::cerr << "talus: " << source << ": " << e.what() << "\n";
     return bad_input;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "talus: out of memory: " << source
+              << " needs more than this machine has (a smaller sample, or a larger machine)\n";
+    return 1;
   }
   return 0;
 }

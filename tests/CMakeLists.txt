@@ -77,3 +77,8 @@ set(TALUS_TEST_LIBS talus_campaign)
 talus_test(campaign_tests campaign/statistics_test.cpp campaign/case_plan_test.cpp
   campaign/ensemble_tables_test.cpp)
 talus_suite(calibration_tests campaign/calibration_test.cpp)
+
+# the fuzz targets' inputs, replayed by the ordinary build (tools/fuzz.sh runs the fuzzers).
+talus_suite(fuzz_regression_tests fuzz/regressions_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/inputs.cpp)
+target_link_libraries(fuzz_regression_tests PRIVATE talus_runner talus_scenario)
+target_compile_definitions(fuzz_regression_tests PRIVATE TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,7 @@ packages=(
   g++ cmake make pkg-config
   libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev libboost-dev libopenmpi-dev openmpi-bin
+  clang libclang-rt-dev
   python3-matplotlib python3-numpy python3-vtk9
 )
 missing=()

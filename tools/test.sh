@@ -7,3 +7,5 @@ tools/build.sh
 export TALUS_PYTHON="${TALUS_PYTHON:-/usr/bin/python3}"
 # one test at a time: each uses all cores through openmp, and two at once would fight.
 ctest --test-dir build --output-on-failure
+# the fuzz targets of the scenario and checkpoint readers, 30 s each (tools/fuzz.sh).
+tools/fuzz.sh 30

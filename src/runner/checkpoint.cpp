@@ -117,6 +117,14 @@ void state_fields(Io& io, S& s) {
 
 }  // namespace
 
+std::string frame_checkpoint_payload(const std::string& payload) {
+  std::string bytes(magic, sizeof magic);
+  bytes.append(reinterpret_cast<const char*>(&version), sizeof version);
+  const std::uint64_t sum = checksum(payload);
+  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  return bytes + payload;
+}
+
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
   Writer w;
   w.text(c.scenario_json);
@@ -129,32 +137,25 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
   w.list(c.sensor_reading);
   w.list(c.wall_force);
   w.pod(c.sensor_steps);
-  std::string bytes(magic, sizeof magic);
-  bytes.append(reinterpret_cast<const char*>(&version), sizeof version);
-  const std::uint64_t sum = checksum(w.out);
-  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-  bytes += w.out;
-  write_file(file, bytes);  // through checkpoint.bin.part: a failed write keeps the last one
+  // through checkpoint.bin.part: a failed write keeps the last one.
+  write_file(file, frame_checkpoint_payload(w.out));
 }
 
-Checkpoint read_checkpoint(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CheckpointError(fmt::format("{}: no checkpoint to resume from", file.string()));
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+Checkpoint parse_checkpoint(const std::string& bytes, const std::string& name) {
   const size_t header = sizeof magic + sizeof version + sizeof(std::uint64_t);
   if (bytes.size() < header || std::memcmp(bytes.data(), magic, sizeof magic) != 0)
-    throw CheckpointError(fmt::format("{}: not a talus checkpoint", file.string()));
+    throw CheckpointError(fmt::format("{}: not a talus checkpoint", name));
   std::uint32_t found_version;
   std::uint64_t sum;
   std::memcpy(&found_version, bytes.data() + sizeof magic, sizeof found_version);
   std::memcpy(&sum, bytes.data() + sizeof magic + sizeof version, sizeof sum);
   if (found_version != version)
-    throw CheckpointError(fmt::format("{}: checkpoint version {} (this talus reads {})",
-                                      file.string(), found_version, version));
+    throw CheckpointError(
+        fmt::format("{}: checkpoint version {} (this talus reads {})", name, found_version, version));
   const std::string payload = bytes.substr(header);
   if (checksum(payload) != sum)
-    throw CheckpointError(fmt::format(
-        "{}: checksum mismatch: the checkpoint is truncated or corrupted", file.string()));
+    throw CheckpointError(
+        fmt::format("{}: checksum mismatch: the checkpoint is truncated or corrupted", name));
   Checkpoint c;
   try {
     Reader r(payload);
@@ -170,9 +171,16 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     c.sensor_steps = r.pod<long long>();
     if (!r.done()) throw CheckpointError("trailing bytes");
   } catch (const CheckpointError& e) {
-    throw CheckpointError(fmt::format("{}: unreadable checkpoint ({})", file.string(), e.what()));
+    throw CheckpointError(fmt::format("{}: unreadable checkpoint ({})", name, e.what()));
   }
   return c;
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CheckpointError(fmt::format("{}: no checkpoint to resume from", file.string()));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_checkpoint(bytes, file.string());
 }
 
 }  // namespace talus::runner

@@ -36,4 +36,11 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& check
 // throws CheckpointError for a missing, truncated, corrupted or foreign file.
 Checkpoint read_checkpoint(const std::filesystem::path& file);
 
+// the same from a file's bytes; `name` stands for the file in messages.
+Checkpoint parse_checkpoint(const std::string& bytes, const std::string& name);
+
+// a payload behind this version's header and its checksum: what write_checkpoint writes, and
+// the fuzz target's way past the checksum to the reader.
+std::string frame_checkpoint_payload(const std::string& payload);
+
 }  // namespace talus::runner

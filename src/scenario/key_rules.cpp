@@ -97,6 +97,23 @@ Found porosity(const ScenarioSpec& s) {
                   s.sample.unit_weight, s.grain.unit_weight, n)};
 }
 
+// eq. 6's count, from the box, the unit weights and D50: at least one grain, and not so many
+// that the arrays alone would need more memory than a large machine has (~1 kB a grain).
+constexpr double most_grains = 1e8;
+Found grain_count(const ScenarioSpec& s) {
+  const double d50 = resolved_d50(s);
+  const double count = s.sample.length * s.sample.height * s.flume.width * s.sample.unit_weight /
+                       (std::numbers::pi / 6 * d50 * d50 * d50 * s.grain.unit_weight);
+  if (count >= 0.5 && count <= most_grains) return {};
+  return Contradiction{
+      "sample.length",
+      fmt::format("sample.length = {:g} m x sample.height = {:g} m x flume.width = {:g} m at "
+                  "sample.unit_weight = {:g} N/m^3 holds {:.4g} grains of D50 = {:g} m "
+                  "(grain.unit_weight = {:g} N/m^3, eq. 6): it must hold from 1 to {:g}",
+                  s.sample.length, s.sample.height, s.flume.width, s.sample.unit_weight, count, d50,
+                  s.grain.unit_weight, most_grains)};
+}
+
 Found gate_in_flume(const ScenarioSpec& s) {
   if (gate_of(s) < s.flume.length) return {};
   return Contradiction{gate_key(s),
@@ -271,6 +288,10 @@ std::vector<KeyRule> build_rules() {
       {{"sample.unit_weight", "grain.unit_weight"},
        "a porosity 1 - sample.unit_weight / grain.unit_weight in (0, 1)",
        porosity},
+      {{"sample.length", "sample.height", "flume.width", "sample.unit_weight", "grain.unit_weight",
+        "grain.d50"},
+       "from 1 to 1e8 grains in the sample (eq. 6)",
+       grain_count},
       {{"sample.gate_position", "sample.length", "flume.length"},
        "the gate inside the flume",
        gate_in_flume},
