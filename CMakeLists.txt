@@ -92,6 +92,7 @@ add_library(talus_runner
   src/runner/run_driver.cpp
   src/runner/output_files.cpp
   src/runner/progress.cpp
+  src/runner/thread_governor.cpp
   src/runner/vtk_output.cpp)
 target_compile_definitions(talus_runner PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(talus_runner PUBLIC talus_scenario talus_analysis nlohmann_json::nlohmann_json fmt::fmt)

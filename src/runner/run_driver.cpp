@@ -16,6 +16,7 @@
 #include "runner/output_files.h"
 #include "runner/progress.h"
 #include "runner/scenario_kind.h"
+#include "runner/thread_governor.h"
 #include "runner/vtk_output.h"
 #include "scenario/keys.h"
 
@@ -60,6 +61,7 @@ class RunDriver {
         phases_(kind_->phases()),
         world_(kind_->model()) {
     if (options_.threads > 0) omp_set_num_threads(options_.threads);
+    governor_ = std::make_unique<ThreadGovernor>(omp_get_max_threads(), options_.log);
     p_.intervals.assign(phases_.size(), 0);
     p_.phase_steps.assign(phases_.size(), 0);
   }
@@ -145,6 +147,7 @@ class RunDriver {
   double resumed_at_ = 0;
   long long steps_at_start_ = 0;
   double setup_seconds_ = 0;  // bodies and set-up, wall s
+  std::unique_ptr<ThreadGovernor> governor_;
 
   long steps_per_interval() const { return p_.basics.at("steps_per_interval"); }
   long long interval() const {
@@ -218,6 +221,7 @@ class RunDriver {
     while (p_.steps_in_interval < steps) {
       world_.step();
       ++p_.steps_in_interval;
+      governor_->check();
       if (const int signal_number = pending_signal; signal_number != 0) {
         save_checkpoint(options_.out / "checkpoint.bin");
         throw Interrupted(signal_number);
@@ -332,7 +336,8 @@ class RunDriver {
     }
     const double sphere_steps = static_cast<double>(state.step - steps_at_start_) * result.spheres;
     nlohmann::json timing = {
-        {"threads", omp_get_max_threads()},
+        {"threads", governor_->summary().at("threads")},
+        {"thread_governor", governor_->summary()},
         {"resumed_at_s", resumed_at_},
         {"wall_seconds", wall_seconds},
         {"engine_stage_seconds", stages},
