@@ -31,36 +31,37 @@ constexpr int bad_input = 2;
 constexpr int diverged = 3;
 constexpr int write_failed = 4;
 
-// runs `work` and turns the run's failures into messages and exit codes.
+// runs `work` and turns the run's failures into messages (on `err`: a rank of mpirun other
+// than 0 passes a silent one) and exit codes.
 template <class Work>
-int guarded(const std::string& source, Work work) {
+int guarded(const std::string& source, Work work, std::ostream& err = std::cerr) {
   try {
     work();
   } catch (const talus::runner::Interrupted& e) {
     if (e.checkpointed)
-      std::cerr << "talus: stopped by signal " << e.signal << "; a checkpoint was written: "
-                << "`talus resume` continues\n";
+      err << "talus: stopped by signal " << e.signal << "; a checkpoint was written: "
+          << "`talus resume` continues\n";
     else
-      std::cerr << "talus: stopped by signal " << e.signal << " before anything was written\n";
+      err << "talus: stopped by signal " << e.signal << " before anything was written\n";
     return 128 + e.signal;
   } catch (const talus::runner::CheckpointError& e) {
-    std::cerr << "talus: " << e.what() << "\n";
+    err << "talus: " << e.what() << "\n";
     return bad_input;
   } catch (const talus::runner::DivergenceError& e) {
-    std::cerr << "talus: " << e.what() << "\n";
+    err << "talus: " << e.what() << "\n";
     return diverged;
   } catch (const talus::runner::WriteError& e) {
-    std::cerr << "talus: " << e.what() << "\n";
+    err << "talus: " << e.what() << "\n";
     return write_failed;
   } catch (const talus::runner::OutputError& e) {
-    std::cerr << "talus: " << e.what() << "\n";
+    err << "talus: " << e.what() << "\n";
     return bad_input;
   } catch (const talus::scenario::ScenarioError& e) {
-    std::cerr << "talus: " << source << ": " << e.what() << "\n";
+    err << "talus: " << source << ": " << e.what() << "\n";
     return bad_input;
   } catch (const std::bad_alloc&) {
-    std::cerr << "talus: out of memory: " << source
-              << " needs more than this machine has (a smaller sample, or a larger machine)\n";
+    err << "talus: out of memory: " << source
+        << " needs more than this machine has (a smaller sample, or a larger machine)\n";
     return 1;
   }
   return 0;
@@ -326,9 +327,11 @@ int main(int argc, char** argv) {
       const CasesSetup setup = cases_setup(calibration.jobs, calibration.threads,
                                            calibrate->count("--jobs") > 0, calibration.log);
       int code = 0;
-      const int guard = guarded(calibration.scenario.string(), [&] {
-        code = talus::campaign::calibrate(calibration, setup.world.get()).exit_code;
-      });
+      std::ostream silent(nullptr);  // every rank reads the plan; only rank 0 says what is wrong
+      const int guard = guarded(
+          calibration.scenario.string(),
+          [&] { code = talus::campaign::calibrate(calibration, setup.world.get()).exit_code; },
+          setup.root ? std::cerr : silent);
       return guard != 0 ? guard : code;
     }
     if (app.got_subcommand("ensemble") || app.got_subcommand("sweep")) {

@@ -127,11 +127,11 @@ class RunDriver {
         throw WriteError(fmt::format("{}; its checkpoint went with it: run again", e.what()));
       throw WriteError(
           fs::exists(checkpoint, ec)
-              ? fmt::format("{}; the last checkpoint, {}, is whole: make room, then `talus resume "
-                            "{}`",
+              ? fmt::format("{}; the last checkpoint, {}, is whole: make room (or the folder "
+                            "writable), then `talus resume {}`",
                             e.what(), checkpoint.string(), options_.out.string())
               : fmt::format("{}; no checkpoint was written (--checkpoint-every makes them): make "
-                            "room and run again",
+                            "room (or the folder writable) and run again",
                             e.what()));
     }
   }

@@ -1,7 +1,7 @@
 // a run whose disk fills up, or whose folder is removed under it: a clear error and exit code
-// 4, never a crash; the last checkpoint stays whole, and once there is room `talus resume`
-// gives the uninterrupted run's bytes. the full disk is a small tmpfs (mounting needs root, as
-// the tests run in ci).
+// 4, never a crash; the last checkpoint stays whole, and once there is room (or the folder is
+// writable again) `talus resume` gives the uninterrupted run's bytes. the full disk is a small
+// tmpfs (mounting needs root, as the tests run in ci).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mount.h>
@@ -137,6 +137,29 @@ TEST_F(FullDisk, ARecordThatCannotBeWrittenStopsTheRunNamingTheFile) {
       << message;
   EXPECT_NE(message.find("no checkpoint was written"), std::string::npos) << message;
   EXPECT_FALSE(fs::exists(out / "wall_forces.csv"));
+}
+
+// read-only under the run: a bind mount of its folder remounted read-only (root ignores file
+// modes). the open .part files still take writes; the next checkpoint cannot be created.
+TEST_F(FullDisk, AFolderMadeReadOnlyStopsTheRunAndResumeFinishesItOnceWritable) {
+  const fs::path out = work / "read-only";
+  fs::remove_all(out);
+  const fs::path log = work / "read-only.log";
+  const pid_t pid = start({"run", scenario().string(), "--out", out.string(), "--threads", "1",
+                           "--checkpoint-every", "0.02"},
+                          log);
+  wait_for([&] { return fs::exists(out / "checkpoint.bin"); });
+  ASSERT_EQ(mount(out.c_str(), out.c_str(), nullptr, MS_BIND, nullptr), 0) << std::strerror(errno);
+  ASSERT_EQ(mount(nullptr, out.c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr), 0)
+      << std::strerror(errno);
+  const int code = finish(pid);
+  umount(out.c_str());
+  const std::string message = file_bytes(log);
+  EXPECT_EQ(code, 4) << message;
+  EXPECT_NE(message.find("Read-only file system"), std::string::npos) << message;
+  ASSERT_EQ(finish(start({"resume", out.string(), "--threads", "1"}, work / "resume3.log")), 0)
+      << file_bytes(work / "resume3.log");
+  expect_whole_run(out);
 }
 
 TEST(RemovedFolder, ARunWhoseFolderIsRemovedStopsWithAClearError) {

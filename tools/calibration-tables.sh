@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# the readme's seeded calibration of epsilon: tools/calibration-tables.sh [--run] [RESULTS]
+#   --run   first make (or continue) the sweeps in RESULTS/calibration-seeds (body damping mass,
+#           epsilon 0.1 ... 0.9) and RESULTS/calibration-seeds-member (0.3), 3 seeds a value,
+#           1.8 s of flow: two cases at a time, one thread each, about 20 min a pair on this
+#           2-core machine (2.5 h for the body sweep). without --run the table is written from
+#           what the folders hold.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+run=0
+if [ "${1:-}" = "--run" ]; then run=1; shift; fi
+results=${1:-results}
+export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
+talus=build/talus
+[ -x "$talus" ] || tools/build.sh
+common=(--target flow_state.pooled.thickness_m=0.039 --seeds 3 --jobs 2 --threads 1
+        --set run.flow_time=1.8 --set settling.max_time=0.5)
+if [ "$run" = 1 ]; then
+  "$talus" calibrate scenarios/L44-H15-a40.toml --param contact.restitution \
+    --values 0.1,0.3,0.5,0.7,0.9 --out "$results/calibration-seeds" "${common[@]}"
+  "$talus" calibrate scenarios/L44-H15-a40.toml --param contact.restitution --values 0.3 \
+    --out "$results/calibration-seeds-member" --set contact.damping_mass=member "${common[@]}"
+fi
+if [ -f "$results/calibration-seeds/calibration.png" ]; then
+  cp "$results/calibration-seeds/calibration.png" docs/images/L44-H15-a40-calibration-seeds.png
+fi
+"$TALUS_PYTHON" tools/calibration_tables.py "$results/calibration-seeds" \
+  --member "$results/calibration-seeds-member" --readme README.md \
+  --out "$results/calibration-seeds/tables.md"
+echo "calibration-tables: README.md written"
