@@ -57,7 +57,8 @@ int guarded(const std::string& source, Work work, std::ostream& err = std::cerr)
     err << "talus: " << e.what() << "\n";
     return bad_input;
   } catch (const talus::scenario::ScenarioError& e) {
-    err << "talus: " << source << ": " << e.what() << "\n";
+    const std::string message = e.what();  // a plan's errors name their file already
+    err << "talus: " << (message.rfind(source, 0) == 0 ? "" : source + ": ") << message << "\n";
     return bad_input;
   } catch (const std::bad_alloc&) {
     err << "talus: out of memory: " << source
@@ -139,7 +140,10 @@ int sweep_command(const std::string& source, MakePlan make_plan,
   try {
     plan = make_plan();
   } catch (const talus::scenario::ScenarioError& e) {
-    if (root) std::cerr << "talus: " << source << ": " << e.what() << "\n";
+    const std::string message = e.what();  // a plan's errors may name their file already
+    if (root)
+      std::cerr << "talus: " << (message.rfind(source, 0) == 0 ? "" : source + ": ") << message
+                << "\n";
     return bad_input;
   } catch (const talus::runner::OutputError& e) {
     if (root) std::cerr << "talus: " << e.what() << "\n";
