@@ -41,6 +41,14 @@ std::string mount_disk(const std::string& size) {
   return "";
 }
 
+// another program fills the disk: a file written until no block is left.
+void fill_disk() {
+  std::ofstream filler(disk / "filler", std::ios::binary);
+  const std::string block(4096, 'x');
+  while (filler.write(block.data(), block.size())) {
+  }
+}
+
 void resize_disk(const std::string& size) {
   const std::string options = "size=" + size;
   ASSERT_EQ(mount("tmpfs", disk.c_str(), "tmpfs", MS_REMOUNT, options.c_str()), 0)
@@ -101,12 +109,7 @@ TEST_F(FullDisk, ADiskFilledByAnotherProgramStopsTheRunAndResumeFinishesIt) {
                            "--checkpoint-every", "0.02", "--vtk-every", "0.01"},
                           log);
   wait_for([&] { return fs::exists(out / "checkpoint.bin"); });
-  {
-    std::ofstream filler(disk / "filler", std::ios::binary);  // until the disk is full
-    const std::string block(64 * 1024, 'x');
-    while (filler.write(block.data(), block.size())) {
-    }
-  }
+  fill_disk();
   const int code = finish(pid);
   const std::string message = file_bytes(log);
   EXPECT_EQ(code, 4) << message;
@@ -124,12 +127,7 @@ TEST_F(FullDisk, ARecordThatCannotBeWrittenStopsTheRunNamingTheFile) {
   const pid_t pid =
       start({"run", scenario().string(), "--out", out.string(), "--threads", "1"}, log);
   wait_for([&] { return fs::exists(out / "energy.csv.part"); });
-  {
-    std::ofstream filler(disk / "filler", std::ios::binary);
-    const std::string block(4096, 'x');
-    while (filler.write(block.data(), block.size())) {
-    }
-  }
+  fill_disk();
   const int code = finish(pid);
   const std::string message = file_bytes(log);
   EXPECT_EQ(code, 4) << message;
