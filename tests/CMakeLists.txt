@@ -75,7 +75,7 @@ add_dependencies(vtk_output_tests talus)
 
 set(TALUS_TEST_LIBS talus_campaign)
 talus_test(campaign_tests campaign/statistics_test.cpp campaign/case_plan_test.cpp
-  campaign/ensemble_tables_test.cpp)
+  campaign/ensemble_tables_test.cpp campaign/case_pool_test.cpp)
 talus_suite(calibration_tests campaign/calibration_test.cpp)
 
 # the fuzz targets' inputs, replayed by the ordinary build (tools/fuzz.sh runs the fuzzers).

@@ -30,8 +30,21 @@ std::string first_difference(const json& found, const json& wanted) {
   return "a scenario of another talus version";
 }
 
-void check_scenario(const fs::path& dir, const json& found, const Case& c) {
+// a case folder's scenario as this talus resolves it: a key that an older talus did not have
+// takes its default, which keeps the older behaviour (the rule for a new key), so a sweep
+// made before the key was added still counts; a scenario that no longer reads is compared as
+// found.
+json as_resolved_now(const json& found) {
+  try {
+    return scenario::resolved_json(scenario::spec_from_json(found));
+  } catch (const scenario::ScenarioError&) {
+    return found;
+  }
+}
+
+void check_scenario(const fs::path& dir, const json& found_raw, const Case& c) {
   const json wanted = scenario::resolved_json(c.spec);
+  const json found = as_resolved_now(found_raw);
   if (found != wanted)
     throw runner::OutputError(fmt::format(
         "{}: holds a run of another scenario ({}); give --force to replace the whole sweep",
