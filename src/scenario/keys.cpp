@@ -116,6 +116,12 @@ std::vector<Key> build_keys() {
                [](S& s) -> double& { return s.sample.unit_weight; }),
       optional_positive("sample.gate_position", "m, x of the gate (unset: sample.length)",
                         [](S& s) -> std::optional<double>& { return s.sample.gate_position; }),
+      text("sample.mass_basis",
+           "\"grading\": eq. 6's count of grains drawn from the grading, weighing what they "
+           "weigh (1.11 x V_t gamma_t for 10-20 mm uniform in number); \"eq6\": their sizes "
+           "scaled by one factor so that the sample weighs the count x one D50 sphere = V_t "
+           "gamma_t, as the paper states",
+           {"grading", "eq6"}, [](S& s) -> std::string& { return s.sample.mass_basis; }),
       text("grain.shape", "\"dyad\": two-sphere clump of aspect 3/2; \"sphere\"",
            {"dyad", "sphere"}, [](S& s) -> std::string& { return s.grain.shape; }),
       optional_positive(

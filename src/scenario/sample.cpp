@@ -111,10 +111,18 @@ std::vector<double> draw_diameters(const ScenarioSpec& s, Rng& rng, long count) 
   return out;
 }
 
+void scale_to_eq6_mass(std::vector<double>& diameters, double d50) {
+  double cubes = 0;  // in drawing order
+  for (double d : diameters) cubes += d * d * d;
+  const double factor = std::cbrt(static_cast<double>(diameters.size()) * d50 * d50 * d50 / cubes);
+  for (double& d : diameters) d *= factor;
+}
+
 Sample build_sample(const ScenarioSpec& s, double bounding_per_d) {
   Rng rng(static_cast<std::uint64_t>(s.run.seed));
   const long count = eq6_grain_count(s);
   std::vector<double> diameters = draw_diameters(s, rng, count);
+  if (s.sample.mass_basis == "eq6") scale_to_eq6_mass(diameters, resolved_d50(s));
   // largest first: random sequential addition jams later with small grains filling gaps.
   std::sort(diameters.begin(), diameters.end(), std::greater<>());
   const double gate = s.sample.gate_position.value_or(s.sample.length);

@@ -32,6 +32,11 @@ std::pair<double, double> diameter_range(const ScenarioSpec& spec);
 
 std::vector<double> draw_diameters(const ScenarioSpec& spec, Rng& rng, long count);
 
+// sample.mass_basis = "eq6": every diameter times one factor, so that the grains weigh as many
+// D50 spheres as there are grains (the paper: the sample's weight is num x one D50 sphere's).
+// grains of every shape have the volume of their diameter's sphere (clump_template.h).
+void scale_to_eq6_mass(std::vector<double>& diameters, double d50);
+
 struct Grain {
   double diameter;  // m
   Vec3 position;    // m

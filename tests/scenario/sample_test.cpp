@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -73,6 +74,33 @@ TEST(Sample, GrainsArePlacedApartBehindTheGateAndTheSameSeedGivesTheSameSample) 
   EXPECT_EQ(a.grains.back().position, b.grains.back().position);
   s.run.seed = 2;
   EXPECT_NE(build_sample(s, bounding).grains.back().position, a.grains.back().position);
+}
+
+// the paper's reading: num grains weighing num D50 spheres, their sizes in the grading's
+// proportions; the default draws them as the grading gives (1.11 x heavier for 10-20 mm).
+TEST(Sample, TheEq6MassBasisWeighsTheCountOfD50Spheres) {
+  ScenarioSpec s = sized(0.14, 0.05);
+  const double bounding = dyad_template().bounding_radius;
+  auto cubes = [](const Sample& sample) {
+    double sum = 0;
+    for (const Grain& g : sample.grains) sum += std::pow(g.diameter, 3);
+    return sum;
+  };
+  const Sample grading = build_sample(s, bounding);
+  s.sample.mass_basis = "eq6";
+  const Sample eq6 = build_sample(s, bounding);
+  ASSERT_EQ(eq6.grains.size(), grading.grains.size());
+  const double d50_spheres = static_cast<double>(eq6.grains.size()) * std::pow(0.015, 3);
+  EXPECT_NEAR(cubes(eq6) / d50_spheres, 1.0, 1e-12);
+  EXPECT_NEAR(cubes(grading) / d50_spheres, 1.11, 0.02);  // E[d^3] / D50^3 = 3750 / 3375
+  // one factor for every grain: the sizes keep their proportions.
+  std::vector<double> a, b;
+  for (const Grain& g : grading.grains) a.push_back(g.diameter);
+  for (const Grain& g : eq6.grains) b.push_back(g.diameter);
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  EXPECT_NEAR(b.front() / a.front(), b.back() / a.back(), 1e-12);
+  EXPECT_NEAR(b.back() / a.back(), std::cbrt(d50_spheres / cubes(grading)), 1e-12);
 }
 
 TEST(Sample, OrientationsAreUniform) {
