@@ -59,6 +59,38 @@ nlohmann::json surface_profile(const State& s, double gate) {
           {"max_m", *std::max_element(top.begin(), top.end())}};
 }
 
+// the settled sample as plain text, for another code to start from the same grains (every
+// number to 17 digits: it reads back to the same double): one row a grain in id order, and one
+// a member sphere.
+std::string settled_grains_csv(const State& s) {
+  std::string out =
+      "id,diameter_m,mass_kg,inertia_1_kg_m2,inertia_2_kg_m2,inertia_3_kg_m2,x_m,y_m,z_m,q_w,q_x,"
+      "q_y,q_z,v_x_mps,v_y_mps,v_z_mps,omega_x_rad_s,omega_y_rad_s,omega_z_rad_s\n";
+  const BodyArrays& b = s.bodies;
+  for (const Index i : index_by_id(b.id)) {
+    const Vec3 &x = b.position[i], &v = b.velocity[i], &w = b.angular_velocity[i],
+               &I = b.inertia[i];
+    const Quat& q = b.orientation[i];
+    out += fmt::format(
+        "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+        "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+        b.id[i], b.diameter[i], b.mass[i], I.x(), I.y(), I.z(), x.x(), x.y(), x.z(), q.w(), q.x(),
+        q.y(), q.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z());
+  }
+  return out;
+}
+
+std::string settled_spheres_csv(const State& s) {
+  std::string out = "id,grain,radius_m,x_m,y_m,z_m\n";
+  const SphereArrays& p = s.spheres;
+  for (const Index k : index_by_id(p.id)) {
+    const Vec3& x = p.position[k];
+    out += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g}\n", p.id[k], s.bodies.id[p.body[k]],
+                       p.radius[k], x.x(), x.y(), x.z());
+  }
+  return out;
+}
+
 std::string row(double t, const std::vector<double>& values) {
   std::string out = fmt::format("{:.9g}", t);
   for (double v : values) out += fmt::format(",{:.9g}", v);
@@ -186,8 +218,8 @@ class FlumeKind : public ScenarioKind {
     return false;
   }
 
-  void end_phase(World& world, const Phase& phase) override {
-    if (phase.name != "settling") return;
+  Files end_phase(World& world, const Phase& phase) override {
+    if (phase.name != "settling") return {};
     const State& state = world.state();
     const double gate = spec_.sample.gate_position.value_or(spec_.sample.length);
     c_.profile = surface_profile(state, gate);
@@ -197,6 +229,9 @@ class FlumeKind : public ScenarioKind {
     c_.account.wall_impulse.assign(flow.size(), 0.0);
     c_.account.wall_names.clear();
     for (const Wall& w : flow) c_.account.wall_names.push_back(w.name);
+    // the sample as the gate opens: another code can start its flow from these grains.
+    return {{"settled_grains.csv", settled_grains_csv(state)},
+            {"settled_spheres.csv", settled_spheres_csv(state)}};
   }
 
   WallPatchLoads frame_loads(const World& world) const override {

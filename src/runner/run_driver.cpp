@@ -113,7 +113,8 @@ class RunDriver {
         const auto phase_began = Clock::now();
         run_phase(phases_[p_.phase]);
         phase_seconds[p_.phase] += seconds_since(phase_began);
-        kind_->end_phase(world_, phases_[p_.phase]);
+        for (const auto& [name, text] : kind_->end_phase(world_, phases_[p_.phase]))
+          write_file(options_.out / name, text);
         if (p_.phase + 1 == phases_.size()) break;
         ++p_.phase;
         p_.phase_steps[p_.phase] = world_.state().step;

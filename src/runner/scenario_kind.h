@@ -47,8 +47,11 @@ class ScenarioKind {
   // after interval k (1-based) of a phase: records into `parts`; true ends the phase early.
   virtual bool record(World& world, const Phase& phase, long long k,
                       std::vector<std::unique_ptr<PartFile>>& parts) = 0;
-  // once a phase is over, before the next one is configured.
-  virtual void end_phase(World& world, const Phase& phase) = 0;
+  // whole files the driver writes into the run's folder (name, text).
+  using Files = std::vector<std::pair<std::string, std::string>>;
+  // once a phase is over, before the next one is configured; returns the files it leaves
+  // (e.g. the settled sample).
+  virtual Files end_phase(World& world, const Phase& phase) = 0;
 
   // the loads drawn in a paraview frame: those of the last recorded interval.
   virtual WallPatchLoads frame_loads(const World& world) const = 0;

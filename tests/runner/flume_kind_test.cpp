@@ -3,6 +3,7 @@
 // time-stamp errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -94,6 +95,37 @@ TEST_F(ReducedFlume, WritesTheResultFiles) {
   EXPECT_EQ(run["grains"], 346);
   EXPECT_EQ(run["spheres"], 692);
   EXPECT_GT(run["settled_surface"]["max_m"].get<double>(), 0.02);
+}
+
+// the grains as the gate opened, in plain text: their masses add up to the sample's, their
+// members sit at their offsets, all of them behind the gate.
+TEST_F(ReducedFlume, WritesTheSettledSample) {
+  std::string header;
+  const auto grains = read_csv(out_ / "settled_grains.csv", header);
+  EXPECT_EQ(header.substr(0, 32), "id,diameter_m,mass_kg,inertia_1_");
+  ASSERT_EQ(grains.size(), 346u);
+  std::ifstream run_file(out_ / "run.json");
+  const nlohmann::json run = nlohmann::json::parse(run_file);
+  double mass = 0;
+  for (size_t i = 0; i < grains.size(); ++i) {
+    EXPECT_EQ(grains[i][0], static_cast<double>(i));  // id order
+    EXPECT_GE(grains[i][1], 0.01);
+    EXPECT_LE(grains[i][1], 0.02);
+    EXPECT_LT(grains[i][6], 0.10);  // x behind the gate
+    EXPECT_NEAR(std::hypot(std::hypot(grains[i][9], grains[i][10]),
+                           std::hypot(grains[i][11], grains[i][12])),
+                1, 1e-12);
+    mass += grains[i][2];
+  }
+  EXPECT_NEAR(mass, run["sample_mass_kg"].get<double>(), 1e-12 * mass);
+  const auto spheres = read_csv(out_ / "settled_spheres.csv", header);
+  EXPECT_EQ(header, "id,grain,radius_m,x_m,y_m,z_m");
+  ASSERT_EQ(spheres.size(), 692u);
+  for (const auto& sphere : spheres) {  // each member within its grain's diameter of its centre
+    const auto& g = grains.at(static_cast<size_t>(sphere[1]));
+    const double d = std::hypot(sphere[3] - g[6], sphere[4] - g[7], sphere[5] - g[8]);
+    EXPECT_LT(d + sphere[2], g[1]);
+  }
 }
 
 TEST_F(ReducedFlume, RecordedSegmentImpulseMatchesTheMomentumBalance) {

@@ -62,7 +62,10 @@ class DropKind : public ScenarioKind {
     }
     return false;
   }
-  void end_phase(World&, const Phase& phase) override { ended_.push_back(phase.name); }
+  Files end_phase(World&, const Phase& phase) override {
+    ended_.push_back(phase.name);
+    return {};
+  }
   WallPatchLoads frame_loads(const World&) const override { return {}; }
   nlohmann::json progress_json() const override { return {{"touched_at", touched_at_}}; }
   void restore_progress(const nlohmann::json& p) override { touched_at_ = p.at("touched_at"); }
