@@ -719,9 +719,26 @@ ReportOptions resolved_options(ReportOptions options, const json& run) {
   return options;
 }
 
+// the time flags against the flow they read: a time past its end, or a window longer than it,
+// is a typed mistake, not a choice (a scenario's own window is not refused: its default 0.5 s
+// outlasts a short trial run, whose residual is then the whole flow's).
+void check_time_flags(const ReportOptions& given, const RunAnalysis& a) {
+  if (a.impact.t_s.empty()) return;
+  const double flow_s = a.impact.t_s.back();
+  if (given.flow_state_time_s && *given.flow_state_time_s > flow_s)
+    throw InputError(fmt::format("--flow-time {:g} s: past the end of the flow in {} ({:g} s)",
+                                 *given.flow_state_time_s, (a.dir / "wall_forces.csv").string(),
+                                 flow_s));
+  if (given.residual_window_s && *given.residual_window_s > flow_s)
+    throw InputError(fmt::format("--residual-window {:g} s: longer than the flow in {} ({:g} s)",
+                                 *given.residual_window_s, (a.dir / "wall_forces.csv").string(),
+                                 flow_s));
+}
+
 void write_report(const fs::path& dir, const ReportOptions& given) {
   const ReportOptions options = resolved_options(given, read_run_json(dir));
   RunAnalysis a = analyse_run(dir, options);
+  check_time_flags(given, a);
   std::optional<RunAnalysis> b;
   if (options.compare_dir) {
     const fs::path& other = *options.compare_dir;

@@ -317,6 +317,28 @@ TEST_F(Report, WritesEveryFileWithNumbersMatchingTheSummary) {
   EXPECT_NE(html.find("figures/segment_forces.png"), std::string::npos);
 }
 
+TEST_F(Report, TimeFlagsPastTheFlowAreRefusedNamingTheFlagAndTheFlow) {
+  const fs::path dir = make_run(temp_root() / "flags" / "L44-H15-a40", SyntheticRun{});
+  const double end = 1.2;  // the synthetic record's last time
+  ReportOptions late;
+  late.degrees_of_freedom = 40;
+  late.flow_state_time_s = end + 0.5;
+  try {
+    write_report(dir, late);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--flow-time 1.7 s: past the end of the flow"),
+              std::string::npos)
+        << e.what();
+  }
+  ReportOptions long_window;
+  long_window.degrees_of_freedom = 40;
+  long_window.residual_window_s = end + 1;
+  EXPECT_THROW(write_report(dir, long_window), InputError);
+  long_window.residual_window_s = end / 2;  // within the flow: fine
+  EXPECT_NO_THROW(write_report(dir, long_window));
+}
+
 TEST_F(Report, TestNotInThePaperAndNoFlowWindow) {
   SyntheticRun spec;
   spec.test = "L14-H5-a30";
