@@ -71,7 +71,12 @@ class FullDisk : public ::testing::Test {
   void TearDown() override { umount(disk.c_str()); }
   static fs::path scenario() { return work / "small.toml"; }
 
-  // the files of a resumed run against the uninterrupted run's.
+  // `talus resume` of the stopped run, then its files against the uninterrupted run's.
+  static void resume_to_whole_run(const fs::path& out, const char* log_name) {
+    const fs::path log = work / log_name;
+    ASSERT_EQ(finish(start({"resume", out.string(), "--threads", "1"}, log)), 0) << file_bytes(log);
+    expect_whole_run(out);
+  }
   static void expect_whole_run(const fs::path& out) {
     for (const char* name : {"wall_forces.csv", "energy.csv", "flow_window.csv", "run.json"})
       EXPECT_TRUE(file_bytes(out / name) == file_bytes(work / "whole" / name)) << name;
@@ -96,9 +101,7 @@ TEST_F(FullDisk, ACheckpointThatDoesNotFitKeepsThePreviousOne) {
   EXPECT_FALSE(fs::exists(out / "checkpoint.bin.part"));  // no half file eating the room
   EXPECT_FALSE(fs::exists(out / "wall_forces.csv"));
   resize_disk("16m");
-  ASSERT_EQ(finish(start({"resume", out.string(), "--threads", "1"}, work / "resume1.log")), 0)
-      << file_bytes(work / "resume1.log");
-  expect_whole_run(out);
+  resume_to_whole_run(out, "resume1.log");
 }
 
 TEST_F(FullDisk, ADiskFilledByAnotherProgramStopsTheRunAndResumeFinishesIt) {
@@ -115,9 +118,7 @@ TEST_F(FullDisk, ADiskFilledByAnotherProgramStopsTheRunAndResumeFinishesIt) {
   EXPECT_EQ(code, 4) << message;
   EXPECT_NE(message.find("No space left on device"), std::string::npos) << message;
   fs::remove(disk / "filler");
-  ASSERT_EQ(finish(start({"resume", out.string(), "--threads", "1"}, work / "resume2.log")), 0)
-      << file_bytes(work / "resume2.log");
-  expect_whole_run(out);
+  resume_to_whole_run(out, "resume2.log");
 }
 
 TEST_F(FullDisk, ARecordThatCannotBeWrittenStopsTheRunNamingTheFile) {
@@ -126,7 +127,7 @@ TEST_F(FullDisk, ARecordThatCannotBeWrittenStopsTheRunNamingTheFile) {
   const fs::path log = work / "record.log";
   const pid_t pid =
       start({"run", scenario().string(), "--out", out.string(), "--threads", "1"}, log);
-  wait_for([&] { return fs::exists(out / "energy.csv.part"); });
+  wait_for([&] { return fs::exists(out / "settled_grains.csv"); });  // the flow under way
   fill_disk();
   const int code = finish(pid);
   const std::string message = file_bytes(log);
@@ -155,9 +156,7 @@ TEST_F(FullDisk, AFolderMadeReadOnlyStopsTheRunAndResumeFinishesItOnceWritable) 
   const std::string message = file_bytes(log);
   EXPECT_EQ(code, 4) << message;
   EXPECT_NE(message.find("Read-only file system"), std::string::npos) << message;
-  ASSERT_EQ(finish(start({"resume", out.string(), "--threads", "1"}, work / "resume3.log")), 0)
-      << file_bytes(work / "resume3.log");
-  expect_whole_run(out);
+  resume_to_whole_run(out, "resume3.log");
 }
 
 TEST(RemovedFolder, ARunWhoseFolderIsRemovedStopsWithAClearError) {
