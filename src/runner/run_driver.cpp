@@ -366,6 +366,9 @@ class RunDriver {
 void install_signal_handlers() {
   std::signal(SIGINT, remember_signal);
   std::signal(SIGTERM, remember_signal);
+  // a file-size limit (ulimit -f) then fails the write, which stops the run with its message
+  // and exit code 4, instead of killing the process mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 int stop_signal() {
