@@ -150,8 +150,8 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& name) {
   std::memcpy(&found_version, bytes.data() + sizeof magic, sizeof found_version);
   std::memcpy(&sum, bytes.data() + sizeof magic + sizeof version, sizeof sum);
   if (found_version != version)
-    throw CheckpointError(
-        fmt::format("{}: checkpoint version {} (this talus reads {})", name, found_version, version));
+    throw CheckpointError(fmt::format("{}: checkpoint version {} (this talus reads {})", name,
+                                      found_version, version));
   const std::string payload = bytes.substr(header);
   if (checksum(payload) != sum)
     throw CheckpointError(
