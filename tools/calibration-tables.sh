@@ -15,12 +15,17 @@ talus=build/talus
 [ -x "$talus" ] || tools/build.sh
 common=(--target flow_state.pooled.thickness_m=0.039 --seeds 3 --jobs 2 --threads 1
         --set run.flow_time=1.8 --set settling.max_time=0.5)
+body=("$talus" calibrate scenarios/L44-H15-a40.toml --param contact.restitution
+      --values 0.1,0.3,0.5,0.7,0.9 --out "$results/calibration-seeds" "${common[@]}")
+member=("$talus" calibrate scenarios/L44-H15-a40.toml --param contact.restitution --values 0.3
+        --out "$results/calibration-seeds-member" --set contact.damping_mass=member "${common[@]}")
 if [ "$run" = 1 ]; then
-  "$talus" calibrate scenarios/L44-H15-a40.toml --param contact.restitution \
-    --values 0.1,0.3,0.5,0.7,0.9 --out "$results/calibration-seeds" "${common[@]}"
-  "$talus" calibrate scenarios/L44-H15-a40.toml --param contact.restitution --values 0.3 \
-    --out "$results/calibration-seeds-member" --set contact.damping_mass=member "${common[@]}"
+  "${body[@]}"
+  "${member[@]}"
 fi
+# the tables and figures again by this build: the finished cases are skipped.
+if [ -f "$results/calibration-seeds/sweep.json" ]; then "${body[@]}" > /dev/null; fi
+if [ -f "$results/calibration-seeds-member/sweep.json" ]; then "${member[@]}" > /dev/null; fi
 if [ -f "$results/calibration-seeds/calibration.png" ]; then
   cp "$results/calibration-seeds/calibration.png" docs/images/L44-H15-a40-calibration-seeds.png
 fi

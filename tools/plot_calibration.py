@@ -45,7 +45,8 @@ if not numeric:
     ax.set_xticks(positions, summary["values"])
 ax.set_xlabel(key)
 ax.set_ylabel(metric)
-ax.set_title(f"calibration: {metric} against {key} (closest: {summary['best']})")
+ax.set_title(f"calibration: {metric} against {key}\n"
+             f"closest to the target: {key} = {summary['best']}", fontsize=10)
 ax.grid(alpha=0.3)
 ax.legend()
 fig.tight_layout()
