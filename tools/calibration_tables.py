@@ -40,7 +40,9 @@ def rows(folder, mode):
         metrics = by_value.get(str(v["value"]), {}).get("metrics", {})
         target = cal["target"]
         diff = v["minus_best"]
-        if v["value"] == cal["best"]:
+        if len(cal["per_value"]) == 1:
+            against = "–"  # a sweep of one value: nothing to be the best among
+        elif v["value"] == cal["best"]:
             against = "best"
         elif diff[0] is None:
             against = "–"
