@@ -63,6 +63,7 @@ void ThreadGovernor::check() {
   double most = 0;
   for (size_t i = 0; i < switches.size() && i < switches_start_.size(); ++i)
     most = std::max(most, (switches[i] - switches_start_[i]) / elapsed.count());
+  // TALUS_GOVERNOR_TRACE set: each window's reading on stderr, to see this machine's rates.
   if (std::getenv("TALUS_GOVERNOR_TRACE"))
     fmt::print(stderr, "governor: {} threads, most preemptions {:.0f}/s\n", current_, most);
   if (most <= preemptions_per_second) {
