@@ -65,8 +65,10 @@ void checkpoint_input(std::string_view bytes) {
   }
   // what resume does next with the scenario and the progress it holds.
   try {
-    (void)scenario::spec_from_json(nlohmann::json::parse(c.scenario_json));
-    (void)nlohmann::json::parse(c.progress_json);
+    const scenario::ScenarioSpec spec =
+        scenario::spec_from_json(nlohmann::json::parse(c.scenario_json));
+    const nlohmann::json progress = nlohmann::json::parse(c.progress_json);
+    (void)spec, (void)progress;
   } catch (const nlohmann::json::exception&) {
   } catch (const scenario::ScenarioError&) {
   }

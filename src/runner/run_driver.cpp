@@ -336,9 +336,10 @@ class RunDriver {
       stepped += phase_seconds[i];
     }
     const double sphere_steps = static_cast<double>(state.step - steps_at_start_) * result.spheres;
+    const nlohmann::json governor = governor_->summary();
     nlohmann::json timing = {
-        {"threads", governor_->summary().at("threads")},
-        {"thread_governor", governor_->summary()},
+        {"threads", governor.at("threads")},
+        {"thread_governor", governor},
         {"resumed_at_s", resumed_at_},
         {"wall_seconds", wall_seconds},
         {"engine_stage_seconds", stages},

@@ -27,8 +27,8 @@ std::string gate_text(const ScenarioSpec& s) {
 
 // the largest grain and the key that sets it (the grading table, where there is one).
 std::pair<std::string, double> largest_grain(const ScenarioSpec& s) {
-  if (!s.grain.psd.diameters.empty()) return {"grain.psd.diameters", s.grain.psd.diameters.back()};
-  return {"grain.d_max", s.grain.d_max};
+  return {s.grain.psd.diameters.empty() ? "grain.d_max" : "grain.psd.diameters",
+          diameter_range(s).second};
 }
 
 Found grading_range(const ScenarioSpec& s) {
@@ -101,17 +101,15 @@ Found porosity(const ScenarioSpec& s) {
 // that the arrays alone would need more memory than a large machine has (~1 kB a grain).
 constexpr double most_grains = 1e8;
 Found grain_count(const ScenarioSpec& s) {
-  const double d50 = resolved_d50(s);
-  const double count = s.sample.length * s.sample.height * s.flume.width * s.sample.unit_weight /
-                       (std::numbers::pi / 6 * d50 * d50 * d50 * s.grain.unit_weight);
+  const double count = eq6_grains(s);
   if (count >= 0.5 && count <= most_grains) return {};
   return Contradiction{
       "sample.length",
       fmt::format("sample.length = {:g} m x sample.height = {:g} m x flume.width = {:g} m at "
                   "sample.unit_weight = {:g} N/m^3 holds {:.4g} grains of D50 = {:g} m "
                   "(grain.unit_weight = {:g} N/m^3, eq. 6): it must hold from 1 to {:g}",
-                  s.sample.length, s.sample.height, s.flume.width, s.sample.unit_weight, count, d50,
-                  s.grain.unit_weight, most_grains)};
+                  s.sample.length, s.sample.height, s.flume.width, s.sample.unit_weight, count,
+                  resolved_d50(s), s.grain.unit_weight, most_grains)};
 }
 
 Found gate_in_flume(const ScenarioSpec& s) {

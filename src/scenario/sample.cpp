@@ -63,11 +63,15 @@ double resolved_d50(const ScenarioSpec& spec) {
   return psd.diameters.back();
 }
 
-long eq6_grain_count(const ScenarioSpec& s) {
+double eq6_grains(const ScenarioSpec& s) {
   const double d50 = resolved_d50(s);
   const double sample_volume = s.sample.length * s.sample.height * s.flume.width;
   const double grain_volume = std::numbers::pi * d50 * d50 * d50 / 6;
-  return std::lround(sample_volume * s.sample.unit_weight / (grain_volume * s.grain.unit_weight));
+  return sample_volume * s.sample.unit_weight / (grain_volume * s.grain.unit_weight);
+}
+
+long eq6_grain_count(const ScenarioSpec& s) {
+  return std::lround(eq6_grains(s));
 }
 
 std::pair<double, double> diameter_range(const ScenarioSpec& s) {

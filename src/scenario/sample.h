@@ -24,7 +24,10 @@ class Rng {
 // D50 (m): grain.d50, else the table's 50 % passing by mass, else 0.015 m.
 double resolved_d50(const ScenarioSpec& spec);
 
-// eq. 6: round(V_t gamma_t / (V_s gamma_s)), V_s the D50 sphere.
+// eq. 6 before rounding: V_t gamma_t / (V_s gamma_s), V_s the D50 sphere (the rules check it
+// lies in [1, 1e8] before anything rounds it).
+double eq6_grains(const ScenarioSpec& spec);
+// eq. 6: round(eq6_grains).
 long eq6_grain_count(const ScenarioSpec& spec);
 
 // smallest and largest diameter the grading can give, m.

@@ -2,12 +2,10 @@
 // 4, never a crash; the last checkpoint stays whole, and once there is room (or the folder is
 // writable again) `talus resume` gives the uninterrupted run's bytes. the full disk is a small
 // tmpfs (mounting needs root, as the tests run in ci).
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mount.h>
 #include <sys/resource.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -169,17 +167,14 @@ TEST(FileSizeLimit, AWriteOverTheLimitStopsTheRunWithExitCode4) {
   const fs::path out = work / "limited";
   fs::remove_all(out);
   std::ofstream(work / "limited.toml") << talus::testing::small_flume_toml(0.15);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const rlimit limit{100 * 1024, 100 * 1024};
-    setrlimit(RLIMIT_FSIZE, &limit);
-    const int fd = ::open((work / "limited.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    execl(TALUS_BINARY, TALUS_BINARY, "run", (work / "limited.toml").c_str(), "--out", out.c_str(),
-          "--threads", "1", "--checkpoint-every", "0.05", nullptr);
-    _exit(127);
-  }
+  const pid_t pid =
+      talus::testing::start(TALUS_BINARY,
+                            {"run", (work / "limited.toml").string(), "--out", out.string(),
+                             "--threads", "1", "--checkpoint-every", "0.05"},
+                            work / "limited.log", [] {
+                              const rlimit limit{100 * 1024, 100 * 1024};
+                              setrlimit(RLIMIT_FSIZE, &limit);
+                            });
   const int code = finish(pid);
   const std::string message = file_bytes(work / "limited.log");
   EXPECT_EQ(code, 4) << message;

@@ -14,11 +14,12 @@
 namespace talus::testing {
 
 // starts `program` (TALUS_BINARY, or mpirun) with these arguments, its output to a log file;
-// returns the pid.
+// returns the pid. `in_child` runs in the child before the exec (e.g. a resource limit).
 inline pid_t start(const std::string& program, const std::vector<std::string>& arguments,
-                   const std::filesystem::path& log) {
+                   const std::filesystem::path& log, const std::function<void()>& in_child = {}) {
   const pid_t pid = fork();
   if (pid == 0) {
+    if (in_child) in_child();
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, 1);
     dup2(fd, 2);
