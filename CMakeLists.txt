@@ -113,6 +113,7 @@ add_executable(talus app/main.cpp)
 target_link_libraries(talus PRIVATE talus_campaign talus_runner talus_analysis CLI11::CLI11)
 
 add_subdirectory(bench)
+add_subdirectory(verification)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# docs/verification.md, talus against yade, end to end: tools/verification.sh [--run] [--install]
+#   the contact-level cases (verification/contact_cases.cpp) run in talus and in yade (seconds);
+#   --run      also makes the flume tests that RESULTS lacks: the sweep of
+#              scenarios/verification-yade.toml in talus (~25 core-min), then yade's run of each
+#              case from its settled sample (verification/yade/flume.py; ~70 core-min for all
+#              eight on the 2-core machine, one core each, two at a time);
+#   --install  installs yade (debian package) when it is missing; without it a missing yade
+#              leaves its columns empty. the default tests never need yade.
+# then reports every flume run, talus' and yade's alike (`talus report`, the final force over
+# the last 0.2 s), and writes the tables into docs/verification.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+run=0 install=0
+for a in "$@"; do
+  case "$a" in
+    --run) run=1 ;;
+    --install) install=1 ;;
+    *) echo "usage: tools/verification.sh [--run] [--install]" >&2; exit 2 ;;
+  esac
+done
+export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
+export OMP_NUM_THREADS=1
+[ -x build/talus ] && [ -x build/verification/contact_cases ] || tools/build.sh
+results=results
+contacts=$results/verification-contacts
+flume=$results/verification-yade
+mkdir -p "$contacts"
+
+if ! command -v yade >/dev/null && [ "$install" = 1 ]; then
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends yade
+fi
+have_yade=0
+command -v yade >/dev/null && have_yade=1
+[ "$have_yade" = 1 ] || echo "verification: no yade (tools/verification.sh --install): talus only"
+
+build/verification/contact_cases --out "$contacts/talus.json"
+yade_contacts=()
+if [ "$have_yade" = 1 ]; then
+  yade -n -x verification/yade/contact_cases.py "$contacts/talus.json" "$contacts/yade.json" \
+    >"$contacts/yade.log" 2>&1 || { tail -20 "$contacts/yade.log"; exit 1; }
+  yade_contacts=(--yade-contacts "$contacts/yade.json")
+fi
+
+if [ "$run" = 1 ]; then
+  build/talus sweep scenarios/verification-yade.toml --out "$flume" --jobs 2 --threads 1
+  if [ "$have_yade" = 1 ]; then
+    pids=()
+    for case in $(find "$flume/cases" -name settled_grains.csv | sort); do
+      dir=$(dirname "$case")
+      mine=$flume/yade/${dir#"$flume/cases/"}
+      [ -f "$mine/wall_forces.csv" ] && continue
+      while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n || true; done
+      mkdir -p "$mine"
+      yade -n -x verification/yade/flume.py "$dir" "$mine" >"$mine.log" 2>&1 &
+    done
+    wait
+  fi
+fi
+# talus' finished cases (a summary.json) and yade's (run.json comes last).
+for done_file in $(find "$flume/cases" -name summary.json 2>/dev/null | sort) \
+                 $(find "$flume/yade" -name run.json 2>/dev/null | sort); do
+  build/talus report "$(dirname "$done_file")" --residual-window 0.2 >/dev/null
+done
+
+"$TALUS_PYTHON" tools/verification_tables.py --contacts "$contacts/talus.json" \
+  "${yade_contacts[@]}" --flume "$flume" --doc docs/verification.md
+echo "verification: docs/verification.md written"
