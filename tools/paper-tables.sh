@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # the readme's comparison with the paper, end to end: tools/paper-tables.sh [--run] [RESULTS]
-#   --run   first make every run that RESULTS (default results/) lacks; one core each, about
-#           35 min per full test on the 2-core machine (the commands below are the record of
-#           how each folder was made).
+#   --run   first make every run that RESULTS (default results/) lacks; one core each, two at
+#           a time (TALUS_LANES), about 35 min per full test on the 2-core machine (the commands
+#           below are the record of how each folder was made; each run's log is FOLDER.log).
 # then reports every run with its scenario's smoothing, overlays spheres on clumps (the
 # paper's figure 2) and writes the tables into README.md and RESULTS/paper-tables.md.
 set -euo pipefail
@@ -14,33 +14,34 @@ export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
 talus=build/talus
 [ -x "$talus" ] || tools/build.sh
 
-# the calibration and the member run stop at 1.8 s of flow (the total-force peak, where the
-# thickness is read, comes at ~1.3 s) and settle for 0.5 s: six runs in the time of three.
-sweep=(--target flow_state.thickness_m=0.039 --threads 1 --set run.flow_time=1.8
-       --set settling.max_time=0.5)
-make_run() {  # folder, then the talus command that makes it
+# every paper table reads the sample as the paper states it (eq. 6: the grains weigh V_t gamma_t,
+# sample.mass_basis = "eq6"); the scenarios' default, "grading", weighs 1.11 x that.
+paper=(--threads 1 --force --set sample.mass_basis=eq6)
+lanes=${TALUS_LANES:-2}  # runs at once, one core each
+make_run() {  # folder, then the talus command that makes it (in the background)
   local folder=$1
   shift
-  if [ -f "$folder/summary.json" ] || [ -f "$folder/calibration.json" ]; then return; fi
+  if [ -f "$folder/summary.json" ] && grep -q '"mass_basis": *"eq6"' "$folder/run.json"; then
+    return
+  fi
   if [ "$run" = 0 ]; then echo "paper-tables: $folder missing (make it with --run)"; return; fi
-  "$talus" "$@"
+  while [ "$(jobs -rp | wc -l)" -ge "$lanes" ]; do wait -n || true; done
+  "$talus" "$@" >"$folder.log" 2>&1 &
 }
+mkdir -p "$results"
 make_run "$results/L44-H15-a40" run scenarios/L44-H15-a40.toml --out "$results/L44-H15-a40" \
-  --threads 1 --force
+  "${paper[@]}"
 make_run "$results/L34-H15-a45" run scenarios/L34-H15-a45.toml --out "$results/L34-H15-a45" \
-  --threads 1 --force
+  "${paper[@]}"
 # the force is steady after 1.5 s of flow on L44-H15-a40 (smoothed F_total 643.9 N/m over
 # 1.5-2.0 s, 642.8 over 3.5-4.0 s): 2.5 s of flow leave a 1 s plateau for the residual.
 make_run "$results/L44-H20-a40" run scenarios/L44-H20-a40.toml --out "$results/L44-H20-a40" \
-  --threads 1 --force --set run.flow_time=2.5
+  "${paper[@]}" --set run.flow_time=2.5
 make_run "$results/L44-H15-a40-spheres" run scenarios/L44-H15-a40.toml \
-  --out "$results/L44-H15-a40-spheres" --threads 1 --force --set grain.shape=sphere
-make_run "$results/calibration" calibrate scenarios/L44-H15-a40.toml \
-  --param contact.restitution --values 0.1,0.3,0.5,0.7,0.9 --out "$results/calibration" \
-  --force "${sweep[@]}"
-make_run "$results/calibration-member" calibrate scenarios/L44-H15-a40.toml \
-  --param contact.restitution --values 0.3 --out "$results/calibration-member" --force \
-  --set contact.damping_mass=member "${sweep[@]}"
+  --out "$results/L44-H15-a40-spheres" "${paper[@]}" --set grain.shape=sphere
+wait
+# the calibration of epsilon is tools/calibration-tables.sh (3 seeds a value): one seed a value
+# cannot tell the values apart.
 
 # a run made before the scenario carried report.smoothing_lambda gets the paper scenarios'
 # value on the command line, so that every table smooths alike.
@@ -56,9 +57,6 @@ report() {  # folder [talus report flags]
   fi
 }
 for test in L34-H15-a45 L44-H20-a40 L44-H15-a40-spheres; do report "$results/$test"; done
-for run in $(find "$results"/calibration*/cases -name run.json 2>/dev/null | sort); do
-  report "$(dirname "$run")"
-done
 # the readme's pictures: the calibration test alone, then spheres against clumps.
 main="$results/L44-H15-a40"
 report "$main"
