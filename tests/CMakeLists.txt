@@ -82,3 +82,7 @@ talus_suite(calibration_tests campaign/calibration_test.cpp)
 talus_suite(fuzz_regression_tests fuzz/regressions_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/inputs.cpp)
 target_link_libraries(fuzz_regression_tests PRIVATE talus_runner talus_scenario)
 target_compile_definitions(fuzz_regression_tests PRIVATE TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# the verification cases' analytic answers (docs/verification.md sets yade's beside them).
+set(TALUS_TEST_LIBS talus_verification)
+talus_test(verification_tests verification/contact_cases_test.cpp)

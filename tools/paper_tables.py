@@ -3,8 +3,8 @@
 
 usage: paper_tables.py RESULTS_DIR [--readme README.md] [--out FILE.md]
 
-reads RESULTS_DIR/<test>/summary.json for the three paper tests, RESULTS_DIR/calibration and
-RESULTS_DIR/calibration-member (talus calibrate folders), and RESULTS_DIR/L44-H15-a40-spheres;
+reads RESULTS_DIR/<test>/summary.json for the three paper tests and
+RESULTS_DIR/L44-H15-a40-spheres;
 writes the markdown tables to --out and, with --readme, between the readme's
 <!-- paper-tables:begin --> and <!-- paper-tables:end --> lines. a missing run is named in
 its table's place, never filled in. every number is read from a file talus wrote.
@@ -35,7 +35,10 @@ def run_facts(folder):
         how = f"df = {smoothing['degrees_of_freedom']:g}"
     else:
         how = "gcv"
-    return (f"{run['grains']} grains, {run['sample_mass_kg']:.2f} kg, "
+    basis = run["scenario"]["sample"].get("mass_basis", "grading")
+    weight = ("the paper's weight V_t γ_t" if basis == "eq6"
+              else f"{run.get('sample_mass_over_eq6', float('nan')):.2f} × V_t γ_t")
+    return (f"{run['grains']} grains, {run['sample_mass_kg']:.2f} kg = {weight}, "
             f"{run['scenario']['contact']['damping_mass']} damping mass, "
             f"{flow_time:g} s of flow, smoothed with {how}")
 
@@ -63,53 +66,6 @@ def test_table(results, test):
     lag = summary["paper_comparison"]["lag_reference"]
     lines += ["", f"Lags are peak times after the {lag} peak (the paper's time origin is not the "
               "gate release).", ""]
-    return lines
-
-
-def calibration_cases(folder):
-    # the cases of a talus calibrate folder: cases/<key>=<value>/seed<S>/ (older folders:
-    # cases/<key>=<value>_seed<S>/).
-    cases_dir = os.path.join(folder, "cases")
-    out = []
-    if not os.path.isdir(cases_dir):
-        return out
-    for here, dirs, files in sorted(os.walk(cases_dir)):
-        dirs.sort()
-        if "summary.json" not in files or "run.json" not in files:
-            continue
-        run = load(os.path.join(here, "run.json"))
-        summary = load(os.path.join(here, "summary.json"))
-        out.append((run["scenario"]["contact"]["restitution"],
-                    run["scenario"]["contact"]["damping_mass"], here, run, summary))
-    return out
-
-
-def calibration_table(results, paper):
-    target = paper["tests"]["L44-H15-a40"]["calibration"]["flow_thickness_m"]["model"]
-    cases = calibration_cases(os.path.join(results, "calibration")) + \
-        calibration_cases(os.path.join(results, "calibration-member"))
-    if not cases:
-        return ["**calibration**: no `talus calibrate` folder in "
-                f"`{os.path.join(results, 'calibration')}`.", ""]
-    facts = run_facts(cases[0][2]).split(", ", 3)[-1]
-    lines = [f"**calibration of ε on L44-H15-a40** (as the paper's; {facts}; the paper's model "
-             f"and experiment: {target * 100:.1f} cm):", "",
-             "| ε | damping mass | flow thickness (cm) | vs 3.9 cm | velocity (m/s) | "
-             "F_total peak (N/m) | at (s) |",
-             "|---:|---|---:|---:|---:|---:|---:|"]
-    for eps, mass, _, _, s in sorted(cases, key=lambda c: (c[1], c[0])):
-        flow = s.get("flow_state") or {}
-        thick = flow.get("thickness_m")
-        total = s["curves"]["F_total"]
-        lines.append(f"| {eps:g} | {mass} | {fmt(thick * 100 if thick else None)} | "
-                     f"{pct(100 * (thick - target) / target) if thick else '–'} | "
-                     f"{fmt(flow.get('velocity_mps'))} | {fmt(total['peak'])} | "
-                     f"{total['peak_time_s']:.3f} |")
-    body = [c for c in cases if c[1] == "body" and (c[4].get("flow_state") or {}).get("thickness_m")]
-    if body:
-        best = min(body, key=lambda c: abs(c[4]["flow_state"]["thickness_m"] - target))
-        lines += ["", f"Closest to {target * 100:.1f} cm with body damping mass: ε = {best[0]:g}."]
-    lines.append("")
     return lines
 
 
@@ -165,7 +121,8 @@ def main():
     lines = [BEGIN, "<!-- written by tools/paper-tables.sh: do not edit by hand -->", ""]
     for test in TESTS:
         lines += test_table(args.results, test)
-    lines += calibration_table(args.results, paper)
+    lines += ["The calibration of ε is the seeded one below (`tools/calibration-tables.sh`): one "
+              "seed a value cannot tell the values apart.", ""]
     lines += spheres_table(args.results, paper)
     lines.append(END)
     text = "\n".join(lines) + "\n"

@@ -1,5 +1,7 @@
 # the verification cases of docs/verification.md: tools/verification.sh runs them in talus and
-# in yade.
-add_executable(contact_cases contact_cases.cpp)
-target_link_libraries(contact_cases PRIVATE talus_engine CLI11::CLI11 fmt::fmt
-                      nlohmann_json::nlohmann_json)
+# in yade; tests/verification checks talus' runs against their analytic answers.
+add_library(talus_verification contact_cases.cpp)
+target_include_directories(talus_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talus_verification PUBLIC talus_engine fmt::fmt nlohmann_json::nlohmann_json)
+add_executable(contact_cases contact_cases_main.cpp)
+target_link_libraries(contact_cases PRIVATE talus_verification CLI11::CLI11)

@@ -5,63 +5,24 @@
 // each case runs in both damping-mass modes ("member": yade's convention; "body"); the file
 // holds every case's set-up (with each body's member spheres, mass and inertia written out) and
 // what talus recorded: the bodies' states at the sample times and the mean force on each wall
-// over the case's window. verification/tables.py turns them into the quantities and their
+// over the case's window. tools/verification_tables.py turns them into the quantities and their
 // analytic answers.
+#include "contact_cases.h"
+
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <cmath>
-#include <fstream>
-#include <iostream>
-#include <nlohmann/json.hpp>
 #include <numbers>
-#include <string>
-#include <vector>
 
 #include "engine/restitution.h"
 #include "engine/time_step.h"
 #include "engine/world.h"
 
-namespace {
+namespace talus::verification {
 
-using namespace talus;
 using nlohmann::json;
 
-constexpr double grain_density = 26500 / 9.81;  // unit: kg/m^3, the paper's gamma_s / g
-constexpr double grain_modulus = 1e8;           // unit: Pa
-constexpr double wall_modulus = 1e9;            // unit: Pa, 10 E as the flume's walls
-constexpr double diameter = 0.015;              // unit: m, the paper's D50
-
-struct BodySpec {
-  std::string shape;        // "sphere" or "dyad"
-  double diameter = 0.015;  // unit: m
-  Vec3 position{0, 0, 0};
-  Quat orientation = Quat::Identity();  // body z: the dyad's axis
-  Vec3 velocity{0, 0, 0}, angular_velocity{0, 0, 0};
-};
-
-struct WallSpec {
-  std::string name;
-  Vec3 lower, upper;  // unit: m, an axis-aligned box
-  double friction_deg = 25;
-};
-
-struct CaseSpec {
-  std::string name, group, what;
-  double restitution = 0.3;
-  double grain_friction_deg = 30;
-  Vec3 gravity{0, 0, 0};
-  std::vector<WallSpec> walls;
-  std::vector<BodySpec> bodies;
-  double dt_factor = 0.1;
-  double duration = 0;               // unit: s
-  std::vector<double> sample_times;  // unit: s, when the bodies' states are recorded
-  double window_begin = 0;           // unit: s, the wall forces are means from here to the end
-  // head-on cases: the mass the law damps for over the mass each contact stops, per mode
-  // (member, body); 0: not a head-on case. the clamped collision of damping ratio
-  // zeta(eps) sqrt(ratio) is then the analytic rebound.
-  double damped_over_stopped_member = 0, damped_over_stopped_body = 0;
-};
+namespace {
 
 CaseSpec make_case(std::string name, std::string group, std::string what) {
   CaseSpec c;
@@ -96,7 +57,8 @@ Index shape_index(const std::string& shape) {
   return shape == "sphere" ? 0 : 1;
 }
 
-// talus' own dt rule for the case's smallest body: C_dt min sqrt(m_eff / k_n).
+}  // namespace
+
 double case_dt(const CaseSpec& c) {
   const Model m = case_model(c, DampingMass::body);
   std::vector<WallMaterial> materials;
@@ -108,13 +70,16 @@ double case_dt(const CaseSpec& c) {
   return c.dt_factor * scale;
 }
 
+namespace {
+
 json body_state(const State& s, Index i) {
   return {{"x", vec(s.bodies.position[i])},
           {"v", vec(s.bodies.velocity[i])},
           {"w", vec(s.bodies.angular_velocity[i])}};
 }
 
-// one run of a case in one mode: states at the sample times, mean wall forces over the window.
+}  // namespace
+
 json run_case(const CaseSpec& c, DampingMass mode, double dt, json* bodies_out) {
   World world(case_model(c, mode));
   for (const BodySpec& b : c.bodies)
@@ -170,6 +135,8 @@ json run_case(const CaseSpec& c, DampingMass mode, double dt, json* bodies_out) 
   return {{"samples", samples}, {"wall_force_n", forces}, {"steps", steps}};
 }
 
+namespace {
+
 constexpr double floor_half = 0.5;  // unit: m, the floor box spans [-half, half] in x and y
 WallSpec floor_box(double friction_deg) {
   return {"floor", {-floor_half, -floor_half, -0.05}, {floor_half, floor_half, 0}, friction_deg};
@@ -197,6 +164,8 @@ double reach_along_z(const std::string& shape, const Quat& q, double d) {
   const Vec3 axis = q * Vec3::UnitZ();
   return 0.5 * r * std::abs(axis.z()) + r;
 }
+
+}  // namespace
 
 std::vector<CaseSpec> all_cases() {
   std::vector<CaseSpec> cases;
@@ -304,55 +273,45 @@ std::vector<CaseSpec> all_cases() {
   return cases;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"talus' contact-level verification cases (docs/verification.md)"};
-  std::string out = "build/verification/contact_cases.json";
-  app.add_option("--out", out, "the json file to write");
-  CLI11_PARSE(app, argc, argv);
-  json cases = json::array();
-  for (const CaseSpec& c : all_cases()) {
-    const double dt = case_dt(c);
-    json walls = json::array();
-    for (const WallSpec& w : c.walls)
-      walls.push_back({{"name", w.name},
-                       {"lower", vec(w.lower)},
-                       {"upper", vec(w.upper)},
-                       {"young_modulus_pa", wall_modulus},
-                       {"friction_deg", w.friction_deg}});
-    json expected = nullptr;
-    if (c.damped_over_stopped_member > 0) {
-      const double zeta = damping_ratio_for_restitution(c.restitution);
-      expected = {{"talus-member",
-                   clamped_collision(zeta * std::sqrt(c.damped_over_stopped_member)).restitution},
-                  {"talus-body",
-                   clamped_collision(zeta * std::sqrt(c.damped_over_stopped_body)).restitution}};
-    }
-    json bodies;
-    json results = {{"talus-member", run_case(c, DampingMass::member, dt, &bodies)},
-                    {"talus-body", run_case(c, DampingMass::body, dt, nullptr)}};
-    cases.push_back({{"name", c.name},
-                     {"group", c.group},
-                     {"what", c.what},
-                     {"restitution", c.restitution},
-                     {"kt_over_kn", 2.0 / 7.0},
-                     {"gravity_mps2", vec(c.gravity)},
-                     {"grain",
-                      {{"density_kg_m3", grain_density},
-                       {"young_modulus_pa", grain_modulus},
-                       {"friction_deg", c.grain_friction_deg}}},
-                     {"dt_factor", c.dt_factor},
-                     {"dt_s", dt},
-                     {"duration_s", c.duration},
-                     {"sample_times_s", c.sample_times},
-                     {"window_begin_s", c.window_begin},
-                     {"expected_restitution", expected},
-                     {"walls", walls},
-                     {"bodies", bodies},
-                     {"results", results}});
+json case_record(const CaseSpec& c) {
+  const double dt = case_dt(c);
+  json walls = json::array();
+  for (const WallSpec& w : c.walls)
+    walls.push_back({{"name", w.name},
+                     {"lower", vec(w.lower)},
+                     {"upper", vec(w.upper)},
+                     {"young_modulus_pa", wall_modulus},
+                     {"friction_deg", w.friction_deg}});
+  json expected = nullptr;
+  if (c.damped_over_stopped_member > 0) {
+    const double zeta = damping_ratio_for_restitution(c.restitution);
+    expected = {{"talus-member",
+                 clamped_collision(zeta * std::sqrt(c.damped_over_stopped_member)).restitution},
+                {"talus-body",
+                 clamped_collision(zeta * std::sqrt(c.damped_over_stopped_body)).restitution}};
   }
-  std::ofstream(out) << json{{"cases", cases}}.dump(1) << "\n";
-  std::cout << "contact_cases: " << cases.size() << " cases written to " << out << "\n";
-  return 0;
+  json bodies;
+  json results = {{"talus-member", run_case(c, DampingMass::member, dt, &bodies)},
+                  {"talus-body", run_case(c, DampingMass::body, dt, nullptr)}};
+  return {{"name", c.name},
+          {"group", c.group},
+          {"what", c.what},
+          {"restitution", c.restitution},
+          {"kt_over_kn", 2.0 / 7.0},
+          {"gravity_mps2", vec(c.gravity)},
+          {"grain",
+           {{"density_kg_m3", grain_density},
+            {"young_modulus_pa", grain_modulus},
+            {"friction_deg", c.grain_friction_deg}}},
+          {"dt_factor", c.dt_factor},
+          {"dt_s", dt},
+          {"duration_s", c.duration},
+          {"sample_times_s", c.sample_times},
+          {"window_begin_s", c.window_begin},
+          {"expected_restitution", expected},
+          {"walls", walls},
+          {"bodies", bodies},
+          {"results", results}};
 }
+
+}  // namespace talus::verification
