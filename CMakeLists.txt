@@ -65,6 +65,7 @@ add_library(talus_scenario
   src/scenario/scenario_file.cpp
   src/scenario/test_name.cpp
   src/scenario/sample.cpp
+  src/scenario/packing.cpp
   src/scenario/flume.cpp
   src/scenario/stl.cpp)
 target_link_libraries(talus_scenario PUBLIC talus_engine PkgConfig::TOMLPP fmt::fmt nlohmann_json::nlohmann_json)

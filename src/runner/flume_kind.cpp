@@ -10,6 +10,8 @@
 #include "engine/time_step.h"
 #include "runner/output_files.h"
 #include "scenario/flume.h"
+#include "scenario/keys.h"
+#include "scenario/packing.h"
 #include "scenario/sample.h"
 #include "scenario/test_name.h"
 
@@ -122,20 +124,30 @@ class FlumeKind : public ScenarioKind {
 
   std::vector<Phase> phases() const override {
     const double dt_sample = spec_.run.sampling_interval;
-    return {{"settling", std::llround(std::ceil(spec_.settling.max_time / dt_sample)), false},
+    // a packing is settled already: its settling phase holds no interval.
+    const long long settling = spec_.sample.packing.empty()
+                                   ? std::llround(std::ceil(spec_.settling.max_time / dt_sample))
+                                   : 0;
+    return {{"settling", settling, false},
             {"flow", std::llround(spec_.run.flow_time / dt_sample), true}};
   }
 
   nlohmann::json build(World& world, std::ostream* log) override {
     const ClumpTemplate& shape = world.model().shapes[0];
-    const scenario::Sample sample = scenario::build_sample(spec_, shape.bounding_radius);
-    double smallest = sample.grains.front().diameter, mass = 0;
-    for (const scenario::Grain& g : sample.grains) {
-      BodyPose pose;  // at rest
-      pose.position = g.position;
-      pose.orientation = g.orientation;
-      world.add_body(0, g.diameter, pose);
-      smallest = std::min(smallest, g.diameter);
+    double smallest = 1e300, mass = 0;
+    if (spec_.sample.packing.empty()) {
+      const scenario::Sample sample = scenario::build_sample(spec_, shape.bounding_radius);
+      for (const scenario::Grain& g : sample.grains) {
+        BodyPose pose;  // at rest
+        pose.position = g.position;
+        pose.orientation = g.orientation;
+        world.add_body(0, g.diameter, pose);
+        smallest = std::min(smallest, g.diameter);
+      }
+      c_.holding_height = sample.cloud_top + 0.05;
+      c_.fall_time = std::sqrt(2 * sample.cloud_top / std::abs(world.model().gravity.z()));
+    } else {
+      smallest = add_packing(world);
     }
     for (double m : world.state().bodies.mass) mass += m;
     // the time step from the smallest grain actually drawn, against every wall material.
@@ -146,8 +158,6 @@ class FlumeKind : public ScenarioKind {
                          spec_.run.dt_factor, spec_.run.sampling_interval);
     const double eq6_mass = spec_.sample.length * spec_.sample.height * spec_.flume.width *
                             spec_.sample.unit_weight / scenario::standard_gravity;
-    c_.holding_height = sample.cloud_top + 0.05;
-    c_.fall_time = std::sqrt(2 * sample.cloud_top / std::abs(world.model().gravity.z()));
     if (log) {
       *log << fmt::format(
           "talus {}: {} grains ({}), {} spheres; sample mass {:.3f} kg = {:.3f} x V_t gamma_t / g\n"
@@ -168,6 +178,28 @@ class FlumeKind : public ScenarioKind {
              {{"upstream_far_m", window_upstream_far},
               {"upstream_near_m", window_upstream_near},
               {"interval_s", window_interval}}}};
+  }
+
+  // the grains of sample.packing as they lie, moving as they moved; returns the smallest
+  // diameter. each must weigh what the file says under this scenario's grain model.
+  double add_packing(World& world) {
+    const std::string& path = spec_.sample.packing;
+    double smallest = 1e300;
+    for (const scenario::PackedGrain& g : scenario::read_packing(path)) {
+      const Index i = world.add_body(0, g.diameter,
+                                     {g.position, g.orientation, g.velocity, g.angular_velocity});
+      const double mass = world.state().bodies.mass[i];
+      if (std::abs(mass - g.mass) > 1e-9 * g.mass)
+        throw scenario::ScenarioError(
+            fmt::format(
+                "sample.packing = \"{}\": grain {} weighs {:.9g} kg there and {:.9g} kg as a "
+                "{} of grain.unit_weight = {:g} N/m^3: read it with the grain model it "
+                "was made with",
+                path, g.id, g.mass, mass, spec_.grain.shape, spec_.grain.unit_weight),
+            "sample.packing");
+      smallest = std::min(smallest, g.diameter);
+    }
+    return smallest;
   }
 
   std::vector<std::pair<std::string, std::string>> part_files() const override {

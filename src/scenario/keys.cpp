@@ -118,10 +118,16 @@ std::vector<Key> build_keys() {
                         [](S& s) -> std::optional<double>& { return s.sample.gate_position; }),
       text("sample.mass_basis",
            "\"grading\": eq. 6's count of grains drawn from the grading, weighing what they "
-           "weigh (1.11 x V_t gamma_t for 10-20 mm uniform in number); \"eq6\": their sizes "
-           "scaled by one factor so that the sample weighs the count x one D50 sphere = V_t "
-           "gamma_t, as the paper states",
+           "weigh (1.11 x V_t gamma_t for 10-20 mm uniform in number; the readme's ensemble, "
+           "calibration and campaign tables); \"eq6\": their sizes scaled by one factor so "
+           "that the sample weighs the count x one D50 sphere = V_t gamma_t, as the paper "
+           "states (the readme's paper tables, tools/paper-tables.sh)",
            {"grading", "eq6"}, [](S& s) -> std::string& { return s.sample.mass_basis; }),
+      text("sample.packing",
+           "a settled_grains.csv (as a run writes at the end of settling) to start the flow "
+           "from, its grains as they lie, instead of placing and settling a sample; a path "
+           "from the working directory (\"\": place and settle)",
+           {}, [](S& s) -> std::string& { return s.sample.packing; }),
       text("grain.shape", "\"dyad\": two-sphere clump of aspect 3/2; \"sphere\"",
            {"dyad", "sphere"}, [](S& s) -> std::string& { return s.grain.shape; }),
       optional_positive(
@@ -194,6 +200,7 @@ std::vector<Key> build_keys() {
 
 std::string range_text(const Key& key) {
   if (key.kind == KeyKind::text) {
+    if (key.choices.empty()) return "a text";
     std::string out;
     for (const auto& c : key.choices) out += (out.empty() ? "" : " or ") + ("\"" + c + "\"");
     return out;
@@ -294,7 +301,9 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value,
     }
     case KeyKind::text: {
       const auto v = value.as_string();
-      if (!v || std::find(key.choices.begin(), key.choices.end(), v->get()) == key.choices.end())
+      // a text key without choices takes any text (a path).
+      if (!v || (!key.choices.empty() &&
+                 std::find(key.choices.begin(), key.choices.end(), v->get()) == key.choices.end()))
         fail(key, where, show(value));
       *static_cast<std::string*>(field) = v->get();
       break;

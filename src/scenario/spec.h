@@ -56,6 +56,7 @@ struct SampleSpec {
   double unit_weight = 13500;           // sample.unit_weight, N/m^3: gamma_t of eq. 6
   std::optional<double> gate_position;  // sample.gate_position, m (unset: sample.length)
   std::string mass_basis = "grading";   // sample.mass_basis: "grading" or "eq6"
+  std::string packing;  // sample.packing: a settled_grains.csv to start the flow from ("": none)
 };
 
 struct PsdSpec {  // a grading table; empty diameters: uniform in number over [d_min, d_max]

@@ -128,6 +128,71 @@ TEST_F(ReducedFlume, WritesTheSettledSample) {
   }
 }
 
+// sample.packing: a flow started from the settled sample a run wrote holds the same grains, as
+// they lay and moved (its own settled file is the packing: the same numbers, but for the
+// orientations, normalised again as the bodies are added: a few ulps), and sets off as the
+// first run's flow did (its tangential springs start at zero, so not to the byte).
+TEST_F(ReducedFlume, AFlowStartsFromThePackingItWrote) {
+  scenario::ScenarioSpec spec = reduced_flume();
+  spec.sample.packing = (out_ / "settled_grains.csv").string();
+  spec.run.flow_time = 0.05;
+  const fs::path out = fs::temp_directory_path() / "talus-reduced-flume-packing";
+  fs::remove_all(out);
+  RunOptions options;
+  options.out = out;
+  run_scenario(spec, options);
+  std::string header;
+  for (const char* file : {"settled_grains.csv", "settled_spheres.csv"}) {
+    const auto given = read_csv(out_ / file, header);
+    const auto written = read_csv(out / file, header);
+    ASSERT_EQ(written.size(), given.size()) << file;
+    const bool grains = std::string(file) == "settled_grains.csv";
+    for (size_t i = 0; i < given.size(); ++i) {
+      for (size_t c = 0; c < given[i].size(); ++c) {
+        const bool rotated = grains ? (c >= 9 && c <= 12) : c >= 3;  // q; member positions, m
+        if (rotated)
+          EXPECT_NEAR(written[i][c], given[i][c], 1e-14) << file << " row " << i << " col " << c;
+        else
+          EXPECT_EQ(written[i][c], given[i][c]) << file << " row " << i << " col " << c;
+      }
+    }
+  }
+  std::ifstream first_file(out_ / "run.json"), again_file(out / "run.json");
+  const nlohmann::json first = nlohmann::json::parse(first_file),
+                       again = nlohmann::json::parse(again_file);
+  EXPECT_EQ(again["grains"], first["grains"]);
+  EXPECT_EQ(again["sample_mass_kg"], first["sample_mass_kg"]);
+  EXPECT_EQ(again["dt_s"], first["dt_s"]);
+  EXPECT_EQ(again["settling"]["time_s"], 0.0);
+  const auto e_first = read_csv(out_ / "energy.csv", header);
+  const auto e_again = read_csv(out / "energy.csv", header);
+  ASSERT_EQ(e_again.size(), 50u);
+  for (size_t row : {9u, 49u})  // 10 and 50 ms into the flow: the same slump within 2 %
+    EXPECT_NEAR(e_again[row][1], e_first[row][1], 0.02 * e_first[row][1]) << row;
+  fs::remove_all(out);
+}
+
+TEST_F(ReducedFlume, APackingReadUnderAnotherGrainModelIsRefused) {
+  scenario::ScenarioSpec spec = reduced_flume();
+  spec.sample.packing = (out_ / "settled_grains.csv").string();
+  spec.grain.unit_weight = 25000;  // N/m^3, not the 26,500 it was made with
+  RunOptions options;
+  options.out = fs::temp_directory_path() / "talus-reduced-flume-packing-refused";
+  try {
+    run_scenario(spec, options);
+    FAIL() << "a packing of other grains was read";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_EQ(e.key, "sample.packing");
+    EXPECT_NE(std::string(e.what()).find("grain.unit_weight = 25000"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(options.out));  // refused before anything was written
+  spec = reduced_flume();
+  spec.sample.packing = (out_ / "no-such-file.csv").string();
+  EXPECT_THROW(run_scenario(spec, options), scenario::ScenarioError);
+  EXPECT_FALSE(fs::exists(options.out));
+}
+
 TEST_F(ReducedFlume, RecordedSegmentImpulseMatchesTheMomentumBalance) {
   std::string header;
   const auto rows = read_csv(out_ / "wall_forces.csv", header);
