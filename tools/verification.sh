@@ -2,9 +2,10 @@
 # docs/verification.md, talus against yade, end to end: tools/verification.sh [--run] [--install]
 #   the contact-level cases (verification/contact_cases.cpp) run in talus and in yade (seconds);
 #   --run      also makes the flume tests that RESULTS lacks: the sweep of
-#              scenarios/verification-yade.toml in talus (~25 core-min), then yade's run of each
-#              case from its settled sample (verification/yade/flume.py; ~70 core-min for all
-#              eight on the 2-core machine, one core each, two at a time);
+#              scenarios/verification-yade.toml in talus (~25 core-min), talus again from each
+#              case's settled sample (sample.packing: no springs, as yade starts; ~10 core-min),
+#              then yade's run of each case from it (verification/yade/flume.py; ~90 core-min
+#              for all eight on the 2-core machine, one core each, two at a time);
 #   --install  installs yade (debian package) when it is missing; without it a missing yade
 #              leaves its columns empty. the default tests never need yade.
 # then reports every flume run, talus' and yade's alike (`talus report`, the final force over
@@ -47,8 +48,22 @@ fi
 
 if [ "$run" = 1 ]; then
   build/talus sweep scenarios/verification-yade.toml --out "$flume" --jobs 2 --threads 1
+  # talus again from each settled sample, as yade starts: no settling, no springs. the keys are
+  # the sweep file's [set] table and the case's grid point (its folder name).
+  sets=()
+  while read -r line; do sets+=(--set "$line"); done < <(
+    sed -n '/^\[set\]/,/^\[/{s/ *#.*//;s/ *= */=/p}' scenarios/verification-yade.toml | grep =)
+  for case in $(find "$flume/cases" -name settled_grains.csv | sort); do
+    dir=$(dirname "$case")
+    point=$(basename "$(dirname "$dir")")
+    mine=$flume/talus-packing/${dir#"$flume/cases/"}
+    [ -f "$mine/summary.json" ] && continue
+    grid=()
+    for kv in ${point//,/ }; do grid+=(--set "$kv"); done
+    build/talus run scenarios/L44-H15-a40.toml --out "$mine" --force --threads 1 "${sets[@]}" \
+      "${grid[@]}" --set "sample.packing=\"$case\"" >"$mine.log" 2>&1
+  done
   if [ "$have_yade" = 1 ]; then
-    pids=()
     for case in $(find "$flume/cases" -name settled_grains.csv | sort); do
       dir=$(dirname "$case")
       mine=$flume/yade/${dir#"$flume/cases/"}
@@ -61,7 +76,7 @@ if [ "$run" = 1 ]; then
   fi
 fi
 # talus' finished cases (a summary.json) and yade's (run.json comes last).
-for done_file in $(find "$flume/cases" -name summary.json 2>/dev/null | sort) \
+for done_file in $(find "$flume/cases" "$flume/talus-packing" -name summary.json 2>/dev/null | sort) \
                  $(find "$flume/yade" -name run.json 2>/dev/null | sort); do
   build/talus report "$(dirname "$done_file")" --residual-window 0.2 >/dev/null
 done

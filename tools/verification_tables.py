@@ -150,8 +150,9 @@ FLUME_ROWS = [  # (label, unit, curve, field)
 
 
 def flume_cases(flume_dir):
-    """{point: {seed: (talus summary, yade summary or None)}} from a sweep folder and its yade/
-    twin (cases/<point>/seed<N>/ and yade/<point>/seed<N>/)."""
+    """{point: {seed: (talus summary, yade summary or None, talus run.json, summary of talus'
+    flow from the settled sample with no springs or None)}} from a sweep folder and its twins
+    (cases/<point>/seed<N>/, yade/<point>/seed<N>/, talus-packing/<point>/seed<N>/)."""
     cases_dir = os.path.join(flume_dir, "cases")
     out = {}
     if not os.path.isdir(cases_dir):
@@ -163,8 +164,10 @@ def flume_cases(flume_dir):
             if not os.path.exists(mine):
                 continue
             run = load(os.path.join(cases_dir, point, seed, "run.json"))
+            fresh = os.path.join(flume_dir, "talus-packing", point, seed, "summary.json")
             out.setdefault(point, {})[seed] = (load(mine), load(theirs) if os.path.exists(theirs)
-                                               else None, run)
+                                               else None, run,
+                                               load(fresh) if os.path.exists(fresh) else None)
     return out
 
 
@@ -190,22 +193,32 @@ def flume_block(flume_dir):
         names = list(seeds)
         name = point_name(next(iter(seeds.values()))[2])
         header = "| quantity | " + " | ".join(f"talus {n} | yade {n}" for n in names) + \
-            " | talus mean | yade mean | talus − yade | yade spread |"
+            " | talus mean | yade mean | talus − yade | yade spread | talus, no springs, mean | " \
+            "no springs − yade |"
         lines += [f"**{name}** (`{point}`, {len(names)} settled samples):", "",
-                  header, "|---|" + "---:|" * (2 * len(names) + 4)]
+                  header, "|---|" + "---:|" * (2 * len(names) + 6)]
         for label, unit, curve, field in FLUME_ROWS:
             mine = [seeds[n][0]["curves"][curve][field] for n in names]
             theirs = [seeds[n][1]["curves"][curve][field] if seeds[n][1] else None for n in names]
             cells = " | ".join(f"{fmt(a)} | {fmt(b)}" for a, b in zip(mine, theirs))
-            m, y = mean(mine), mean(theirs)
+            # the means over the samples both codes ran (a pair a sample).
+            paired = [n for n in names if seeds[n][1]]
+            m = mean([seeds[n][0]["curves"][curve][field] for n in paired])
+            y = mean([seeds[n][1]["curves"][curve][field] for n in paired])
             known = [v for v in theirs if v is not None]
             spread = max(known) - min(known) if len(known) > 1 else None
             if unit == "s":
                 gap = f"{(m - y) * 1000:+.0f} ms" if y is not None else "–"
             else:
                 gap = diff(m, y)
+            fresh = mean([seeds[n][3]["curves"][curve][field] for n in paired]) \
+                if paired and all(seeds[n][3] for n in paired) else None
+            if unit == "s":
+                fresh_gap = f"{(fresh - y) * 1000:+.0f} ms" if None not in (fresh, y) else "–"
+            else:
+                fresh_gap = diff(fresh, y)
             lines.append(f"| {label} ({unit}) | {cells} | {fmt(m)} | {fmt(y)} | {gap} | "
-                         f"{fmt(spread)} |")
+                         f"{fmt(spread)} | {fmt(fresh)} | {fresh_gap} |")
             if curve == "F_total" and field in ("peak", "residual") and y is not None:
                 within = abs(m - y) <= max(0.1 * abs(y), spread or 0)
                 verdicts.append(f"{name} {label}: talus {fmt(m)}, yade {fmt(y)} "

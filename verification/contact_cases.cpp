@@ -57,6 +57,40 @@ Index shape_index(const std::string& shape) {
   return shape == "sphere" ? 0 : 1;
 }
 
+json body_state(const State& s, Index i) {
+  return {{"x", vec(s.bodies.position[i])},
+          {"v", vec(s.bodies.velocity[i])},
+          {"w", vec(s.bodies.angular_velocity[i])}};
+}
+
+constexpr double floor_half = 0.5;  // unit: m, the floor box spans [-half, half] in x and y
+WallSpec floor_box(double friction_deg) {
+  return {"floor", {-floor_half, -floor_half, -0.05}, {floor_half, floor_half, 0}, friction_deg};
+}
+
+std::string fmt_tag(double eps, double dt_factor) {
+  return fmt::format("eps {:g}, C_dt {:g}", eps, dt_factor);
+}
+std::string fmt_angle(double degrees) {
+  return fmt::format("{:g} deg", degrees);
+}
+
+Quat axis_along(const Vec3& direction) {  // body z onto `direction`
+  return Quat::FromTwoVectors(Vec3::UnitZ(), direction.normalized());
+}
+
+double radians(double degrees) {
+  return degrees * std::numbers::pi / 180;
+}
+
+// the half-height of a body above a floor it rests on or falls onto, along z.
+double reach_along_z(const std::string& shape, const Quat& q, double d) {
+  if (shape == "sphere") return 0.5 * d;
+  const double r = d * std::cbrt(2.0 / 27.0);  // the dyad's member radius (DESIGN 1)
+  const Vec3 axis = q * Vec3::UnitZ();
+  return 0.5 * r * std::abs(axis.z()) + r;
+}
+
 }  // namespace
 
 double case_dt(const CaseSpec& c) {
@@ -69,16 +103,6 @@ double case_dt(const CaseSpec& c) {
                      contact_time_scale(m, m.shapes[shape_index(b.shape)], b.diameter, materials));
   return c.dt_factor * scale;
 }
-
-namespace {
-
-json body_state(const State& s, Index i) {
-  return {{"x", vec(s.bodies.position[i])},
-          {"v", vec(s.bodies.velocity[i])},
-          {"w", vec(s.bodies.angular_velocity[i])}};
-}
-
-}  // namespace
 
 json run_case(const CaseSpec& c, DampingMass mode, double dt, json* bodies_out) {
   World world(case_model(c, mode));
@@ -134,38 +158,6 @@ json run_case(const CaseSpec& c, DampingMass mode, double dt, json* bodies_out) 
     forces.push_back(vec(f / static_cast<double>(std::max(1LL, sums.steps))));
   return {{"samples", samples}, {"wall_force_n", forces}, {"steps", steps}};
 }
-
-namespace {
-
-constexpr double floor_half = 0.5;  // unit: m, the floor box spans [-half, half] in x and y
-WallSpec floor_box(double friction_deg) {
-  return {"floor", {-floor_half, -floor_half, -0.05}, {floor_half, floor_half, 0}, friction_deg};
-}
-
-std::string fmt_tag(double eps, double dt_factor) {
-  return fmt::format("eps {:g}, C_dt {:g}", eps, dt_factor);
-}
-std::string fmt_angle(double degrees) {
-  return fmt::format("{:g} deg", degrees);
-}
-
-Quat axis_along(const Vec3& direction) {  // body z onto `direction`
-  return Quat::FromTwoVectors(Vec3::UnitZ(), direction.normalized());
-}
-
-double radians(double degrees) {
-  return degrees * std::numbers::pi / 180;
-}
-
-// the half-height of a body above a floor it rests on or falls onto, along z.
-double reach_along_z(const std::string& shape, const Quat& q, double d) {
-  if (shape == "sphere") return 0.5 * d;
-  const double r = d * std::cbrt(2.0 / 27.0);  // the dyad's member radius (DESIGN 1)
-  const Vec3 axis = q * Vec3::UnitZ();
-  return 0.5 * r * std::abs(axis.z()) + r;
-}
-
-}  // namespace
 
 std::vector<CaseSpec> all_cases() {
   std::vector<CaseSpec> cases;
