@@ -18,6 +18,10 @@ namespace fs = std::filesystem;
 class CasePlan : public ::testing::Test {
  protected:
   void SetUp() override {
+    // a folder of each test's own: ctest -j runs the tests of this suite at once.
+    dir = fs::temp_directory_path() /
+          (std::string("talus-case-plan-") +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir);
     fs::create_directories(dir);
     std::ofstream(dir / "small.toml") << talus::testing::small_flume_toml() << "seed = 7\n";
@@ -35,7 +39,7 @@ class CasePlan : public ::testing::Test {
     }
     return "no error";
   }
-  const fs::path dir = fs::temp_directory_path() / "talus-case-plan";
+  fs::path dir;
 };
 
 TEST(RangeValues, IncludeTheEndAndPrintShort) {
