@@ -184,7 +184,7 @@ class FlumeKind : public ScenarioKind {
   // diameter. each must weigh what the file says under this scenario's grain model.
   double add_packing(World& world) {
     const std::string& path = spec_.sample.packing;
-    double smallest = 1e300;
+    double smallest = 1e300, top = 0;
     for (const scenario::PackedGrain& g : scenario::read_packing(path)) {
       const Index i = world.add_body(0, g.diameter,
                                      {g.position, g.orientation, g.velocity, g.angular_velocity});
@@ -198,7 +198,10 @@ class FlumeKind : public ScenarioKind {
                 path, g.id, g.mass, mass, spec_.grain.shape, spec_.grain.unit_weight),
             "sample.packing");
       smallest = std::min(smallest, g.diameter);
+      top = std::max(top, g.position.z() + g.diameter);  // a member reaches < D from the centre
     }
+    // the settling phase holds no step, but its walls are set up: above the packing, as ever.
+    c_.holding_height = top + 0.05;
     return smallest;
   }
 
