@@ -68,7 +68,7 @@ add_library(talus_scenario
   src/scenario/packing.cpp
   src/scenario/flume.cpp
   src/scenario/stl.cpp)
-target_link_libraries(talus_scenario PUBLIC talus_engine PkgConfig::TOMLPP fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(talus_scenario PUBLIC talus_engine talus_analysis PkgConfig::TOMLPP fmt::fmt nlohmann_json::nlohmann_json)
 
 # analysis: the paper's data treatment of the recorded curves.
 add_library(talus_analysis
