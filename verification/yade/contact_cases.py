@@ -14,9 +14,13 @@
 #     (yade's own sum would count the lens twice).
 import json
 import math
+import os
 import sys
 
 from yade import utils
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+import talus_bodies  # noqa: E402  (beside this script)
 
 
 if len(sys.argv) < 3:
@@ -36,50 +40,21 @@ def build(case):
     """the case's walls and bodies in a fresh scene; returns (wall ids, body ids)."""
     O.reset()
     grain = case["grain"]
-    en = case["restitution"]
-    ratio = case["kt_over_kn"]
-    material = O.materials.append(ViscElMat(
-        young=grain["young_modulus_pa"], poisson=ratio, density=grain["density_kg_m3"],
-        frictionAngle=math.radians(grain["friction_deg"]), en=en))
-    walls = []
-    for w in case["walls"]:
-        wall_material = O.materials.append(ViscElMat(
-            young=w["young_modulus_pa"], poisson=ratio, density=grain["density_kg_m3"],
-            frictionAngle=math.radians(w["friction_deg"]), en=en))
-        lower, upper = vector(w["lower"]), vector(w["upper"])
-        b = O.bodies.append(utils.box(center=0.5 * (lower + upper), extents=0.5 * (upper - lower),
-                                      fixed=True, material=wall_material))
-        O.bodies[b].state.mass = 1e30
-        walls.append(b)
+    en, ratio, density = case["restitution"], case["kt_over_kn"], grain["density_kg_m3"]
+    grain_material = talus_bodies.material(grain["young_modulus_pa"], ratio, density,
+                                           grain["friction_deg"], en)
+    walls = [talus_bodies.fixed_box(vector(w["lower"]), vector(w["upper"]),
+                                    talus_bodies.material(w["young_modulus_pa"], ratio, density,
+                                                          w["friction_deg"], en))
+             for w in case["walls"]]
     bodies = []
     for body in case["bodies"]:
-        spheres = [utils.sphere(vector(m["x"]), m["radius"], material=material)
+        spheres = [utils.sphere(vector(m["x"]), m["radius"], material=grain_material)
                    for m in body["members"]]
-        if len(spheres) == 1:
-            b = O.bodies.append(spheres[0])
-        else:
-            b, _ = O.bodies.appendClumped(spheres)
-        state = O.bodies[b].state
-        inertia = matrix(body["inertia_flume_kg_m2"])
-        if len(spheres) > 1:
-            # talus' mass and inertia in yade's principal frame of the clump (its ori).
-            rot = state.ori.toRotationMatrix()
-            local = rot.transpose() * inertia * rot
-            state.mass = body["mass_kg"]
-            state.inertia = Vector3(local[0, 0], local[1, 1], local[2, 2])
-        state.vel = vector(body["v"])
-        state.angVel = vector(body["w"])
-        state.angMom = inertia * vector(body["w"])
-        bodies.append(b)
-    O.engines = [
-        ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()], verletDist=0.0005),
-        InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()],
-                        [Ip2_ViscElMat_ViscElMat_ViscElPhys()],
-                        [Law2_ScGeom_ViscElPhys_Basic()]),
-        NewtonIntegrator(damping=0, gravity=vector(case["gravity_mps2"])),
-        PyRunner(command="sum_wall_forces()", iterPeriod=1),
-    ]
+        bodies.append(talus_bodies.add_body(spheres, body["mass_kg"],
+                                            matrix(body["inertia_flume_kg_m2"]),
+                                            vector(body["v"]), vector(body["w"])))
+    O.engines = talus_bodies.engines(vector(case["gravity_mps2"]), 0.0005, "sum_wall_forces()")
     O.dt = case["dt_s"]
     return walls, bodies
 

@@ -23,6 +23,9 @@ import time
 
 from yade import utils
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+import talus_bodies  # noqa: E402  (beside this script)
+
 if len(sys.argv) < 3:
     sys.exit("usage: yade -n -x verification/yade/flume.py TALUS_RUN_DIR OUT_DIR [FLOW_TIME_S]")
 source, out = sys.argv[1], sys.argv[2]
@@ -51,8 +54,7 @@ def wall_young(surface):
 
 
 def material(young_pa, friction_deg):
-    return O.materials.append(ViscElMat(young=young_pa, poisson=ratio, density=density,
-                                        frictionAngle=math.radians(friction_deg), en=en))
+    return talus_bodies.material(young_pa, ratio, density, friction_deg, en)
 
 
 grain_material = material(young, s["grain"]["friction_deg"])
@@ -66,13 +68,9 @@ boxes = {  # name: (surface key, lower corner, upper corner)
 }
 wall_ids = {}
 for name, (surface, lower, upper) in boxes.items():
-    lower, upper = Vector3(*lower), Vector3(*upper)
-    b = O.bodies.append(utils.box(center=0.5 * (lower + upper), extents=0.5 * (upper - lower),
-                                  fixed=True,
-                                  material=material(wall_young(surface),
-                                                    s["walls"][surface]["friction_deg"])))
-    O.bodies[b].state.mass = 1e30
-    wall_ids[name] = b
+    wall_ids[name] = talus_bodies.fixed_box(
+        Vector3(*lower), Vector3(*upper),
+        material(wall_young(surface), s["walls"][surface]["friction_deg"]))
 end_id = wall_ids["end"]
 
 members = {}
@@ -93,21 +91,9 @@ for grain in grains:
     principal = Matrix3(grain["inertia_1_kg_m2"], 0, 0, 0, grain["inertia_2_kg_m2"], 0, 0, 0,
                         grain["inertia_3_kg_m2"])
     inertia = rot * principal * rot.transpose()  # flume frame
-    if len(spheres) == 1:
-        b = O.bodies.append(spheres[0])
-    else:
-        b, _ = O.bodies.appendClumped(spheres)
-    state = O.bodies[b].state
-    if len(spheres) > 1:
-        # talus' mass and inertia in yade's principal frame of the clump.
-        r = state.ori.toRotationMatrix()
-        local = r.transpose() * inertia * r
-        state.mass = grain["mass_kg"]
-        state.inertia = Vector3(local[0, 0], local[1, 1], local[2, 2])
     w = Vector3(grain["omega_x_rad_s"], grain["omega_y_rad_s"], grain["omega_z_rad_s"])
-    state.vel = Vector3(grain["v_x_mps"], grain["v_y_mps"], grain["v_z_mps"])
-    state.angVel = w
-    state.angMom = inertia * w
+    v = Vector3(grain["v_x_mps"], grain["v_y_mps"], grain["v_z_mps"])
+    b = talus_bodies.add_body(spheres, grain["mass_kg"], inertia, v, w)
     bodies.append(b)
 
 dt = run["dt_s"]
@@ -148,14 +134,8 @@ def sample():
         records["steps"] = 0
 
 
-O.engines = [
-    ForceResetter(),
-    InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()], verletDist=0.5 * s["run"]["skin"]),
-    InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()],
-                    [Ip2_ViscElMat_ViscElMat_ViscElPhys()], [Law2_ScGeom_ViscElPhys_Basic()]),
-    NewtonIntegrator(damping=0, gravity=(g * math.sin(alpha), 0, -g * math.cos(alpha))),
-    PyRunner(command="sample()", iterPeriod=1, initRun=True),
-]
+O.engines = talus_bodies.engines(Vector3(g * math.sin(alpha), 0, -g * math.cos(alpha)),
+                                 0.5 * s["run"]["skin"], "sample()")
 O.dt = dt
 steps = int(round(flow_time / interval)) * steps_per_interval
 print("yade flume: %d grains, %d spheres, dt %.6e s, %d steps (%g s of flow), %d threads"
