@@ -42,6 +42,7 @@ Model case_model(const CaseSpec& c, DampingMass mode) {
   m.grain = {grain_density, grain_modulus, c.grain_friction_deg};
   m.contact.restitution = c.restitution;
   m.contact.damping_mass = mode;
+  m.contact.dashpot = c.dashpot;
   m.shapes = {sphere_template(), dyad_template()};
   return m;
 }

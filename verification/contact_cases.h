@@ -37,6 +37,8 @@ struct CaseSpec {
   std::vector<WallSpec> walls;
   std::vector<BodySpec> bodies;
   double dt_factor = 0.1;
+  // continuous: the law yade's ViscElMat runs, so that the two codes' records compare one law.
+  DashpotStep dashpot = DashpotStep::continuous;
   double duration = 0;               // unit: s
   std::vector<double> sample_times;  // unit: s, when the bodies' states are recorded
   double window_begin = 0;           // unit: s, the wall forces are means from here to the end

@@ -13,6 +13,7 @@ struct ContactParams {
   double tangential_stiffness;  // unit: N/m, k_t
   double normal_damping;        // unit: kg/s, gamma_n = 2 zeta sqrt(k_n m_eff)
   double friction;              // tan(phi)
+  bool weighted_entry = false;  // the dashpot weighted on a touch's first step (dashpot_weight)
 };
 
 struct ContactGeometry {
@@ -38,6 +39,16 @@ inline ContactParams contact_params(double k_a, double k_b, double effective_mas
   return {kn, tangential_ratio * kn, 2 * damping_ratio * std::sqrt(kn * effective_mass), friction};
 }
 
+// the dashpot's weight in the force that kicks the bodies over the step centred on it. a touch
+// that began within the last step (the surfaces closed by more than the overlap in it, at the
+// half-step velocity) had its dashpot over overlap / closing + 1/2 of that window, not all of
+// it; unweighted, the rebound depends on where within a step a touch falls (eps 0.1 at
+// C_dt 0.1: -21 % to +3 %). 1 for a touch older than a step. the divisor is never below the
+// overlap (> 0), so the lane that selects 1 divides by no zero.
+inline double dashpot_weight(double overlap, double closing) {
+  return closing > overlap ? overlap / std::max(closing, overlap) + 0.5 : 1.0;
+}
+
 // the law over components, writing the force and the updated spring in place: the kernels
 // call this one. no branches, only selects, so that it runs inside a vectorised loop over
 // pairs; a lane that takes the other side of a select computes both.
@@ -48,7 +59,8 @@ inline void contact_force_in_place(const double n[3], double overlap, const doub
   const double vn = u[0] * nx + u[1] * ny + u[2] * nz;
   const double tx = u[0] - vn * nx, ty = u[1] - vn * ny, tz = u[2] - vn * nz;
   // no attraction: the dashpot may not pull the bodies together.
-  const double fn = std::max(0.0, p.normal_stiffness * overlap - p.normal_damping * vn);
+  const double weight = p.weighted_entry ? dashpot_weight(overlap, -vn * dt) : 1.0;
+  const double fn = std::max(0.0, p.normal_stiffness * overlap - p.normal_damping * vn * weight);
   // rotate the spring into the current tangent plane, keeping its magnitude (a fresh touch
   // has none to rotate).
   double sx = spring[0], sy = spring[1], sz = spring[2];

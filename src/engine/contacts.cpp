@@ -12,9 +12,16 @@
 
 namespace talus {
 
-LawConstants law_constants(const Model& model) {
-  return {damping_ratio_for_restitution(model.contact.restitution), model.contact.tangential_ratio,
-          std::tan(model.grain.friction_deg * std::numbers::pi / 180), model.grain.young_modulus};
+LawConstants law_constants(const Model& model, double dt) {
+  const double eps = model.contact.restitution;
+  const bool stepped = model.contact.dashpot == DashpotStep::stepped;
+  return {damping_ratio_for_restitution(eps),
+          model.contact.tangential_ratio,
+          std::tan(model.grain.friction_deg * std::numbers::pi / 180),
+          model.grain.young_modulus,
+          damping_table(eps, stepped),
+          stepped,
+          dt};
 }
 
 namespace contact_detail {

@@ -13,6 +13,8 @@
 #include <cstring>
 #include <type_traits>
 
+#include "engine/restitution.h"
+
 namespace talus {
 
 // per-run constants of the law, derived once from the model (law_constants, contacts.h).
@@ -21,6 +23,12 @@ struct LawConstants {
   double tangential_ratio;  // k_t / k_n
   double grain_friction;    // tan(phi_grain)
   double grain_modulus;     // unit: Pa
+  // a pair's zeta by h = omega0 dt (restitution.h): the stepped collision's, or the clamped
+  // one's at every h; and whether the dashpot is weighted on a touch's first step. both
+  // "stepped" under contact.dashpot = "stepped" (model.h).
+  DampingTable damping;
+  bool weighted_entry = false;
+  double dt = 0;  // unit: s, the run's step (the world's), for h; 0 before it is set
 };
 
 template <class L>

@@ -20,6 +20,14 @@ struct GrainMaterial {
   double friction_deg = 30;    // unit: degree; grain-grain coulomb angle (paper silent)
 };
 
+// how the dashpot is set for the step (restitution.h): the rebound the scheme gives, or the
+// continuous law's, whose stepped rebound falls short of epsilon by o(omega0 dt).
+enum class DashpotStep {
+  stepped,     // zeta solved for the stepped collision at the pair's h, the entry step weighted:
+               // the head-on rebound is epsilon on average over where a touch falls in a step
+  continuous,  // zeta of the clamped collision, no weight (yade's ViscElMat; talus before)
+};
+
 // the contact law the kernels run (law.h); the world dispatches on it once a step.
 enum class ContactLawKind {
   visco_elastic,  // viscoelastic_law.h: linear spring, dashpot from the restitution, coulomb
@@ -29,6 +37,7 @@ struct ContactSettings {
   double restitution = 0.3;             // normal, of the clamped head-on collision
   double tangential_ratio = 2.0 / 7.0;  // k_t / k_n
   DampingMass damping_mass = DampingMass::body;
+  DashpotStep dashpot = DashpotStep::stepped;
   ContactLawKind law = ContactLawKind::visco_elastic;
 };
 

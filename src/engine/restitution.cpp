@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/contact_law.h"
+
 namespace talus {
 
 // overlap x(t) of x'' + 2 zeta x' + x = 0, x(0) = 0, x'(0) = 1; the force is proportional to
@@ -49,6 +51,58 @@ double damping_ratio_for_restitution(double restitution) {
     (clamped_collision(mid).restitution > restitution ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+// in units of omega0 and the approach speed: x the overlap, u its rate (closing > 0), the force
+// per unit m_eff omega0^2 is max(0, x + 2 zeta u w) as contact_force_in_place has it.
+double stepped_restitution(double zeta, double h, double phase) {
+  double x = -phase * h, u = 1, a = 0;
+  bool touched = false;
+  for (long n = 0; n < 1000000; ++n) {
+    const double half = u + 0.5 * h * a;  // the first kick
+    x += h * half;                        // the drift
+    a = 0;
+    if (x > 0) {
+      touched = true;
+      const double weight = dashpot_weight(x, half * h);
+      a = -std::max(0.0, x + 2 * zeta * half * weight);
+    }
+    u = half + 0.5 * h * a;  // the second kick
+    // apart, or the clamp holding while the surfaces separate: nothing pulls them back.
+    if (touched && a == 0 && u < 0) return -u;
+  }
+  return std::nan("");
+}
+
+double stepped_restitution(double zeta, double h) {
+  constexpr int phases = 16;
+  double sum = 0;
+  for (int i = 0; i < phases; ++i) sum += stepped_restitution(zeta, h, (i + 0.5) / phases);
+  return sum / phases;
+}
+
+double stepped_damping_ratio(double restitution, double h) {
+  const double continuous = damping_ratio_for_restitution(restitution);
+  if (h == 0 || restitution == 1) return continuous;
+  // the half-step dashpot damps more than the continuous one, so the root lies below the
+  // clamped collision's ratio; far above it the explicit step turns unstable (2 zeta h ~ 1 at
+  // eps 0.1, h 0.2: rebounds of 30 and more), so the bracket never grows far past it.
+  double lo = 0, hi = continuous;
+  while (stepped_restitution(hi, h) > restitution && hi < 1.5 * continuous) hi *= 1.05;
+  for (int i = 0; i < 60 && hi - lo > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (stepped_restitution(mid, h) > restitution ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+DampingTable damping_table(double restitution, bool stepped) {
+  DampingTable table;
+  const double continuous = damping_ratio_for_restitution(restitution);
+  for (int i = 0; i < DampingTable::nodes; ++i)
+    table.ratio[i] =
+        stepped ? stepped_damping_ratio(restitution, i * DampingTable::h_step) : continuous;
+  return table;
 }
 
 }  // namespace talus

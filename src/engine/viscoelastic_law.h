@@ -12,10 +12,12 @@ struct ViscoElasticLaw {
     double normal_damping;    // unit: kg/s, gamma_n
   };
 
-  // a sqrt and divisions: once a pair at each build, not each step.
+  // sqrts and divisions: once a pair at each build, not each step. the damping ratio is the
+  // table's at the pair's own h = dt sqrt(k_n / m_eff): a bigger grain has a smaller h.
   static Pair pair(double k_a, double k_b, double effective_mass, const LawConstants& law) {
+    const double h = law.dt * std::sqrt(series_stiffness(k_a, k_b) / effective_mass);
     const ContactParams c =
-        contact_params(k_a, k_b, effective_mass, law.damping_ratio, law.tangential_ratio, 0);
+        contact_params(k_a, k_b, effective_mass, law.damping.at(h), law.tangential_ratio, 0);
     return {c.normal_stiffness, c.normal_damping};
   }
 
@@ -23,7 +25,8 @@ struct ViscoElasticLaw {
                     const LawConstants& law, double friction, double dt, double spring[3],
                     double force[3]) {
     const double kn = pair.normal_stiffness;
-    const ContactParams params{kn, law.tangential_ratio * kn, pair.normal_damping, friction};
+    const ContactParams params{kn, law.tangential_ratio * kn, pair.normal_damping, friction,
+                               law.weighted_entry};
     contact_force_in_place(n, overlap, u, params, dt, spring, force);
   }
 };

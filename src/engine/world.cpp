@@ -36,6 +36,7 @@ void append(std::vector<T>& v, const T& x) {
 }  // namespace
 
 World::World(Model model) : model_(std::move(model)), law_(law_constants(model_)) {
+  law_.dt = dt_;
   sensors_.configure(0, {});
 }
 
@@ -128,10 +129,11 @@ void World::compute_forces_with() {
     reorder_bodies(state_, spatial_order(state_, model_));
     state_.sorted_at_step = state_.step;
   }
-  if (refresh) {
+  if (refresh || pair_constants_stale_) {
     StageTimer timer(stage_seconds_, Stage::neighbours);
-    refresh_neighbours(state_, model_);
+    if (refresh) refresh_neighbours(state_, model_);
     set_pair_constants<Law>(state_, law_);
+    pair_constants_stale_ = false;
   }
   {
     StageTimer timer(stage_seconds_, Stage::contacts);

@@ -35,7 +35,12 @@ class World {
   // the order of walls that stay, so springs carry over. throws std::invalid_argument for a
   // flat box.
   void set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors = {});
-  void set_time_step(double dt) { dt_ = dt; }
+  // the pairs' damping follows dt (restitution.h): their constants are set again at the next step.
+  void set_time_step(double dt) {
+    dt_ = dt;
+    law_.dt = dt;
+    pair_constants_stale_ = true;
+  }
   void set_numerical_damping(double damping) { numerical_damping_ = damping; }
 
   void step();
@@ -63,6 +68,7 @@ class World {
   double dt_ = 1e-6;
   double numerical_damping_ = 0;
   bool forces_current_ = false;
+  bool pair_constants_stale_ = true;
   std::array<double, stage_names.size()> stage_seconds_{};
   void compute_forces();
   template <class Law>

@@ -117,6 +117,8 @@ Model flume_model(const ScenarioSpec& s) {
   m.contact.tangential_ratio = s.contact.kt_over_kn;
   m.contact.damping_mass =
       s.contact.damping_mass == "member" ? DampingMass::member : DampingMass::body;
+  m.contact.dashpot =
+      s.contact.dashpot == "continuous" ? DashpotStep::continuous : DashpotStep::stepped;
   m.shapes = {s.grain.shape == "sphere" ? sphere_template() : dyad_template()};
   m.skin = s.run.skin;
   m.sort_interval = s.run.sort_interval;

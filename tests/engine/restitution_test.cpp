@@ -43,4 +43,44 @@ TEST(Restitution, RejectsOutOfRange) {
   EXPECT_DOUBLE_EQ(damping_ratio_for_restitution(1), 0);
 }
 
+TEST(SteppedRestitution, TendsToTheClampedCollisionAsTheStepShrinks) {
+  // the stepped collision's error is first order in h = omega0 dt: 2.3 % at eps 0.3, h 0.1.
+  for (double eps : {0.1, 0.3, 0.9}) {
+    const double zeta = damping_ratio_for_restitution(eps);
+    EXPECT_NEAR(stepped_restitution(zeta, 1e-3), eps, 2e-3 * eps) << eps;
+    EXPECT_LT(stepped_restitution(zeta, 0.1), eps) << eps;  // the half-step velocity lags
+  }
+}
+
+TEST(SteppedRestitution, TheSolvedRatioReboundsAtEpsilonOnAverageAndNearItAtEveryPhase) {
+  // measured spread over 32 phases with the entry weight: +-0.15 % of eps at h 0.1, -0.6 to
+  // +0.7 % at h 0.2 (eps 0.3); without the weight it is -21 % to +3 % at eps 0.1, h 0.1.
+  for (double eps : {0.1, 0.3, 0.5, 0.9}) {
+    for (double h : {0.05, 0.1, 0.2}) {
+      const double zeta = stepped_damping_ratio(eps, h);
+      EXPECT_NEAR(stepped_restitution(zeta, h), eps, 1e-9) << eps << " " << h;
+      EXPECT_LT(zeta, damping_ratio_for_restitution(eps)) << eps << " " << h;
+      for (int i = 0; i < 32; ++i) {
+        const double phase = (i + 0.25) / 32;
+        EXPECT_NEAR(stepped_restitution(zeta, h, phase), eps, (h < 0.15 ? 0.003 : 0.02) * eps)
+            << eps << " " << h << " " << phase;
+      }
+    }
+  }
+}
+
+TEST(SteppedRestitution, TheTableInterpolatesTheSolvedRatio) {
+  const DampingTable stepped = damping_table(0.3, true);
+  for (double h : {0.0137, 0.137, 0.3}) {
+    EXPECT_NEAR(stepped.at(h), stepped_damping_ratio(0.3, h), 5e-4 * stepped.at(h)) << h;
+  }
+  EXPECT_EQ(stepped.at(0), damping_ratio_for_restitution(0.3));
+  EXPECT_EQ(stepped.at(5.0), stepped.at(DampingTable::h_top));  // held above the top node
+  // the continuous table is the clamped collision's ratio to the last bit at any h: a run
+  // under contact.dashpot = "continuous" is the law before the stepped dashpot.
+  const DampingTable continuous = damping_table(0.3, false);
+  for (double h : {0.0, 0.0137, 0.137, 0.9})
+    EXPECT_EQ(continuous.at(h), damping_ratio_for_restitution(0.3)) << h;
+}
+
 }  // namespace talus

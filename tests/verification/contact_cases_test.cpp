@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -89,6 +90,63 @@ TEST(ContactCases, ARowOnAFrictionlessBaseLoadsTheEndWallWithItsWholeDownslopeWe
     return;
   }
   FAIL() << "no frictionless static case";
+}
+
+// the head-on case c at another step, its bodies moved back along their approach by `shift`
+// of a step's closing, so that the touch falls at another phase of a step.
+CaseSpec at_step(CaseSpec c, double dt_factor, double eps, double shift) {
+  c.dt_factor = dt_factor;
+  c.restitution = eps;
+  c.dashpot = DashpotStep::stepped;
+  const double dt = case_dt(c);
+  for (BodySpec& b : c.bodies) b.position -= shift * dt * b.velocity;
+  return c;
+}
+
+TEST(ContactCases, HeadOnImpactsReboundAtEpsilonAtEveryStepUpToTheDefault) {
+  // the stepped dashpot (restitution.h): sphere-sphere, sphere-wall and a dyad axis-first,
+  // body mode, at C_dt 0.05-0.3, each the mean over four touch phases within 1 % of eps
+  // (measured: 0.69 % at worst), each phase within 1.5 %, but at eps 0.1 and C_dt 0.3 within
+  // 7 % (measured 6.1 %: the phase spread grows as h^2). "continuous" at C_dt 0.1 falls 4.7 %
+  // short at eps 0.3 and 15 % at eps 0.1 (the plain half-step dashpot).
+  int checked = 0;
+  for (const CaseSpec& c : all_cases()) {
+    if (c.group != "head-on" || c.dt_factor != 0.1 || c.restitution != 0.3 ||
+        c.name.find("side-first") != std::string::npos)
+      continue;
+    for (double eps : {0.1, 0.3, 0.5, 0.9}) {
+      for (double factor : {0.05, 0.1, 0.2, 0.3}) {
+        double sum = 0;
+        for (double shift : {0.0, 0.25, 0.5, 0.75}) {
+          const CaseSpec moved = at_step(c, factor, eps, shift);
+          const double e = rebound(moved, run_case(moved, DampingMass::body, case_dt(moved)));
+          const double phase_tolerance = eps < 0.2 && factor > 0.25 ? 0.07 : 0.015;
+          EXPECT_NEAR(e, eps, phase_tolerance * eps)
+              << c.name << " eps " << eps << " C_dt " << factor << " shift " << shift;
+          sum += e;
+        }
+        EXPECT_NEAR(sum / 4, eps, 0.01 * eps) << c.name << " eps " << eps << " C_dt " << factor;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 48);  // 3 impacts x 4 epsilons x 4 steps
+}
+
+TEST(ContactCases, TheContinuousDashpotFallsShortAtTheOldDefaultStep) {
+  for (const CaseSpec& c : all_cases()) {
+    if (c.name != "sphere-wall head-on eps 0.1, C_dt 0.1") continue;
+    CaseSpec stepped_case = c, plain = c;
+    stepped_case.dashpot = DashpotStep::stepped;
+    plain.dashpot = DashpotStep::continuous;
+    const double stepped =
+        rebound(stepped_case, run_case(stepped_case, DampingMass::body, case_dt(stepped_case)));
+    const double continuous = rebound(plain, run_case(plain, DampingMass::body, case_dt(plain)));
+    EXPECT_NEAR(stepped, 0.1, 0.001);
+    EXPECT_NEAR(continuous, 0.0925, 0.002);  // measured 0.0925 (7.5 % short) before
+    return;
+  }
+  FAIL() << "no sphere-wall case at eps 0.1";
 }
 
 }  // namespace
