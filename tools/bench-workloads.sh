@@ -37,7 +37,7 @@
 #   --jobs N             build jobs (all cores)
 # bench/results.csv: date,commit,machine,workload,code,threads,spheres,steps,dt_s,wall_s,
 # ns_per_sphere_step (commit gets "-dirty" when tracked files differ from it).
-# after the tables it prints issue 4's targets against this run's figures, met or not (linear
+# after the tables it prints issue 13's targets against this run's figures, met or not (linear
 # in N is read as: the cost per sphere-step at the largest size within 20 % of the smallest).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -404,17 +404,28 @@ target() {  # text measured-figure verdict-expression (awk, on x)
     "$(awk -v x="$2" "BEGIN{print ($3) ? \"met\" : \"not met\"}")"
 }
 echo
-echo "targets (the full paper test, <= 3 min on 2 threads, is timed by tools/run-paper-test.sh):"
+echo "targets of issue 13 (the full test from the last tools/run-paper-test.sh --threads 2;"
+echo "with one core busy, 2 threads against 1: bench/under-load.sh):"
 f1="$(ns_of flow-L44-H15-a40 talus 1)"; f2="$(ns_of flow-L44-H15-a40 talus 2)"
 b1="$(ns_of box talus 1)"; l1="$(ns_of box lammps 1)"; y1="$(ns_of box yade 1)"
+b2="$(ns_of box talus 2)"; l2="$(ns_of box lammps 2)"
 ratio() {  # a / b, or empty when either is missing
   if [ -n "$1" ] && [ -n "$2" ]; then awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a / b}'; fi
   return 0
 }
-target "flow, ns per sphere-step, 1 thread (<= 20)" "$f1" "x <= 20"
-target "flow, speed-up on 2 threads (>= 1.8)" "$(ratio "$f1" "$f2")" "x >= 1.8"
-target "box, LAMMPS / talus, 1 thread (>= 2)" "$(ratio "$l1" "$b1")" "x >= 2"
-target "box, YADE / talus, 1 thread (>= 100)" "$(ratio "$y1" "$b1")" "x >= 100"
+full=results/L44-H15-a40/timing.json
+if [ -f "$full" ]; then
+  read -r full_threads full_s < <(/usr/bin/python3 -c "import json, sys
+t = json.load(open(sys.argv[1])); print(t['threads'], round(t['wall_seconds']['total']))" "$full")
+  target "full paper test, wall s on $full_threads threads (<= 180; stretch 120)" "$full_s" \
+    "x <= 180"
+fi
+target "box, LAMMPS / talus per sphere-step at one dt, 1 thread (>= 2)" "$(ratio "$l1" "$b1")" \
+  "x >= 2"
+target "box, LAMMPS / talus, 2 threads against 2 ranks (>= 2)" "$(ratio "$l2" "$b2")" "x >= 2"
+target "flow, speed-up on 2 threads (>= 1.7)" "$(ratio "$f1" "$f2")" "x >= 1.7"
+yade_ratio="$(ratio "$y1" "$b1")"
+[ -z "$yade_ratio" ] || printf "  %-56s %10s  (no target)\n" "box, YADE / talus, 1 thread" "$yade_ratio"
 if [ ${#scaling[@]} -gt 1 ]; then
   read -r n0 ns0 rss0 <<< "${scaling[0]}"
   read -r nl nsl rssl <<< "${scaling[${#scaling[@]}-1]}"

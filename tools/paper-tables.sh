@@ -21,7 +21,9 @@ lanes=${TALUS_LANES:-2}  # runs at once, one core each
 make_run() {  # folder, then the talus command that makes it (in the background)
   local folder=$1
   shift
-  if [ -f "$folder/summary.json" ] && grep -q '"mass_basis": *"eq6"' "$folder/run.json"; then
+  # a folder is reused only when made with this weight and the stepped dashpot (2026-12-15).
+  if [ -f "$folder/summary.json" ] && grep -q '"mass_basis": *"eq6"' "$folder/run.json" &&
+    grep -q '"dashpot": *"stepped"' "$folder/run.json"; then
     return
   fi
   if [ "$run" = 0 ]; then echo "paper-tables: $folder missing (make it with --run)"; return; fi

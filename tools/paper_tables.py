@@ -38,8 +38,11 @@ def run_facts(folder):
     basis = run["scenario"]["sample"].get("mass_basis", "grading")
     weight = ("the paper's weight V_t γ_t" if basis == "eq6"
               else f"{run.get('sample_mass_over_eq6', float('nan')):.2f} × V_t γ_t")
+    contact = run["scenario"]["contact"]
+    dashpot = contact.get("dashpot", "continuous")  # runs before the key had the continuous one
     return (f"{run['grains']} grains, {run['sample_mass_kg']:.2f} kg = {weight}, "
-            f"{run['scenario']['contact']['damping_mass']} damping mass, "
+            f"{contact['damping_mass']} damping mass, {dashpot} dashpot at "
+            f"C_dt {run['scenario']['run']['dt_factor']:g}, "
             f"{flow_time:g} s of flow, smoothed with {how}")
 
 
