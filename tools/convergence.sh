@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # the time-step convergence study (docs/convergence.md): tools/convergence.sh [--run] [RESULTS]
 #   --run   first make the runs RESULTS (default results/convergence) lacks, one core each, two
-#           at a time (TALUS_LANES); about 65 min on the 2-core machine.
+#           at a time (TALUS_LANES); about 2 h on the 2-core machine.
 # L44-H15-a40 (eq. 6 weight, 2.5 s of flow as the paper tables' L44-H20-a40: the residual is
 # the mean over 2.0-2.5 s) at run.dt_factor 0.05 ... 0.4, all from one settled packing (seed
-# 1's), against the spread of 3 seeds at the default 0.1; then the table and the figure.
+# 1's), against the spread of 3 seeds at 0.1; the same 3 seeds at 0.2, 0.3 and 0.4; all with
+# the stepped dashpot; then the tables and the figure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 run=0
@@ -14,7 +15,7 @@ export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
 talus=build/talus
 [ -x "$talus" ] || tools/build.sh
 common=(run scenarios/L44-H15-a40.toml --threads 1 --force --set sample.mass_basis=eq6
-  --set run.flow_time=2.5)
+  --set run.flow_time=2.5 --set contact.dashpot=stepped)
 factors=(0.05 0.1 0.2 0.3 0.4)
 lanes=${TALUS_LANES:-2}
 make_run() {  # folder, then the talus arguments (in the background)
@@ -40,6 +41,13 @@ make_run "$results/dt-0.05" --set sample.packing="$packing" --set run.dt_factor=
 make_run "$results/seed-3" --set run.seed=3
 for f in "${factors[@]:1}"; do
   make_run "$results/dt-$f" --set sample.packing="$packing" --set run.dt_factor="$f"
+done
+# the same three seeds, settled and flowing, at the larger factors: the means of the seeds set
+# against the default's, where one packing's runs differ by the chaos of one realisation.
+for f in 0.2 0.3 0.4; do
+  for seed in 1 2 3; do
+    make_run "$results/dt-$f-seed-$seed" --set run.seed="$seed" --set run.dt_factor="$f"
+  done
 done
 wait
 "$TALUS_PYTHON" tools/convergence_tables.py "$results" --doc docs/convergence.md \

@@ -26,7 +26,8 @@ METRICS = [
     ("residual", "residual", "N/m", 1, lambda s: s["curves"]["F_total"]["residual"]),
     ("first_load", "first load", "ms", 1e3,
      lambda s: s["curves"]["F_total"]["first_load_time_s"]),
-    ("thickness", "flow thickness", "mm", 1e3, lambda s: s["flow_state"]["thickness_m"]),
+    ("thickness", "flow thickness", "mm", 1e3,
+     lambda s: s["flow_state"]["pooled"]["thickness_m"]),
 ]
 
 
@@ -50,12 +51,92 @@ def facts(folder):
     return row
 
 
-def runs(results, prefix):
+def runs(results, pattern):
+    """folder name -> facts, for the folders whose name matches pattern (its group 1: the key)."""
     out = {}
-    for folder in sorted(glob.glob(os.path.join(results, prefix + "*"))):
-        if os.path.isdir(folder) and os.path.exists(os.path.join(folder, "summary.json")):
-            out[os.path.basename(folder)[len(prefix):]] = facts(folder)
+    for folder in sorted(glob.glob(os.path.join(results, "*"))):
+        m = re.fullmatch(pattern, os.path.basename(folder))
+        if m and os.path.exists(os.path.join(folder, "summary.json")):
+            out[m.group(1)] = facts(folder)
     return out
+
+
+# student's t, two-sided 95 %, by whole degrees of freedom (welch's are rounded down: wider).
+T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
+
+
+def welch(xs, ys):
+    """difference of means mean(xs) - mean(ys) and its welch 95 % interval."""
+    mx, my = statistics.fmean(xs), statistics.fmean(ys)
+    vx, vy = statistics.variance(xs) / len(xs), statistics.variance(ys) / len(ys)
+    d = mx - my
+    if vx + vy == 0:
+        return d, d, d
+    df = (vx + vy) ** 2 / (vx ** 2 / (len(xs) - 1) + vy ** 2 / (len(ys) - 1))
+    t = T975[min(len(T975), max(1, int(df))) - 1] if df < 11 else 1.96 + 2.5 / df
+    half = t * (vx + vy) ** 0.5
+    return d, d - half, d + half
+
+
+def within(a, b, spread):
+    return all(abs(a[k] - b[k]) < spread[k] for k, *_ in METRICS)
+
+
+def packing_table(factors, finest, spread):
+    order = sorted(factors, key=float)
+    lines = ["| C_dt | dt (µs) | flow steps | " + " | ".join(
+        f"{label} ({unit})" for _, label, unit, *_ in METRICS) +
+        " | every metric within the spread |", "|" + " --- |" * (4 + len(METRICS))]
+    for f in order:
+        r = factors[f]
+        cells = [f"{r[k]:.4g}" + ("" if f == order[0] else f" ({r[k] - finest[k]:+.3g})")
+                 for k, *_ in METRICS]
+        verdict = "reference" if f == order[0] else ("yes" if within(r, finest, spread) else "no")
+        lines.append(f"| {f} | {r['dt_us']:.3g} | {r['steps']:,} | " + " | ".join(cells) +
+                     f" | {verdict} |")
+    return lines
+
+
+def seeds_table(groups, spread):
+    """groups: C_dt -> {seed: facts}; the means against the 0.1 seeds' mean."""
+    base = groups["0.1"]
+    mean = {f: {k: statistics.fmean(r[k] for r in g.values()) for k, *_ in METRICS}
+            for f, g in groups.items()}
+    lines = ["| C_dt | seeds | " + " | ".join(
+        f"{label} ({unit}): mean ± s.d." for _, label, unit, *_ in METRICS) +
+        " | every mean within the 0.1 seeds' s.d. of theirs |",
+        "|" + " --- |" * (3 + len(METRICS))]
+    for f in sorted(groups, key=float):
+        g = groups[f]
+        cells = []
+        for k, *_ in METRICS:
+            sd = statistics.stdev(r[k] for r in g.values()) if len(g) > 1 else float("nan")
+            d = "" if f == "0.1" else f" ({mean[f][k] - mean['0.1'][k]:+.3g})"
+            cells.append(f"{mean[f][k]:.4g} ± {sd:.2g}{d}")
+        verdict = ("reference" if f == "0.1" else
+                   "yes" if within(mean[f], mean["0.1"], spread) and len(g) == len(base) else "no")
+        lines.append(f"| {f} | {', '.join(sorted(g))} | " + " | ".join(cells) + f" | {verdict} |")
+    lines += ["", "Each mean minus the 0.1 seeds' mean, with welch's 95 % interval (an interval that "
+              "holds 0: the seeds cannot tell the step from 0.1's):", "",
+              "| C_dt | " + " | ".join(f"{label} ({unit})" for _, label, unit, *_ in METRICS) + " |",
+              "|" + " --- |" * (1 + len(METRICS))]
+    for f in sorted(groups, key=float):
+        if f == "0.1" or len(groups[f]) < 2:
+            continue
+        cells = []
+        for k, *_ in METRICS:
+            d, lo, hi = welch([r[k] for r in groups[f].values()], [r[k] for r in base.values()])
+            cells.append(f"{d:+.3g} ({lo:+.3g} to {hi:+.3g})" + ("" if lo <= 0 <= hi else " ≠ 0"))
+        lines.append(f"| {f} | " + " | ".join(cells) + " |")
+    largest = "0.1"
+    for f in sorted(groups, key=float):
+        if float(f) <= 0.1:
+            continue
+        if len(groups[f]) == len(base) and within(mean[f], mean["0.1"], spread):
+            largest = f
+        else:
+            break
+    return lines, mean, largest
 
 
 def main():
@@ -64,71 +145,71 @@ def main():
     ap.add_argument("--doc", required=True)
     ap.add_argument("--figure")
     a = ap.parse_args()
-    factors = runs(a.results, "dt-")
-    seeds = runs(a.results, "seed-")
-    order = sorted(factors, key=float)
-    lines = []
-    if not order or len(seeds) < 2:
+    factors = runs(a.results, r"dt-([0-9.]+)")
+    groups = {"0.1": runs(a.results, r"seed-([0-9]+)")}
+    for f in ["0.2", "0.3", "0.4"]:
+        g = runs(a.results, rf"dt-{re.escape(f)}-seed-([0-9]+)")
+        if g:
+            groups[f] = g
+    if not factors or len(groups["0.1"]) < 2:
         raise SystemExit(f"convergence: too few runs in {a.results} "
-                         f"(factors {order}, seeds {sorted(seeds)})")
+                         f"(factors {sorted(factors)}, seeds {sorted(groups['0.1'])})")
+    order = sorted(factors, key=float)
     finest = factors[order[0]]
-    spread = {k: statistics.stdev(s[k] for s in seeds.values()) for k, *_ in METRICS}
-    mean = {k: statistics.fmean(s[k] for s in seeds.values()) for k, *_ in METRICS}
-    head = "| C_dt | dt (µs) | flow steps | " + " | ".join(
-        f"{label} ({unit})" for _, label, unit, *_ in METRICS) + " | every metric within the spread |"
-    lines += [head, "|" + " --- |" * (4 + len(METRICS))]
-    for f in order:
-        r = factors[f]
-        cells, inside = [], True
-        for k, *_ in METRICS:
-            d = r[k] - finest[k]
-            inside &= abs(d) < spread[k]
-            cells.append(f"{r[k]:.4g}" + ("" if f == order[0] else f" ({d:+.3g})"))
-        verdict = "reference" if f == order[0] else ("yes" if inside else "no")
-        lines.append(f"| {f} | {r['dt_us']:.3g} | {r['steps']:,} | " + " | ".join(cells) +
-                     f" | {verdict} |")
-    lines.append(f"| seeds {', '.join(sorted(seeds))} at {seeds[min(seeds)]['dt_us']:.3g} µs: "
-                 "mean | | | " + " | ".join(f"{mean[k]:.4g}" for k, *_ in METRICS) + " | |")
-    lines.append("| seeds: standard deviation (the spread) | | | " +
-                 " | ".join(f"{spread[k]:.3g}" for k, *_ in METRICS) + " | |")
-    lines.append("| seeds: max - min | | | " + " | ".join(
-        f"{max(s[k] for s in seeds.values()) - min(s[k] for s in seeds.values()):.3g}"
-        for k, *_ in METRICS) + " | |")
-    # the rule holds for every factor up to the chosen one, not only the chosen one.
-    largest = None
+    spread = {k: statistics.stdev(r[k] for r in groups["0.1"].values()) for k, *_ in METRICS}
+    lines = ["From one packing (seed 1's), each C_dt against the finest, " + order[0] + ":", ""]
+    lines += packing_table(factors, finest, spread)
+    base = groups["0.1"]
+    lines += ["", f"The spread, the sample standard deviation of seeds {', '.join(sorted(base))} "
+              "at C_dt 0.1 (settled and flowing): " + ", ".join(
+                  f"{label} {spread[k]:.3g} {unit}" for k, label, unit, *_ in METRICS) +
+              "; their max − min: " + ", ".join(
+                  f"{max(r[k] for r in base.values()) - min(r[k] for r in base.values()):.3g}"
+                  for k, *_ in METRICS) + ".", ""]
+    largest_packing = None
     for f in order[1:]:
-        if all(abs(factors[f][k] - finest[k]) < spread[k] for k, *_ in METRICS):
-            largest = f
+        if within(factors[f], finest, spread):
+            largest_packing = f
         else:
             break
+    lines.append("The largest C_dt with every metric of it and of every finer C_dt within that "
+                 f"spread of the {order[0]} run (the issue's rule): "
+                 f"**{largest_packing or 'none, not even 0.1'}**.")
+    lines += ["", "The same seeds at each C_dt, settled and flowing (in brackets: the mean "
+              "minus the 0.1 seeds' mean):", ""]
+    table, mean, largest = seeds_table(groups, spread)
+    lines += table
+    lines += ["", "The largest C_dt whose seeds' mean, and every finer C_dt's, lies within the "
+              f"0.1 seeds' standard deviation of their mean in every metric: **{largest}**."]
     walls = [(f, factors[f]["wall_s"]) for f in order if factors[f]["wall_s"]]
-    text = "\n".join(lines) + "\n\n"
-    text += (f"The largest C_dt with every metric of it and of every finer C_dt within the seeds' "
-             f"spread of the {order[0]} run: **{largest or 'none'}**.\n")
     if walls:
-        text += ("\nWall time of each flow (1 thread, two runs at once on the 2-core machine, "
-                 "not a speed figure): " +
-                 ", ".join(f"C_dt {f}: {w:,.0f} s" for f, w in walls) + ".\n")
+        lines += ["", "Wall time of each flow from the packing (1 thread, two runs at once on the "
+                  "2-core machine, not a speed figure): " +
+                  ", ".join(f"C_dt {f}: {w:,.0f} s" for f, w in walls) + "."]
+    text = "\n".join(lines) + "\n"
     write_block(BEGIN + "\n" + text + END + "\n", BEGIN, END, readme=a.doc,
                 program="convergence")
     print(text)
     if a.figure:
-        plot(factors, order, seeds, spread, mean, a.figure)
+        plot(factors, order, groups, mean, spread, a.figure)
 
 
-def plot(factors, order, seeds, spread, mean, path):
+def plot(factors, order, groups, mean, spread, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, len(METRICS), figsize=(3.2 * len(METRICS), 3.0))
     x = [float(f) for f in order]
     for ax, (k, label, unit, *_) in zip(axes, METRICS):
-        y = [factors[f][k] for f in order]
         ref = factors[order[0]][k]
-        ax.axhspan(ref - spread[k], ref + spread[k], color="0.85", label="finest ± seeds' s.d.")
-        ax.plot(x, y, "o-", color="C0", label="one packing")
-        ax.plot([0.1] * len(seeds), [s[k] for s in seeds.values()], "x", color="C3",
-                label="seeds at 0.1")
+        ax.axhspan(ref - spread[k], ref + spread[k], color="0.88",
+                   label=f"C_dt {order[0]} ± 0.1 seeds' s.d.")
+        ax.plot(x, [factors[f][k] for f in order], "o-", color="C0", label="one packing")
+        for f, g in groups.items():
+            ax.plot([float(f)] * len(g), [r[k] for r in g.values()], "x", color="C3",
+                    label="seeds" if f == "0.1" else None)
+            ax.plot([float(f)], [mean[f][k]], "s", color="C3", mfc="none",
+                    label="seeds' mean" if f == "0.1" else None)
         ax.set_title(f"{label} ({unit})", fontsize=9)
         ax.set_xlabel("run.dt_factor")
         ax.tick_params(labelsize=8)

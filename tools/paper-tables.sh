@@ -21,9 +21,10 @@ lanes=${TALUS_LANES:-2}  # runs at once, one core each
 make_run() {  # folder, then the talus command that makes it (in the background)
   local folder=$1
   shift
-  # a folder is reused only when made with this weight and the stepped dashpot (2026-12-15).
+  # a folder is reused only when made with this weight and the default dashpot, "continuous"
+  # (a run older than the key has no dashpot in its run.json: it ran the continuous one).
   if [ -f "$folder/summary.json" ] && grep -q '"mass_basis": *"eq6"' "$folder/run.json" &&
-    grep -q '"dashpot": *"stepped"' "$folder/run.json"; then
+    ! grep -q '"dashpot": *"stepped"' "$folder/run.json"; then
     return
   fi
   if [ "$run" = 0 ]; then echo "paper-tables: $folder missing (make it with --run)"; return; fi

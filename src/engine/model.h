@@ -25,7 +25,7 @@ struct GrainMaterial {
 enum class DashpotStep {
   stepped,     // zeta solved for the stepped collision at the pair's h, the entry step weighted:
                // the head-on rebound is epsilon on average over where a touch falls in a step
-  continuous,  // zeta of the clamped collision, no weight (yade's ViscElMat; talus before)
+  continuous,  // zeta of the clamped collision, no weight (yade's ViscElMat), the default
 };
 
 // the contact law the kernels run (law.h); the world dispatches on it once a step.
@@ -37,7 +37,8 @@ struct ContactSettings {
   double restitution = 0.3;             // normal, of the clamped head-on collision
   double tangential_ratio = 2.0 / 7.0;  // k_t / k_n
   DampingMass damping_mass = DampingMass::body;
-  DashpotStep dashpot = DashpotStep::stepped;
+  // continuous until the time-step study settles the default step (docs/convergence.md).
+  DashpotStep dashpot = DashpotStep::continuous;
   ContactLawKind law = ContactLawKind::visco_elastic;
 };
 

@@ -159,8 +159,8 @@ std::vector<Key> build_keys() {
            {"body", "member"}, [](S& s) -> std::string& { return s.contact.damping_mass; }),
       text("contact.dashpot",
            "\"stepped\": damping solved for the time step, the head-on rebound is epsilon at any "
-           "run.dt_factor; \"continuous\": the continuous law's, short of epsilon by o(dt) (yade, "
-           "talus before 2026-12-15)",
+           "run.dt_factor up to 0.3; \"continuous\": the continuous law's, short of epsilon by "
+           "o(dt), as yade (docs/convergence.md)",
            {"stepped", "continuous"}, [](S& s) -> std::string& { return s.contact.dashpot; }),
       number("settling.damping", "numerical damping while settling (yade's NewtonIntegrator)", 0, 1,
              false, true, [](S& s) -> double& { return s.settling.damping; }),
