@@ -12,7 +12,7 @@
 
 namespace talus {
 
-LawConstants law_constants(const Model& model, double dt) {
+LawConstants law_constants(const Model& model) {
   const double eps = model.contact.restitution;
   const bool stepped = model.contact.dashpot == DashpotStep::stepped;
   return {damping_ratio_for_restitution(eps),
@@ -20,8 +20,7 @@ LawConstants law_constants(const Model& model, double dt) {
           std::tan(model.grain.friction_deg * std::numbers::pi / 180),
           model.grain.young_modulus,
           damping_table(eps, stepped),
-          stepped,
-          dt};
+          stepped};
 }
 
 namespace contact_detail {

@@ -16,7 +16,8 @@
 namespace talus {
 
 // the damping table is solved here (some ms for contact.dashpot = "stepped"): once a world.
-LawConstants law_constants(const Model& model, double dt = 0);
+// the law's dt is the world's (World::set_time_step sets it).
+LawConstants law_constants(const Model& model);
 
 // stage "pair constants", after each neighbour build: the law's constants of every candidate
 // pair (k_n and gamma_n for the visco-elastic law), which depend only on the two spheres (or
