@@ -47,7 +47,6 @@ def facts(folder):
     row["dt_us"] = run["dt_s"] * 1e6
     row["steps"] = run["flow"]["steps"]
     row["wall_s"] = wall_time(folder)
-    row["dashpot"] = run["scenario"]["contact"]["dashpot"]
     return row
 
 
