@@ -47,7 +47,7 @@ struct Model {
   GrainMaterial grain;
   ContactSettings contact;
   std::vector<ClumpTemplate> shapes;  // per unit grain diameter; bodies index into this
-  double skin = 0.001;                // unit: m; verlet skin: a rebuild when a member moved skin/2
+  double skin = 0.001;                // unit: m; verlet skin (neighbours_need_refresh)
   // least steps between spatial sorts of the bodies, each at a neighbour rebuild (0: never).
   // speed only: results do not depend on the storage order. off by default, so that a library
   // user's storage index stays the body's id.

@@ -1,6 +1,6 @@
 #pragma once
 // a simulation: the model, the state, and the step as a fixed list of named, timed stages:
-//   integrate (first half) -> refresh neighbours (if a member moved > skin/2; first a
+//   integrate (first half) -> refresh neighbours (if a left-out pair could touch; first a
 //   spatial sort when Model::sort_interval steps have passed) -> contacts -> gather ->
 //   integrate (second half) -> sensors
 // output triggers belong to the caller (the runner), which steps the world.

@@ -176,7 +176,7 @@ std::vector<Key> build_keys() {
              [](S& s) -> double& { return s.run.dt_factor; }),
       integer("run.seed", "seed of the sample's sizes, positions and orientations", 0, 9.007e15,
               [](S& s) -> std::int64_t& { return s.run.seed; }),
-      positive("run.skin", "m, verlet skin: lists are rebuilt when a sphere moved skin/2",
+      positive("run.skin", "m, verlet skin: lists are rebuilt when a pair left out could touch (speed only)",
                [](S& s) -> double& { return s.run.skin; }),
       integer("run.sort_interval",
               "least steps between spatial sorts of the grains in memory (0: never; speed only)", 0,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 #include "scene.h"
 
@@ -45,6 +46,81 @@ TEST(Neighbours, VerletListEqualsBruteForceAndSkipsMembersOfOneClump) {
     EXPECT_EQ(state.pairs.b[k], brute[k].second);
   }
   EXPECT_GT(brute.size(), 100u);  // the scene is dense enough to mean something
+}
+
+// the rebuild rule: a drift shared by all closes no gap, a wall is reached at the whole skin,
+// two spheres closing on each other call for a build when their approach could exceed it.
+TEST(Neighbours, ASharedDriftClosesNoGapAndAWallIsReachedAtTheWholeSkin) {
+  Model model = test_model();
+  model.skin = 0.002;
+  World world(model);
+  world.set_walls({floor_wall()});
+  BodyPose a, b, c;
+  a.position = Vec3(0, 0, 0.1);
+  b.position = Vec3(0.0251, 0, 0.1);  // r 5 mm each: a gap of 15.1 mm, not listed
+  c.position = Vec3(0.2, 0, 0.1);
+  for (const BodyPose& pose : {a, b, c}) world.add_body(sphere_shape, 0.01, pose);
+  State& state = world.state();
+  refresh_neighbours(state, model);
+  const std::vector<Vec3> start = state.spheres.position;
+  auto moved = [&](std::vector<Vec3> by) {
+    for (size_t i = 0; i < by.size(); ++i) state.spheres.position[i] = start[i] + by[i];
+    return neighbours_need_refresh(state, model);
+  };
+  const Vec3 x = Vec3::UnitX(), z = Vec3::UnitZ();
+  const double skin = model.skin;
+  EXPECT_FALSE(moved({0.4 * skin * x, 0.4 * skin * x, -0.4 * skin * z}));
+  EXPECT_FALSE(moved({0.9 * skin * x, 0.9 * skin * x, 0.9 * skin * x}));  // all slide together
+  EXPECT_TRUE(moved({1.1 * skin * x, 1.1 * skin * x, 1.1 * skin * x}));   // the floor's pairs
+  EXPECT_TRUE(moved({Vec3::Zero(), Vec3::Zero(), -1.1 * skin * z}));
+  // all drift by half a skin (more than the old bound lets by) while a and b close on each
+  // other by 2 x 0.3 skins (no build), then by 2 x 0.55 (a build: they may touch).
+  const Vec3 drift = 0.5 * skin * z;
+  EXPECT_FALSE(moved({drift + 0.3 * skin * x, drift - 0.3 * skin * x, drift}));
+  EXPECT_TRUE(moved({drift + 0.55 * skin * x, drift - 0.55 * skin * x, drift}));
+}
+
+// whenever the rule says no build is due, every pair that touches is a listed candidate: a
+// lattice of spheres with gaps of 0 to 2 skins (some listed, some not), moved by a drift
+// and a scatter about it, so that some clouds pass the rule just
+// short of its bound and a laxer rule would let touching pairs through unlisted.
+TEST(Neighbours, NoPairThatTouchesIsLeftOutWhileNoBuildIsDue) {
+  Model model = test_model();
+  model.skin = 0.002;
+  const double skin = model.skin, r = 0.005;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  auto jitter = [&](double size) -> Vec3 { return size * Vec3(u(rng), u(rng), u(rng)); };
+  int unbuilt = 0, touching_checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    World world(model);
+    for (int i = 0; i < 125; ++i) {
+      BodyPose pose;
+      pose.position = (2 * r + skin) * Vec3(i % 5, (i / 5) % 5, i / 25) + jitter(skin);
+      world.add_body(sphere_shape, 2 * r, pose);
+    }
+    State& state = world.state();
+    refresh_neighbours(state, model);
+    const Vec3 drift = jitter(0.6 * skin);
+    const double scatter = 2 * skin * (u(rng) + 0.5);
+    for (Vec3& p : state.spheres.position) p += drift + jitter(scatter);
+    if (neighbours_need_refresh(state, model)) continue;
+    ++unbuilt;
+    const SphereArrays& s = state.spheres;
+    std::set<std::pair<Index, Index>> listed;
+    for (size_t k = 0; k < state.pairs.size(); ++k)
+      listed.emplace(state.pairs.a[k], state.pairs.b[k]);
+    for (Index i = 0; i < s.size(); ++i) {
+      for (Index j = i + 1; j < s.size(); ++j) {
+        const double reach = s.radius[i] + s.radius[j];
+        if ((s.position[j] - s.position[i]).squaredNorm() >= reach * reach) continue;
+        ++touching_checked;
+        EXPECT_TRUE(listed.count({i, j})) << "trial " << trial << ": " << i << ", " << j;
+      }
+    }
+  }
+  EXPECT_GT(unbuilt, 30);  // the rule let enough moved clouds through to mean something
+  EXPECT_GT(touching_checked, 50);
 }
 
 // `count` dyads in columns of ten, 5 x 2 across, each turned its own way.
