@@ -141,23 +141,33 @@ Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double 
 // partners of sphere a with a larger stable id, by storage index.
 void collect_partners(const Grid& g, const SphereArrays& s, Index a, double skin,
                       std::vector<Index>& out) {
-  out.clear();
   int ix, iy, iz;
   g.cell_of(s.position[a], ix, iy, iz);
+  const double* xa = s.position[a].data();
+  const double ra = s.radius[a];
+  const Index id_a = s.id[a], body_a = s.body[a];
+  size_t count = 0;
   for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.nz - 1); ++z) {
     for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.ny - 1); ++y) {
-      for (int x = std::max(ix - 1, 0); x <= std::min(ix + 1, g.nx - 1); ++x) {
-        const int c = (z * g.ny + y) * g.nx + x;
-        for (Index k = g.cell_begin[c]; k < g.cell_begin[c + 1]; ++k) {
-          const Index b = g.members[k];
-          // one clump's members never touch.
-          if (s.id[b] <= s.id[a] || s.body[b] == s.body[a]) continue;
-          const double reach = s.radius[a] + s.radius[b] + skin;
-          if ((s.position[b] - s.position[a]).squaredNorm() < reach * reach) out.push_back(b);
-        }
+      // a row of three cells is one run of members: cells are numbered along x.
+      const int row = (z * g.ny + y) * g.nx;
+      const Index first = g.cell_begin[row + std::max(ix - 1, 0)];
+      const Index last = g.cell_begin[row + std::min(ix + 1, g.nx - 1) + 1];
+      out.resize(count + (last - first));
+      // without branches: whether a member is a partner (a larger id, another clump, in
+      // reach) is a coin toss for the predictor, so each is written and counted by the test.
+      for (Index k = first; k < last; ++k) {
+        const Index b = g.members[k];
+        const double* xb = s.position[b].data();
+        const double d0 = xb[0] - xa[0], d1 = xb[1] - xa[1], d2 = xb[2] - xa[2];
+        const double reach = ra + s.radius[b] + skin;
+        out[count] = b;
+        count += (s.id[b] > id_a) & (s.body[b] != body_a) &
+                 (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach);
       }
     }
   }
+  out.resize(count);
   std::sort(out.begin(), out.end());
 }
 
@@ -236,6 +246,7 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
   // a pair with a carried spring counts as touching until the law or `forget` sees it: one that
   // is apart just after the build must still lose its spring (its slots start at zero).
   fresh.touching.resize(m);
+#pragma omp parallel for schedule(static)
   for (size_t k = 0; k < m; ++k) fresh.touching[k] = fresh.spring[k] != Vec3::Zero();
   fresh.outgoing_begin.assign(n + 1, 0);
   for (Index i = 0; i < n; ++i)
