@@ -109,10 +109,9 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
                               wb[0][j] * arm_b[1] - wb[1][j] * arm_b[0]};
     double u[3];
     for (int c = 0; c < 3; ++c) u[c] = (vb[c][j] + spin_b[c]) - (va[c][j] + spin_a[c]);
-    double lane[n];
-    for (int i = 0; i < n; ++i) lane[i] = constants[i][j];
     double f[3], sp[3] = {spring[0][j], spring[1][j], spring[2][j]};
-    Law::force(normal, overlap, u, load_pair<Law>(lane), law, law.grain_friction, dt, sp, f);
+    Law::force(normal, overlap, u, lane_pair<Law>(constants, j), law, law.grain_friction, dt, sp,
+               f);
     const double ta[3] = {arm_a[2] * f[1] - arm_a[1] * f[2], arm_a[0] * f[2] - arm_a[2] * f[0],
                           arm_a[1] * f[0] - arm_a[0] * f[1]};  // arm_a x (-f)
     const double tb[3] = {arm_b[1] * f[2] - arm_b[2] * f[1], arm_b[2] * f[0] - arm_b[0] * f[2],

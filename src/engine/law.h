@@ -12,6 +12,7 @@
 #include <concepts>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 #include "engine/restitution.h"
 
@@ -52,6 +53,19 @@ typename L::Pair load_pair(const double* at) {
   typename L::Pair c;
   std::memcpy(&c, at, sizeof c);  // plain loads: Pair is trivially copyable
   return c;
+}
+
+// pair j of a block's lanes, (field, lane) as the kernels copy them: the Pair built from its
+// fields in order (an aggregate of doubles), not copied through memory as load_pair does, so
+// that the loop over lanes stays a vectorised one (through memory, gcc gave up on it).
+template <class L, size_t B, size_t... I>
+typename L::Pair lane_pair(const double (&lanes)[pair_doubles<L>][B], size_t j,
+                           std::index_sequence<I...>) {
+  return typename L::Pair{lanes[I][j]...};
+}
+template <class L, size_t B>
+typename L::Pair lane_pair(const double (&lanes)[pair_doubles<L>][B], size_t j) {
+  return lane_pair<L>(lanes, j, std::make_index_sequence<pair_doubles<L>>{});
 }
 
 template <class L>
