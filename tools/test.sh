@@ -3,6 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
+# the step's vector loops are still vector loops (a silently scalar law cost 25 % of a step).
+tools/check-vectorised.sh
 # plotting needs matplotlib: debian's interpreter has it (the default python3 here may not).
 export TALUS_PYTHON="${TALUS_PYTHON:-/usr/bin/python3}"
 # one test at a time: each uses all cores through openmp, and two at once would fight.

@@ -87,7 +87,7 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
     rb[j] = s.radius[b];
     for (int i = 0; i < n; ++i) constants[i][j] = p.constants[k * n + i];
   }
-  // vectorised by gcc on its own; under `omp simd` it gave up on the lane arrays.
+  // vectorised (checked) by gcc on its own; under `omp simd` it gave up on the lane arrays.
   for (int j = 0; j < count; ++j) {
     const double d[3] = {xb[0][j] - xa[0][j], xb[1][j] - xa[1][j], xb[2][j] - xa[2][j]};
     const double reach = ra[j] + rb[j];

@@ -34,8 +34,8 @@ bool neighbours_need_refresh(const State& state, const Model& model) {
   int back = 0;
   double largest2 = 0;  // unit: m^2, the largest squared displacement since the build
   double low0 = far, low1 = far, low2 = far, high0 = -far, high1 = -far, high2 = -far;  // unit: m
-  // every step, so written without branches (| not ||, selects) for the vectoriser. a sphere
-  // outside the domain at the build counts only when it comes back in.
+  // every step, so written without branches (| not ||, selects): vectorised (checked). a
+  // sphere outside the domain at the build counts only when it comes back in.
   // clang-format off
 #pragma omp parallel for simd schedule(static) reduction(| : back) \
     reduction(max : largest2, high0, high1, high2) reduction(min : low0, low1, low2)
@@ -67,6 +67,7 @@ bool neighbours_need_refresh(const State& state, const Model& model) {
   // between the two bounds.
   const double c0 = 0.5 * (low0 + high0), c1 = 0.5 * (low1 + high1), c2 = 0.5 * (low2 + high2);
   double spread2 = 0;  // unit: m^2, the largest squared displacement about c
+  // vectorised (checked).
 #pragma omp parallel for simd schedule(static) reduction(max : spread2)
   for (long i = 0; i < n; ++i) {
     const double* p = x + 3 * i;
