@@ -66,6 +66,18 @@ void BM_neighbour_rebuild(benchmark::State& state) {
   }
   per_sphere(state, world);
 }
+// the rebuild check of every step: the heap moved by a few half skins, so that it measures
+// the displacements about a middle too, as the flow does between builds.
+void BM_refresh_check(benchmark::State& state) {
+  World& world = settled_heap();
+  State& s = world.state();
+  const std::vector<Vec3> saved = s.spheres.position;
+  for (size_t i = 0; i < saved.size(); ++i)
+    s.spheres.position[i] = s.spheres.position_at_build[i] + Vec3(0.7 * world.model().skin, 0, 0);
+  for (auto _ : state) benchmark::DoNotOptimize(neighbours_need_refresh(s, world.model()));
+  s.spheres.position = saved;
+  per_sphere(state, world);
+}
 void BM_sphere_sphere(benchmark::State& state) {
   World& world = settled_heap();
   for (auto _ : state) sphere_sphere_forces<ViscoElasticLaw>(world.state(), world.law(), 0.0);
@@ -88,6 +100,7 @@ BENCHMARK(BM_step);
 BENCHMARK(BM_integrate_first_half);
 BENCHMARK(BM_integrate_second_half);
 BENCHMARK(BM_neighbour_rebuild);
+BENCHMARK(BM_refresh_check);
 BENCHMARK(BM_sphere_sphere);
 BENCHMARK(BM_sphere_wall);
 BENCHMARK(BM_gather);

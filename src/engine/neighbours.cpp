@@ -19,63 +19,92 @@ inline bool inside_box(const double x[3], const double lo[3], const double hi[3]
          (x[2] <= hi[2]);
 }
 
-}  // namespace
+// the tracked members' displacements since the build, about a centre c, in one pass.
+struct Displacements {
+  bool back = false;    // a sphere outside the domain at the build came back in
+  double largest2 = 0;  // unit: m^2, the largest squared displacement
+  double spread2 = 0;   // unit: m^2, the largest squared displacement about c
+};
 
-bool neighbours_need_refresh(const State& state, const Model& model) {
-  if (state.neighbours_stale) return true;
+Displacements displacements(const State& state, const Model& model, const Vec3& c) {
   const auto& s = state.spheres;
-  const double skin2 = model.skin * model.skin;
   const long n = static_cast<long>(s.size());
   const double* x = s.position.data()->data();
   const double* built = s.position_at_build.data()->data();
   const double lo[3] = {model.domain_lower.x(), model.domain_lower.y(), model.domain_lower.z()};
   const double hi[3] = {model.domain_upper.x(), model.domain_upper.y(), model.domain_upper.z()};
-  constexpr double far = 1e300;
+  const double c0 = c.x(), c1 = c.y(), c2 = c.z();
   int back = 0;
-  double largest2 = 0;  // unit: m^2, the largest squared displacement since the build
-  double low0 = far, low1 = far, low2 = far, high0 = -far, high1 = -far, high2 = -far;  // unit: m
+  double largest2 = 0, spread2 = 0;  // unit: m^2
   // every step, so written without branches (| not ||, selects): vectorised (checked). a
   // sphere outside the domain at the build counts only when it comes back in.
   // clang-format off
 #pragma omp parallel for simd schedule(static) reduction(| : back) \
-    reduction(max : largest2, high0, high1, high2) reduction(min : low0, low1, low2)
+    reduction(max : largest2, spread2)
   // clang-format on
   for (long i = 0; i < n; ++i) {
     const double* p = x + 3 * i;
     const double* q = built + 3 * i;
     const bool was_inside = inside_box(q, lo, hi), inside = inside_box(p, lo, hi);
     const double d0 = p[0] - q[0], d1 = p[1] - q[1], d2 = p[2] - q[2];
+    const double e0 = d0 - c0, e1 = d1 - c1, e2 = d2 - c2;
     back |= !was_inside & inside;
     largest2 = std::max(largest2, was_inside ? d0 * d0 + d1 * d1 + d2 * d2 : 0.0);
-    low0 = std::min(low0, was_inside ? d0 : far);
-    low1 = std::min(low1, was_inside ? d1 : far);
-    low2 = std::min(low2, was_inside ? d2 : far);
-    high0 = std::max(high0, was_inside ? d0 : -far);
-    high1 = std::max(high1, was_inside ? d1 : -far);
-    high2 = std::max(high2, was_inside ? d2 : -far);
+    spread2 = std::max(spread2, was_inside ? e0 * e0 + e1 * e1 + e2 * e2 : 0.0);
   }
-  if (back) return true;
-  // the walls stand still: a sphere-wall pair left out was more than r + skin apart, so a
-  // sphere that moved less than the skin cannot reach it.
-  if (largest2 > skin2) return true;
-  // a sphere pair left out had a gap of at least the skin, closed since by at most
-  // |d_b - d_a| <= |d_b| + |d_a|: within the skin while every sphere moved less than half of it.
-  if (4 * largest2 <= skin2) return false;
-  // a drift shared by all closes no gap: |d_b - d_a| <= |d_b - c| + |d_a - c| for any c, here
-  // the middle of the displacements' box. a flow sliding as a block then rebuilds when the
-  // walls call for it, at the whole skin, not half of it. cost: a second pass on the steps
-  // between the two bounds.
-  const double c0 = 0.5 * (low0 + high0), c1 = 0.5 * (low1 + high1), c2 = 0.5 * (low2 + high2);
-  double spread2 = 0;  // unit: m^2, the largest squared displacement about c
-  // vectorised (checked).
-#pragma omp parallel for simd schedule(static) reduction(max : spread2)
+  return {back != 0, largest2, spread2};
+}
+
+// unit: m; the middle of the box of the tracked members' displacements (0 for none).
+Vec3 middle_displacement(const State& state, const Model& model) {
+  const auto& s = state.spheres;
+  const long n = static_cast<long>(s.size());
+  const double* x = s.position.data()->data();
+  const double* built = s.position_at_build.data()->data();
+  const double lo[3] = {model.domain_lower.x(), model.domain_lower.y(), model.domain_lower.z()};
+  const double hi[3] = {model.domain_upper.x(), model.domain_upper.y(), model.domain_upper.z()};
+  constexpr double far = 1e300;
+  double low0 = far, low1 = far, low2 = far, high0 = -far, high1 = -far, high2 = -far;  // unit: m
+  // clang-format off
+#pragma omp parallel for simd schedule(static) \
+    reduction(max : high0, high1, high2) reduction(min : low0, low1, low2)
+  // clang-format on
   for (long i = 0; i < n; ++i) {
     const double* p = x + 3 * i;
     const double* q = built + 3 * i;
-    const double e0 = p[0] - q[0] - c0, e1 = p[1] - q[1] - c1, e2 = p[2] - q[2] - c2;
-    spread2 = std::max(spread2, inside_box(q, lo, hi) ? e0 * e0 + e1 * e1 + e2 * e2 : 0.0);
+    const bool was_inside = inside_box(q, lo, hi);
+    low0 = std::min(low0, was_inside ? p[0] - q[0] : far);
+    low1 = std::min(low1, was_inside ? p[1] - q[1] : far);
+    low2 = std::min(low2, was_inside ? p[2] - q[2] : far);
+    high0 = std::max(high0, was_inside ? p[0] - q[0] : -far);
+    high1 = std::max(high1, was_inside ? p[1] - q[1] : -far);
+    high2 = std::max(high2, was_inside ? p[2] - q[2] : -far);
   }
-  return 4 * spread2 > skin2;
+  // with no sphere tracked, low + high = far - far = 0.
+  return 0.5 * Vec3(low0 + high0, low1 + high1, low2 + high2);
+}
+
+}  // namespace
+
+bool neighbours_need_refresh(State& state, const Model& model) {
+  if (state.neighbours_stale) return true;
+  const double skin2 = model.skin * model.skin;
+  // about the middle found last: a drift changes little from one step to the next.
+  const Displacements d = displacements(state, model, state.drift_centre);
+  if (d.back) return true;
+  // the walls stand still: a sphere-wall pair left out was more than r + skin apart, so a
+  // sphere that moved less than the skin cannot reach it.
+  if (d.largest2 > skin2) return true;
+  // a sphere pair left out had a gap of at least the skin, closed since by at most
+  // |d_b - d_a| <= |d_b| + |d_a|: within the skin while every sphere moved less than half of it.
+  if (4 * d.largest2 <= skin2) return false;
+  // a drift shared by all closes no gap: |d_b - d_a| <= |d_b - c| + |d_a - c| for any c. a
+  // flow sliding as a block then rebuilds when the walls call for it, at the whole skin.
+  if (4 * d.spread2 <= skin2) return false;
+  // the middle found last lags a drift that grew: find it again and measure about it before a
+  // build. cost: two more passes on such steps only.
+  state.drift_centre = middle_displacement(state, model);
+  return 4 * displacements(state, model, state.drift_centre).spread2 > skin2;
 }
 
 namespace {
@@ -395,6 +424,7 @@ void refresh_neighbours(State& state, const Model& model) {
   build_wall_pairs(state, tracked, model.skin);
   assign_load_slots(state);
   state.spheres.position_at_build = state.spheres.position;
+  state.drift_centre = Vec3::Zero();
   state.neighbours_stale = false;
   ++state.neighbour_builds;
 }

@@ -12,7 +12,8 @@ namespace talus {
 // clump moves its members without moving its centre) moved more than the skin (a wall may be
 // reached) or two may have closed a gap of the skin: some moved more than skin/2 about the
 // middle of all the displacements (a drift shared by all closes no gap).
-bool neighbours_need_refresh(const State& state, const Model& model);
+// measures the displacements about state.drift_centre and sets it (speed only).
+bool neighbours_need_refresh(State& state, const Model& model);
 
 void refresh_neighbours(State& state, const Model& model);
 

@@ -136,6 +136,9 @@ struct State {
   long long neighbour_builds = 0;
   long long sorted_at_step = -1;  // the last spatial sort's step (-1: none since the start)
   bool neighbours_stale = true;
+  // unit: m; the middle of the members' displacements at the last rebuild check, about which
+  // the next check measures them (neighbours_need_refresh). speed only, zero at each build.
+  Vec3 drift_centre = Vec3::Zero();
 };
 
 }  // namespace talus
