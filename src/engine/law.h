@@ -3,7 +3,8 @@
 // pair evaluators, that the kernels are templates on. a new law is a new header with such a
 // type, a value of ContactLawKind (model.h) and a line in with_law (contacts.h); the kernels
 // keep their geometry and only call the law's two static functions:
-//   struct Pair;  // per-pair constants, doubles only, set at each neighbour build
+//   struct Pair;  // per-pair constants, set at each neighbour build: an aggregate of doubles
+//                 // (lane_pair builds it from its fields in order)
 //   static Pair pair(double k_a, double k_b, double effective_mass, const LawConstants&);
 //   static void force(const double n[3], double overlap, const double u[3], const Pair&,
 //                     const LawConstants&, double friction, double dt, double spring[3],
@@ -34,7 +35,7 @@ struct LawConstants {
 
 template <class L>
 concept ContactLawType = std::is_trivially_copyable_v<typename L::Pair> &&
-                                 sizeof(typename L::Pair) %
+                                 std::is_aggregate_v<typename L::Pair> && sizeof(typename L::Pair) %
                                  sizeof(double) ==
                              0 &&
                          requires(const double* v, double* out, const typename L::Pair& c,

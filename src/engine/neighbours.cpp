@@ -19,6 +19,20 @@ inline bool inside_box(const double x[3], const double lo[3], const double hi[3]
          (x[2] <= hi[2]);
 }
 
+// the members' positions now and at the last build, and the domain, as the checks read them.
+struct Moves {
+  long n;
+  const double* x;      // unit: m, 3 a member
+  const double* built;  // unit: m, 3 a member
+  double lo[3], hi[3];  // unit: m, the domain
+  Moves(const State& state, const Model& model)
+      : n(static_cast<long>(state.spheres.size())),
+        x(state.spheres.position.data()->data()),
+        built(state.spheres.position_at_build.data()->data()),
+        lo{model.domain_lower.x(), model.domain_lower.y(), model.domain_lower.z()},
+        hi{model.domain_upper.x(), model.domain_upper.y(), model.domain_upper.z()} {}
+};
+
 // the tracked members' displacements since the build, about a centre c, in one pass.
 struct Displacements {
   bool back = false;    // a sphere outside the domain at the build came back in
@@ -26,13 +40,8 @@ struct Displacements {
   double spread2 = 0;   // unit: m^2, the largest squared displacement about c
 };
 
-Displacements displacements(const State& state, const Model& model, const Vec3& c) {
-  const auto& s = state.spheres;
-  const long n = static_cast<long>(s.size());
-  const double* x = s.position.data()->data();
-  const double* built = s.position_at_build.data()->data();
-  const double lo[3] = {model.domain_lower.x(), model.domain_lower.y(), model.domain_lower.z()};
-  const double hi[3] = {model.domain_upper.x(), model.domain_upper.y(), model.domain_upper.z()};
+Displacements displacements(const Moves& m, const Vec3& c) {
+  const double *x = m.x, *built = m.built, *lo = m.lo, *hi = m.hi;
   const double c0 = c.x(), c1 = c.y(), c2 = c.z();
   int back = 0;
   double largest2 = 0, spread2 = 0;  // unit: m^2
@@ -42,7 +51,7 @@ Displacements displacements(const State& state, const Model& model, const Vec3& 
 #pragma omp parallel for simd schedule(static) reduction(| : back) \
     reduction(max : largest2, spread2)
   // clang-format on
-  for (long i = 0; i < n; ++i) {
+  for (long i = 0; i < m.n; ++i) {
     const double* p = x + 3 * i;
     const double* q = built + 3 * i;
     const bool was_inside = inside_box(q, lo, hi), inside = inside_box(p, lo, hi);
@@ -56,20 +65,15 @@ Displacements displacements(const State& state, const Model& model, const Vec3& 
 }
 
 // unit: m; the middle of the box of the tracked members' displacements (0 for none).
-Vec3 middle_displacement(const State& state, const Model& model) {
-  const auto& s = state.spheres;
-  const long n = static_cast<long>(s.size());
-  const double* x = s.position.data()->data();
-  const double* built = s.position_at_build.data()->data();
-  const double lo[3] = {model.domain_lower.x(), model.domain_lower.y(), model.domain_lower.z()};
-  const double hi[3] = {model.domain_upper.x(), model.domain_upper.y(), model.domain_upper.z()};
+Vec3 middle_displacement(const Moves& m) {
+  const double *x = m.x, *built = m.built, *lo = m.lo, *hi = m.hi;
   constexpr double far = 1e300;
   double low0 = far, low1 = far, low2 = far, high0 = -far, high1 = -far, high2 = -far;  // unit: m
   // clang-format off
 #pragma omp parallel for simd schedule(static) \
     reduction(max : high0, high1, high2) reduction(min : low0, low1, low2)
   // clang-format on
-  for (long i = 0; i < n; ++i) {
+  for (long i = 0; i < m.n; ++i) {
     const double* p = x + 3 * i;
     const double* q = built + 3 * i;
     const bool was_inside = inside_box(q, lo, hi);
@@ -90,7 +94,8 @@ bool neighbours_need_refresh(State& state, const Model& model) {
   if (state.neighbours_stale) return true;
   const double skin2 = model.skin * model.skin;
   // about the middle found last: a drift changes little from one step to the next.
-  const Displacements d = displacements(state, model, state.drift_centre);
+  const Moves moves(state, model);
+  const Displacements d = displacements(moves, state.drift_centre);
   if (d.back) return true;
   // the walls stand still: a sphere-wall pair left out was more than r + skin apart, so a
   // sphere that moved less than the skin cannot reach it.
@@ -103,8 +108,8 @@ bool neighbours_need_refresh(State& state, const Model& model) {
   if (4 * d.spread2 <= skin2) return false;
   // the middle found last lags a drift that grew: find it again and measure about it before a
   // build. cost: two more passes on such steps only.
-  state.drift_centre = middle_displacement(state, model);
-  return 4 * displacements(state, model, state.drift_centre).spread2 > skin2;
+  state.drift_centre = middle_displacement(moves);
+  return 4 * displacements(moves, state.drift_centre).spread2 > skin2;
 }
 
 namespace {
