@@ -81,9 +81,9 @@ TEST(Neighbours, ASharedDriftClosesNoGapAndAWallIsReachedAtTheWholeSkin) {
 }
 
 // whenever the rule says no build is due, every pair that touches is a listed candidate: a
-// lattice of spheres with gaps of 0 to 2 skins (some listed, some not), moved by a drift
-// and a scatter about it, so that some clouds pass the rule just
-// short of its bound and a laxer rule would let touching pairs through unlisted.
+// lattice of spheres with gaps of 0 to 2 skins (some listed, some not), moved by a drift and a
+// scatter about it, so that some clouds pass the rule just short of its bound and a laxer rule
+// would let touching pairs through unlisted (one twice as lax fails here).
 TEST(Neighbours, NoPairThatTouchesIsLeftOutWhileNoBuildIsDue) {
   Model model = test_model();
   model.skin = 0.002;
