@@ -11,20 +11,28 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # -fno-math-errno: sqrt without an errno branch. -ffp-contract=off: no fused multiply-add, so
 # every instruction set rounds alike and the bytes of a run do not depend on it.
-add_compile_options(-fno-math-errno -ffp-contract=off)
-# the integrator's block loops run 8 bodies an instruction with avx-512 (x86-64-v4) and 2 with
-# the baseline: "auto" builds for v4 when the building cpu has it. one level for every file:
-# eigen's alignment differs between levels, so files built for two levels cannot be linked.
+# -fno-trapping-math: nothing reads the floating-point exception flags, so a vector loop may
+# compute both sides of a select, the division included: without it gcc keeps the law's loop
+# scalar on every cpu that cannot mask a division (all below avx-512). the values are the same.
+add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
+# the vector loops run 8 doubles an instruction with avx-512 (x86-64-v4), 4 with avx2 (v3) and
+# 2 with the baseline: "auto" builds for the highest of v4 and v3 that the building cpu runs.
+# one level for every file: eigen's alignment differs between levels, so files built for two
+# levels cannot be linked.
 set(TALUS_ARCH "auto" CACHE STRING "instruction set: auto, baseline or a -march value")
 if(TALUS_ARCH STREQUAL "auto")
   include(CheckCXXSourceRuns)
-  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v4")
-  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v4\") ? 0 : 1; }"
-                        TALUS_HOST_HAS_X86_64_V4)
-  unset(CMAKE_REQUIRED_FLAGS)
-  if(TALUS_HOST_HAS_X86_64_V4)
-    add_compile_options(-march=x86-64-v4)
-  endif()
+  foreach(level x86-64-v4 x86-64-v3)
+    string(REPLACE "-" "_" flag "TALUS_HOST_HAS_${level}")
+    set(CMAKE_REQUIRED_FLAGS "-march=${level}")
+    check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"${level}\") ? 0 : 1; }"
+                          ${flag})
+    unset(CMAKE_REQUIRED_FLAGS)
+    if(${flag})
+      add_compile_options(-march=${level})
+      break()
+    endif()
+  endforeach()
 elseif(NOT TALUS_ARCH STREQUAL "baseline")
   add_compile_options(-march=${TALUS_ARCH})
 endif()

@@ -3,19 +3,15 @@
 # "vectorised (checked)" must be reported by gcc as "loop vectorized" at its own line when its
 # source is built as the release build builds it. a loop the compiler silently leaves scalar
 # (as the law's loop was from ee1d0da to c34e10c: 25 % of a late step) fails here, not in a
-# benchmark months later. needs a configured build/ (tools/build.sh).
+# benchmark months later. every level vectorises them (2 doubles an instruction on the baseline,
+# avx2 4, avx-512 8) since -fno-trapping-math (CMakeLists.txt). needs a configured build/
+# (tools/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flags_file=build/CMakeFiles/talus_engine.dir/flags.make
 [ -f "$flags_file" ] || { echo "check-vectorised: no $flags_file: run tools/build.sh first" >&2; exit 2; }
 includes=$(sed -n 's/^CXX_INCLUDES = //p' "$flags_file")
 flags=$(sed -n 's/^CXX_FLAGS = //p' "$flags_file")
-# gcc's cost model keeps these loops scalar below avx-512 (checked with x86-64-v3 and the
-# baseline): there is nothing to check on such a build.
-if [[ "$flags" != *-march=x86-64-v4* ]]; then
-  echo "check-vectorised: skipped: not an x86-64-v4 build (the loops are vectorised for avx-512 only)"
-  exit 0
-fi
 # each marked file and the translation unit that builds its loops (a header's: its user). the
 # integrator's `omp simd` loops are not marked: gcc reports them at the line of the first
 # inlined call's loop, not their own.

@@ -54,7 +54,7 @@ inline WallFrames wall_frames(const std::vector<Wall>& walls) {
   WallFrames f;
   for (const Wall& w : walls) {
     f.type.push_back(w.type);
-    Vec3 lower, upper;
+    Vec3 lower = Vec3::Zero(), upper = Vec3::Zero();  // every type sets both: for gcc
     switch (w.type) {
       case WallType::rectangle:
         f.index.push_back(static_cast<std::uint32_t>(f.rectangles.size()));
