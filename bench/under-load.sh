@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # runs beside other runs, on the 2-core machine: the paper's test cut short (settling 0.05 s,
 # flow --flow-time s) run alone on 1 and on 2 threads, then twice at once with 2 threads each,
-# then on 2 threads beside a process that keeps one core busy. checks that every run wrote the
+# then on 1 and on 2 threads beside a process that keeps one core busy. checks that every run wrote the
 # bytes of the run alone, prints each wall time against its target and appends the rows to
 # bench/results.csv (workloads under-load-*).
 #   bench/under-load.sh [--flow-time S (0.1)] [--no-append]
 # targets (issue "trust, second round"): two at once, neither over 2.5x its time alone; beside
-# a busy core, 2 threads no slower than 1 thread alone ("speed by design").
+# a busy core, 2 threads no slower than 1 thread beside it ("speed by design"; against 1 thread
+# alone as well, the stricter reading).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flow_time=0.1
@@ -42,31 +43,32 @@ run twin-b 2 & b=$!
 wait $a $b
 # a busy core: a shell loop that never sleeps.
 ( while :; do :; done ) & spinner=$!
+trap 'kill $spinner 2>/dev/null' EXIT
+run busy-1 1
 run busy-2 2
 kill $spinner
-for name in alone-1 twin-a twin-b busy-2; do same "$name"; done
+for name in alone-1 twin-a twin-b busy-1 busy-2; do same "$name"; done
 t() { cat "$work/$1.s"; }
-alone1=$(t alone-1) alone2=$(t alone-2)
-printf '%-34s %8s %8s %s\n' run "wall s" "x alone" target
+printf '%-12s %8s %-14s %s\n' run "wall s" "x reference" target
 row() {  # name reference target-ratio
   local s ratio verdict
   s=$(t "$1")
-  ratio=$(awk -v s="$s" -v r="$2" 'BEGIN { printf "%.2f", s / r }')
+  ratio=$(awk -v s="$s" -v r="$(t "$2")" 'BEGIN { printf "%.2f", s / r }')
   verdict=$(awk -v x="$ratio" -v limit="$3" 'BEGIN { print (x <= limit ? "met" : "missed") }')
-  printf '%-34s %8.1f %8.2f <= %s %s\n' "$1" "$s" "$ratio" "$3" "$verdict"
+  printf '%-12s %8.1f %5.2f %-8s <= %s %s\n' "$1" "$s" "$ratio" "$2" "$3" "$verdict"
 }
-printf '%-34s %8.1f\n' "alone, 1 thread" "$alone1"
-printf '%-34s %8.1f\n' "alone, 2 threads" "$alone2"
-row twin-a "$alone2" 2.5
-row twin-b "$alone2" 2.5
-row busy-2 "$alone1" 1.0
+printf '%-12s %8.1f\n' alone-1 "$(t alone-1)" alone-2 "$(t alone-2)" busy-1 "$(t busy-1)"
+row twin-a alone-2 2.5
+row twin-b alone-2 2.5
+row busy-2 busy-1 1.0
+row busy-2 alone-1 1.0
 echo "every run wrote the bytes of the run alone"
 if [ "$append" = 1 ]; then
   commit=$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- src app || echo -dirty)
   now=$(date -u +%Y-%m-%dT%H:%M:%SZ)
   machine="vm $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | awk '{print $1, $2}')"
-  for name in alone-1 alone-2 twin-a twin-b busy-2; do
-    case "$name" in alone-1) threads=1 ;; *) threads=2 ;; esac
+  for name in alone-1 alone-2 twin-a twin-b busy-1 busy-2; do
+    case "$name" in *-1) threads=1 ;; *) threads=2 ;; esac
     spheres=$(grep -o '"spheres": [0-9]*' "$work/$name/run.json" | head -1 | awk '{print $2}')
     echo "$now,$commit,$machine,under-load-$name,talus,$threads,$spheres,,,$(t "$name")," \
       >> bench/results.csv

@@ -40,6 +40,7 @@ talus_test(wall_types_tests engine/wall_types_test.cpp)
 
 set(TALUS_TEST_LIBS talus_runner)
 talus_suite(runner_tests runner/flume_kind_test.cpp)
+talus_test(thread_governor_tests runner/thread_governor_test.cpp)
 talus_test(run_driver_tests runner/run_driver_test.cpp)
 talus_suite(determinism_tests runner/determinism_test.cpp)
 

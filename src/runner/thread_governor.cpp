@@ -5,42 +5,116 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace talus::runner {
 namespace {
 
-// a window of 0.5 s wall: long enough for the scheduler's time slices (~4 ms) to show.
-constexpr std::chrono::milliseconds window{500};
-// a thread preempted more often than this is sharing its core. measured on the 2-core vm: 26-36
-// a second alone (the kernel's and the vm's own work), 42 beside two niced runs (which take
-// little), 80-130 beside a busy core or a second 2-thread run.
+// the window of wall time a reading spans. a thread beside a spinning program waits about half
+// of any span of the scheduler's slices (~4 ms): 0.1 s shows it, and a probe of the cores
+// that finds them still taken costs little. a count of preemptions needs longer to settle.
+constexpr std::chrono::milliseconds wait_window{100}, preemption_window{500};
+// a thread that waited for a core over a fifth of the window shares it: a spinning program on
+// one of two cores makes its thread wait about half the time; alone, the kernel's own work
+// takes a few per cent at most (measured on the 2-core vm: docs/performance.md).
+constexpr double waiting_share = 0.2;
+// where the kernel keeps no schedstat: a thread preempted more often than this is sharing its
+// core. measured on the 2-core vm: 26-36 a second alone, 42 beside two niced runs, 80-130
+// beside a busy core or a second 2-thread run; but up to 68 alone on another day's vm, which
+// is why the waits are read first.
 constexpr double preemptions_per_second = 60;
+// a run on 1 thread takes its threads back when this share of the cores they need stood free
+// over a window.
+constexpr double free_share = 0.8;
 // the first probe back to all threads after giving way, then doubling to at most a minute.
 constexpr std::chrono::seconds first_backoff{5}, longest_backoff{60};
 
-// each thread's involuntary context switches so far, in the team of `threads`.
-std::vector<double> team_switches(int threads) {
-  std::vector<double> switches(threads, 0.0);
-#pragma omp parallel num_threads(threads)
+// the calling thread's run-queue delay so far (s), or a negative number where it is unknown.
+double waited_so_far() {
+  std::FILE* f = std::fopen("/proc/thread-self/schedstat", "r");
+  if (!f) return -1;
+  unsigned long long on_cpu_ns = 0, waited_ns = 0;
+  const int read = std::fscanf(f, "%llu %llu", &on_cpu_ns, &waited_ns);
+  std::fclose(f);
+  return read == 2 ? static_cast<double>(waited_ns) * 1e-9 : -1;
+}
+
+// each thread's waits and switches so far, in the team of `threads`.
+TeamReading read_team(int threads) {
+  std::vector<double> waited(threads, 0.0), switches(threads, 0.0);
+  bool known = true;
+#pragma omp parallel num_threads(threads) reduction(&& : known)
   {
     rusage usage{};
     getrusage(RUSAGE_THREAD, &usage);
     switches[omp_get_thread_num()] = static_cast<double>(usage.ru_nivcsw);
+    const double w = waited_so_far();
+    waited[omp_get_thread_num()] = w;
+    known = known && w >= 0;
   }
-  return switches;
+  if (!known) waited.clear();
+  return {std::move(waited), std::move(switches)};
 }
 
 }  // namespace
+
+std::string reading_text(const CoreShare& s) {
+  return s.by_wait ? fmt::format("a thread waited {:.0f} % of the time for a core", 100 * s.most)
+                   : fmt::format("{:.0f} preemptions a second", s.most);
+}
+
+CoreShare core_share(const TeamReading& start, const TeamReading& end, double wall_s) {
+  const bool by_wait = !start.waited_s.empty() && start.waited_s.size() == end.waited_s.size();
+  const std::vector<double>& from = by_wait ? start.waited_s : start.switches;
+  const std::vector<double>& to = by_wait ? end.waited_s : end.switches;
+  double most = 0;
+  for (size_t i = 0; i < from.size() && i < to.size(); ++i)
+    most = std::max(most, (to[i] - from[i]) / wall_s);
+  return {by_wait, most, most > (by_wait ? waiting_share : preemptions_per_second)};
+}
 
 ThreadGovernor::ThreadGovernor(int threads, std::ostream* log)
     : threads_(threads), current_(threads), log_(log), backoff_(first_backoff) {
   if (threads_ > 1) start_window(Clock::now());
 }
 
+MachineTimes machine_times() {
+  std::FILE* f = std::fopen("/proc/stat", "r");
+  if (!f) return {};
+  MachineTimes t;
+  char line[512];
+  while (std::fgets(line, sizeof line, f)) {
+    if (std::strncmp(line, "cpu", 3) != 0) break;  // the cpu lines come first
+    if (line[3] != ' ') {
+      ++t.cpus;  // "cpu0 ...": one core
+      continue;
+    }
+    // "cpu  user nice system idle iowait irq softirq steal ...": the whole machine.
+    double field[8] = {};
+    const int n = std::sscanf(line + 3, "%lf %lf %lf %lf %lf %lf %lf %lf", &field[0], &field[1],
+                              &field[2], &field[3], &field[4], &field[5], &field[6], &field[7]);
+    if (n < 5) break;
+    for (int i = 0; i < n; ++i) t.all_ticks += field[i];
+    t.free_ticks = field[1] + field[3] + field[4];
+  }
+  std::fclose(f);
+  if (t.all_ticks <= 0) t.cpus = 0;
+  return t;
+}
+
+double free_cores(const MachineTimes& start, const MachineTimes& end) {
+  const double all = end.all_ticks - start.all_ticks;
+  if (start.cpus == 0 || end.cpus != start.cpus || !(all > 0)) return 0;
+  return (end.free_ticks - start.free_ticks) / all * end.cpus;
+}
+
 void ThreadGovernor::start_window(Clock::time_point now) {
   window_start_ = now;
-  switches_start_ = team_switches(current_);
+  start_reading_ = read_team(current_);
+  start_times_ = machine_times();
+  by_wait_ = !start_reading_.waited_s.empty();
 }
 
 void ThreadGovernor::use(int threads) {
@@ -52,28 +126,34 @@ void ThreadGovernor::check() {
   if (threads_ <= 1) return;
   const Clock::time_point now = Clock::now();
   const std::chrono::duration<double> elapsed = now - window_start_;
-  if (elapsed < window) return;
-  (current_ == 1 ? seconds_on_one_ : seconds_on_all_) += elapsed.count();
-  if (current_ == 1) {
+  const bool on_one = current_ == 1;
+  if (elapsed < (by_wait_ && !on_one ? wait_window : preemption_window)) return;
+  (on_one ? seconds_on_one_ : seconds_on_all_) += elapsed.count();
+  if (on_one) {
+    // the machine's own count of free cores where it keeps one; else a probe now and then.
+    if (start_times_.cpus > 0) {
+      const double free = free_cores(start_times_, machine_times());
+      if (std::getenv("TALUS_GOVERNOR_TRACE"))
+        fmt::print(stderr, "governor: 1 thread, {:.2f} cores free\n", free);
+      if (free >= free_share * (threads_ - 1)) use(threads_);
+      return start_window(now);
+    }
     if (now < probe_due_) return start_window(now);
     use(threads_);  // a probe: are the cores free again?
     return start_window(now);
   }
-  const std::vector<double> switches = team_switches(current_);
-  double most = 0;
-  for (size_t i = 0; i < switches.size() && i < switches_start_.size(); ++i)
-    most = std::max(most, (switches[i] - switches_start_[i]) / elapsed.count());
+  const CoreShare share = core_share(start_reading_, read_team(current_), elapsed.count());
   // TALUS_GOVERNOR_TRACE set: each window's reading on stderr, to see this machine's rates.
   if (std::getenv("TALUS_GOVERNOR_TRACE"))
-    fmt::print(stderr, "governor: {} threads, most preemptions {:.0f}/s\n", current_, most);
-  if (most <= preemptions_per_second) {
+    fmt::print(stderr, "governor: {} threads, {}\n", current_, reading_text(share));
+  if (!share.taken) {
     backoff_ = first_backoff;  // the cores are ours
     return start_window(now);
   }
   ++give_ways_;
   if (log_ && give_ways_ == 1)
-    *log_ << fmt::format(
-        "  the cores are busy ({:.0f} preemptions a second): 1 thread until they are free\n", most);
+    *log_ << fmt::format("  the cores are busy ({}): 1 thread until they are free\n",
+                         reading_text(share));
   use(1);
   probe_due_ = now + std::chrono::duration_cast<Clock::duration>(backoff_);
   backoff_ = std::min<std::chrono::duration<double>>(backoff_ * 2, longest_backoff);
@@ -84,7 +164,8 @@ nlohmann::json ThreadGovernor::summary() const {
   return {{"threads", threads_},
           {"wall_s_on_all_threads", seconds_on_all_},
           {"wall_s_on_one_thread", seconds_on_one_},
-          {"gave_way", give_ways_}};
+          {"gave_way", give_ways_},
+          {"sign", by_wait_ ? "run-queue wait" : "preemptions"}};
 }
 
 }  // namespace talus::runner

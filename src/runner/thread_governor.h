@@ -1,15 +1,46 @@
 #pragma once
-// threads that give way when their cores are taken. a run on T > 1 threads whose threads are
-// preempted often (another program, or a second run, wants the same cores) stops waiting for
-// a descheduled team mate at every barrier: it steps on 1 thread until a probe finds the
-// cores free again. the results do not depend on the thread count (the same bytes); only the
-// wall time does: two 2-thread runs on 2 cores went 37 times slower each without it.
+// threads that give way when their cores are taken. a run on T > 1 threads whose threads wait
+// for a core (another program, or a second run, wants the same cores) stops waiting for a
+// descheduled team mate at every barrier: it steps on 1 thread until a probe finds the cores
+// free again. the results do not depend on the thread count (the same bytes); only the wall
+// time does: two 2-thread runs on 2 cores went 37 times slower each without it.
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 #include <vector>
 
 namespace talus::runner {
+
+// what each thread of a team has had so far: the seconds it waited for a core while it could
+// run (the kernel's run-queue delay, /proc/thread-self/schedstat) and its involuntary context
+// switches (the sign used where the kernel keeps no schedstat).
+struct TeamReading {
+  std::vector<double> waited_s;  // empty where the kernel does not tell
+  std::vector<double> switches;
+};
+
+// the largest share of a window's wall time a thread waited for a core, or preemptions a
+// second where the waits are unknown; `taken` whether that says the team shares its cores.
+struct CoreShare {
+  bool by_wait;  // false: by preemptions a second
+  double most;   // the largest over the team's threads
+  bool taken;
+};
+CoreShare core_share(const TeamReading& start, const TeamReading& end, double wall_s);
+
+// the machine's cpu time so far (/proc/stat, in the kernel's ticks): all of it, and the part
+// no one wanted at its own priority (idle, waiting on a disk, or spent on niced programs,
+// which give way to a run at the default priority). cpus 0 where the kernel does not tell.
+struct MachineTimes {
+  double free_ticks = 0, all_ticks = 0;
+  int cpus = 0;
+};
+MachineTimes machine_times();
+// how many cores stood free between two readings: what a run on 1 thread looks at to take
+// its threads back, without a probe that costs it a window on a shared core.
+double free_cores(const MachineTimes& start, const MachineTimes& end);
+std::string reading_text(const CoreShare&);  // for the log
 
 class ThreadGovernor {
  public:
@@ -17,7 +48,7 @@ class ThreadGovernor {
   ThreadGovernor(int threads, std::ostream* log);
   // between steps, as often as convenient: looks at the cores once per window of wall time.
   void check();
-  // wall s stepped on each thread count, and the switches: for timing.json.
+  // wall s stepped on each thread count, and the times it gave way: for timing.json.
   nlohmann::json summary() const;
 
  private:
@@ -25,10 +56,12 @@ class ThreadGovernor {
   int threads_, current_;
   std::ostream* log_;
   Clock::time_point window_start_, probe_due_;
-  std::vector<double> switches_start_;  // involuntary context switches of each thread
+  TeamReading start_reading_;
+  MachineTimes start_times_;
   std::chrono::duration<double> backoff_;
   double seconds_on_one_ = 0, seconds_on_all_ = 0;
   int give_ways_ = 0;
+  bool by_wait_ = true;  // the sign of this window: the waits, or the preemptions
   void start_window(Clock::time_point now);
   void use(int threads);
 };
