@@ -408,7 +408,7 @@ echo "targets of issue 13 (the full test from the last tools/run-paper-test.sh -
 echo "with one core busy, 2 threads against 1: bench/under-load.sh):"
 f1="$(ns_of flow-L44-H15-a40 talus 1)"; f2="$(ns_of flow-L44-H15-a40 talus 2)"
 b1="$(ns_of box talus 1)"; l1="$(ns_of box lammps 1)"; y1="$(ns_of box yade 1)"
-b2="$(ns_of box talus 2)"; l2="$(ns_of box lammps 2)"
+b2="$(ns_of box talus 2)"; l2="$(ns_of box lammps-mpi 2)"
 ratio() {  # a / b, or empty when either is missing
   if [ -n "$1" ] && [ -n "$2" ]; then awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a / b}'; fi
   return 0
