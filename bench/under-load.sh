@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # runs beside other runs, on the 2-core machine: the paper's test cut short (settling 0.05 s,
 # flow --flow-time s) run alone on 1 and on 2 threads, then twice at once with 2 threads each,
-# then on 1 and on 2 threads beside a process that keeps one core busy. checks that every run wrote the
-# bytes of the run alone, prints each wall time against its target and appends the rows to
-# bench/results.csv (workloads under-load-*).
+# then on 1 and on 2 threads beside a process that keeps one core busy. checks that every run
+# wrote the bytes of the run alone, prints each wall time against its target and appends the
+# rows to bench/results.csv (workloads under-load-*).
 #   bench/under-load.sh [--flow-time S (0.1)] [--no-append]
 # targets (issue "trust, second round"): two at once, neither over 2.5x its time alone; beside
 # a busy core, 2 threads no slower than 1 thread beside it ("speed by design"; against 1 thread

@@ -28,8 +28,10 @@ constexpr double preemptions_per_second = 60;
 // a run on 1 thread takes its threads back when this share of the cores they need stood free
 // over a window.
 constexpr double free_share = 0.8;
-// the first probe back to all threads after giving way, then doubling to at most a minute.
-constexpr std::chrono::seconds first_backoff{5}, longest_backoff{60};
+// after giving way, the least time on 1 thread before the threads are taken back: 1 s, then
+// doubling while each return finds the cores still shared (a machine whose free cores do not
+// make a free team: one core taken of many), to at most a minute.
+constexpr std::chrono::seconds first_backoff{1}, longest_backoff{60};
 
 // the calling thread's run-queue delay so far (s), or a negative number where it is unknown.
 double waited_so_far() {
@@ -75,11 +77,6 @@ CoreShare core_share(const TeamReading& start, const TeamReading& end, double wa
   return {by_wait, most, most > (by_wait ? waiting_share : preemptions_per_second)};
 }
 
-ThreadGovernor::ThreadGovernor(int threads, std::ostream* log)
-    : threads_(threads), current_(threads), log_(log), backoff_(first_backoff) {
-  if (threads_ > 1) start_window(Clock::now());
-}
-
 MachineTimes machine_times() {
   std::FILE* f = std::fopen("/proc/stat", "r");
   if (!f) return {};
@@ -110,6 +107,11 @@ double free_cores(const MachineTimes& start, const MachineTimes& end) {
   return (end.free_ticks - start.free_ticks) / all * end.cpus;
 }
 
+ThreadGovernor::ThreadGovernor(int threads, std::ostream* log)
+    : threads_(threads), current_(threads), log_(log), backoff_(first_backoff) {
+  if (threads_ > 1) start_window(Clock::now());
+}
+
 void ThreadGovernor::start_window(Clock::time_point now) {
   window_start_ = now;
   start_reading_ = read_team(current_);
@@ -130,16 +132,16 @@ void ThreadGovernor::check() {
   if (elapsed < (by_wait_ && !on_one ? wait_window : preemption_window)) return;
   (on_one ? seconds_on_one_ : seconds_on_all_) += elapsed.count();
   if (on_one) {
-    // the machine's own count of free cores where it keeps one; else a probe now and then.
+    if (now < probe_due_) return start_window(now);
+    // the machine's own count of free cores where it keeps one: no window on a shared core
+    // to find it still shared. without it, a probe.
     if (start_times_.cpus > 0) {
       const double free = free_cores(start_times_, machine_times());
       if (std::getenv("TALUS_GOVERNOR_TRACE"))
         fmt::print(stderr, "governor: 1 thread, {:.2f} cores free\n", free);
-      if (free >= free_share * (threads_ - 1)) use(threads_);
-      return start_window(now);
+      if (free < free_share * (threads_ - 1)) return start_window(now);
     }
-    if (now < probe_due_) return start_window(now);
-    use(threads_);  // a probe: are the cores free again?
+    use(threads_);
     return start_window(now);
   }
   const CoreShare share = core_share(start_reading_, read_team(current_), elapsed.count());

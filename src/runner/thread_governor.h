@@ -1,9 +1,10 @@
 #pragma once
 // threads that give way when their cores are taken. a run on T > 1 threads whose threads wait
 // for a core (another program, or a second run, wants the same cores) stops waiting for a
-// descheduled team mate at every barrier: it steps on 1 thread until a probe finds the cores
-// free again. the results do not depend on the thread count (the same bytes); only the wall
-// time does: two 2-thread runs on 2 cores went 37 times slower each without it.
+// descheduled team mate at every barrier: it steps on 1 thread until the machine shows the
+// cores free again (or, where it keeps no count, a probe finds them free). the results do not
+// depend on the thread count (the same bytes); only the wall time does: two 2-thread runs on 2
+// cores went 37 times slower each without it.
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <ostream>
