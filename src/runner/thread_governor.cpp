@@ -108,15 +108,22 @@ double free_cores(const MachineTimes& start, const MachineTimes& end) {
 }
 
 ThreadGovernor::ThreadGovernor(int threads, std::ostream* log)
-    : threads_(threads), current_(threads), log_(log), backoff_(first_backoff) {
+    : threads_(threads),
+      current_(threads),
+      log_(log),
+      trace_(std::getenv("TALUS_GOVERNOR_TRACE") != nullptr),
+      backoff_(first_backoff) {
   if (threads_ > 1) start_window(Clock::now());
 }
 
 void ThreadGovernor::start_window(Clock::time_point now) {
   window_start_ = now;
-  start_reading_ = read_team(current_);
-  start_times_ = machine_times();
-  by_wait_ = !start_reading_.waited_s.empty();
+  // what the window's end is set against: the team's waits on all threads, the machine's free
+  // cores on one.
+  if (current_ > 1)
+    start_reading_ = read_team(current_);
+  else
+    start_times_ = machine_times();
 }
 
 void ThreadGovernor::use(int threads) {
@@ -129,7 +136,8 @@ void ThreadGovernor::check() {
   const Clock::time_point now = Clock::now();
   const std::chrono::duration<double> elapsed = now - window_start_;
   const bool on_one = current_ == 1;
-  if (elapsed < (by_wait_ && !on_one ? wait_window : preemption_window)) return;
+  const bool by_wait = !start_reading_.waited_s.empty();  // the kernel keeps schedstat
+  if (elapsed < (by_wait && !on_one ? wait_window : preemption_window)) return;
   (on_one ? seconds_on_one_ : seconds_on_all_) += elapsed.count();
   if (on_one) {
     if (now < probe_due_) return start_window(now);
@@ -137,17 +145,14 @@ void ThreadGovernor::check() {
     // to find it still shared. without it, a probe.
     if (start_times_.cpus > 0) {
       const double free = free_cores(start_times_, machine_times());
-      if (std::getenv("TALUS_GOVERNOR_TRACE"))
-        fmt::print(stderr, "governor: 1 thread, {:.2f} cores free\n", free);
+      if (trace_) fmt::print(stderr, "governor: 1 thread, {:.2f} cores free\n", free);
       if (free < free_share * (threads_ - 1)) return start_window(now);
     }
     use(threads_);
     return start_window(now);
   }
   const CoreShare share = core_share(start_reading_, read_team(current_), elapsed.count());
-  // TALUS_GOVERNOR_TRACE set: each window's reading on stderr, to see this machine's rates.
-  if (std::getenv("TALUS_GOVERNOR_TRACE"))
-    fmt::print(stderr, "governor: {} threads, {}\n", current_, reading_text(share));
+  if (trace_) fmt::print(stderr, "governor: {} threads, {}\n", current_, reading_text(share));
   if (!share.taken) {
     backoff_ = first_backoff;  // the cores are ours
     return start_window(now);
@@ -167,7 +172,7 @@ nlohmann::json ThreadGovernor::summary() const {
           {"wall_s_on_all_threads", seconds_on_all_},
           {"wall_s_on_one_thread", seconds_on_one_},
           {"gave_way", give_ways_},
-          {"sign", by_wait_ ? "run-queue wait" : "preemptions"}};
+          {"sign", start_reading_.waited_s.empty() ? "preemptions" : "run-queue wait"}};
 }
 
 }  // namespace talus::runner

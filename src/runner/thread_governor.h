@@ -56,13 +56,14 @@ class ThreadGovernor {
   using Clock = std::chrono::steady_clock;
   int threads_, current_;
   std::ostream* log_;
+  // TALUS_GOVERNOR_TRACE set: each window's reading on stderr, to see this machine's rates.
+  bool trace_;
   Clock::time_point window_start_, probe_due_;
-  TeamReading start_reading_;
-  MachineTimes start_times_;
+  TeamReading start_reading_;  // at the start of the last window on all threads
+  MachineTimes start_times_;   // at the start of the last window on one
   std::chrono::duration<double> backoff_;
   double seconds_on_one_ = 0, seconds_on_all_ = 0;
   int give_ways_ = 0;
-  bool by_wait_ = true;  // the sign of this window: the waits, or the preemptions
   void start_window(Clock::time_point now);
   void use(int threads);
 };
