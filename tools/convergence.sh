@@ -1,15 +1,32 @@
 #!/usr/bin/env bash
-# the time-step convergence study (docs/convergence.md): tools/convergence.sh [--run] [RESULTS]
-#   --run   first make the runs RESULTS (default results/convergence) lacks, one core each, two
-#           at a time (TALUS_LANES); about 2 h on the 2-core machine.
+# the time-step convergence study (docs/convergence.md):
+#   tools/convergence.sh [--run] [--seeds N] [--seeds-only] [RESULTS]
+#   --run         first make the runs RESULTS (default results/convergence) lacks, one core
+#                 each, two at a time (TALUS_LANES); about 2 h on the 2-core machine.
+#   --seeds N     seeds 1..N at 0.1 and at the candidate 0.3 (default 3); 0.2 and 0.4 keep 3.
+#   --seeds-only  no one-packing series (its block of the doc is left as it stands).
 # L44-H15-a40 (eq. 6 weight, 2.5 s of flow as the paper tables' L44-H20-a40: the residual is
 # the mean over 2.0-2.5 s) at run.dt_factor 0.05 ... 0.4, all from one settled packing (seed
-# 1's), against the spread of 3 seeds at 0.1; the same 3 seeds at 0.2, 0.3 and 0.4; all with
-# the stepped dashpot; then the tables and the figure.
+# 1's), against the spread of the seeds at 0.1; the same seeds at 0.3, the first 3 at 0.2 and
+# 0.4; all with the stepped dashpot; then the tables and the figures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 run=0
-if [ "${1:-}" = "--run" ]; then run=1; shift; fi
+seeds=3
+packing_series=1
+while [ $# -gt 0 ]; do
+  case $1 in
+  --run) run=1 ;;
+  --seeds)
+    [[ ${2:-} =~ ^[1-9][0-9]*$ ]] || { echo "convergence: --seeds takes a count, not '${2:-}'" >&2; exit 2; }
+    seeds=$2
+    shift ;;
+  --seeds-only) packing_series=0 ;;
+  -*) echo "convergence: unknown option '$1'" >&2; exit 2 ;;
+  *) break ;;
+  esac
+  shift
+done
 results=${1:-results/convergence}
 export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
 talus=build/talus
@@ -29,27 +46,30 @@ make_run() {  # folder, then the talus arguments (in the background)
   "$talus" "${common[@]}" --out "$folder" "$@" >"$folder.log" 2>&1 &
 }
 mkdir -p "$results"
-make_run "$results/seed-1" --set run.seed=1
-make_run "$results/seed-2" --set run.seed=2
-packing="$results/seed-1/settled_grains.csv"
-# the packing is written when seed 1's settling ends, minutes before its flow does.
-while [ "$run" = 1 ] && [ ! -f "$packing" ]; do
-  [ "$(jobs -rp | wc -l)" -gt 0 ] || { echo "convergence: no $packing" >&2; exit 1; }
-  sleep 10
+# seed by seed, the default and the candidate side by side: a study stopped early keeps
+# balanced groups (a rerun skips the finished runs).
+for seed in $(seq 1 "$seeds"); do
+  make_run "$results/seed-$seed" --set run.seed="$seed"
+  make_run "$results/dt-0.3-seed-$seed" --set run.seed="$seed" --set run.dt_factor=0.3
 done
-make_run "$results/dt-0.05" --set sample.packing="$packing" --set run.dt_factor=0.05
-make_run "$results/seed-3" --set run.seed=3
-for f in "${factors[@]:1}"; do
-  make_run "$results/dt-$f" --set sample.packing="$packing" --set run.dt_factor="$f"
-done
-# the same three seeds, settled and flowing, at the larger factors: the means of the seeds set
-# against the default's, where one packing's runs differ by the chaos of one realisation.
-for f in 0.2 0.3 0.4; do
-  for seed in 1 2 3; do
-    make_run "$results/dt-$f-seed-$seed" --set run.seed="$seed" --set run.dt_factor="$f"
+if [ "$packing_series" = 1 ]; then
+  packing="$results/seed-1/settled_grains.csv"
+  # the packing is written when seed 1's settling ends, minutes before its flow does.
+  while [ "$run" = 1 ] && [ ! -f "$packing" ]; do
+    [ "$(jobs -rp | wc -l)" -gt 0 ] || { echo "convergence: no $packing" >&2; exit 1; }
+    sleep 10
   done
-done
+  for f in "${factors[@]}"; do
+    make_run "$results/dt-$f" --set sample.packing="$packing" --set run.dt_factor="$f"
+  done
+  # the first three seeds at the other factors.
+  for f in 0.2 0.4; do
+    for seed in 1 2 3; do
+      make_run "$results/dt-$f-seed-$seed" --set run.seed="$seed" --set run.dt_factor="$f"
+    done
+  done
+fi
 wait
 "$TALUS_PYTHON" tools/convergence_tables.py "$results" --doc docs/convergence.md \
-  --figure docs/images/convergence.png
-echo "convergence: docs/convergence.md and docs/images/convergence.png written"
+  --figure docs/images/convergence.png --seeds-figure docs/images/convergence-seeds.png
+echo "convergence: docs/convergence.md and its figures written"

@@ -2,22 +2,28 @@
 """the time-step convergence study's table and figure, from the runs' files.
 
 usage: convergence_tables.py RESULTS_DIR --doc docs/convergence.md [--figure FIGURE.png]
+                              [--seeds-figure FIGURE.png]
 
-reads RESULTS_DIR/dt-<C_dt>/ (one settled packing, flows at each run.dt_factor) and
-RESULTS_DIR/seed-<n>/ (full runs at the default, one seed each): their summary.json, run.json
-and the wall time their .log ends with. the default rule: the largest C_dt whose every metric
-differs from the finest run by less than the seeds' spread (their sample standard deviation).
-every number is read from a file talus wrote; a missing run is named, never filled in.
+reads RESULTS_DIR/dt-<C_dt>/ (one settled packing, flows at each run.dt_factor),
+RESULTS_DIR/seed-<n>/ (full runs at the default, one seed each) and
+RESULTS_DIR/dt-<C_dt>-seed-<n>/ (full runs at a larger factor): their summary.json, run.json
+and the wall time their .log ends with. two blocks of the doc: the one-packing series (written
+only where its runs are there) and the seeds' means (the default rule: the largest C_dt whose
+seeds' mean differs from the 0.1 seeds' mean by less than their sample standard deviation in
+every metric). every number is read from a file talus wrote; a missing run is named, never
+filled in.
 """
 import argparse
 import glob
 import os
+import random
 import re
 import statistics
 
 from readme_block import load, write_block
 
 BEGIN, END = "<!-- convergence:begin -->", "<!-- convergence:end -->"
+SEEDS_BEGIN, SEEDS_END = "<!-- convergence-seeds:begin -->", "<!-- convergence-seeds:end -->"
 
 # (key, label, unit, scale, how to read it from summary.json)
 METRICS = [
@@ -138,11 +144,83 @@ def seeds_table(groups, spread):
     return lines, mean, largest
 
 
+def spread_line(base, spread):
+    return (f"The spread, the sample standard deviation of seeds {', '.join(sorted(base, key=int))} "
+            "at C_dt 0.1 (settled and flowing): " + ", ".join(
+                f"{label} {spread[k]:.3g} {unit}" for k, label, unit, *_ in METRICS) +
+            "; their max − min: " + ", ".join(
+                f"{max(r[k] for r in base.values()) - min(r[k] for r in base.values()):.3g}"
+                for k, *_ in METRICS) + ".")
+
+
+def packing_block(factors, base, spread):
+    order = sorted(factors, key=float)
+    lines = ["From one packing (seed 1's), each C_dt against the finest, " + order[0] + ":", ""]
+    lines += packing_table(factors, factors[order[0]], spread)
+    lines += ["", spread_line(base, spread), ""]
+    largest_packing = None
+    for f in order[1:]:
+        if within(factors[f], factors[order[0]], spread):
+            largest_packing = f
+        else:
+            break
+    lines.append("The largest C_dt with every metric of it and of every finer C_dt within that "
+                 f"spread of the {order[0]} run (the issue's rule): "
+                 f"**{largest_packing or 'none, not even 0.1'}**.")
+    walls = [(f, factors[f]["wall_s"]) for f in order if factors[f]["wall_s"]]
+    if walls:
+        lines += ["", "Wall time of each flow from the packing (1 thread, two runs at once on the "
+                  "2-core machine, not a speed figure): " +
+                  ", ".join(f"C_dt {f}: {w:,.0f} s" for f, w in walls) + "."]
+    return lines
+
+
+def no_effect_pass_rate(n_base, n_other, trials=4000):
+    """how often a step that changes nothing passes the seeds' rule: n_base and n_other seeds of
+    normal metrics with one mean, every metric's mean difference within the base seeds' s.d.
+    (monte carlo, a fixed seed: the same text each time)."""
+    rng = random.Random(1)
+    passed = 0
+    for _ in range(trials):
+        ok = True
+        for _ in METRICS:
+            base = [rng.gauss(0, 1) for _ in range(n_base)]
+            other = [rng.gauss(0, 1) for _ in range(n_other)]
+            if abs(statistics.fmean(other) - statistics.fmean(base)) >= statistics.stdev(base):
+                ok = False
+        passed += ok
+    return passed / trials
+
+
+def seeds_block(groups, spread):
+    lines = ["The seeds at each C_dt, settled and flowing (in brackets: the mean minus the 0.1 "
+             "seeds' mean):", ""]
+    table, mean, largest = seeds_table(groups, spread)
+    lines += table
+    lines += ["", spread_line(groups["0.1"], spread), "",
+              "The largest C_dt whose seeds' mean, and every finer C_dt's, lies within the "
+              f"0.1 seeds' standard deviation of their mean in every metric: **{largest}**."]
+    n = len(groups["0.1"])
+    lines += ["", "How far the rule can be read: a step that changes nothing passes it with "
+              f"probability {no_effect_pass_rate(n, n):.2f} at {n} seeds a step, "
+              f"{no_effect_pass_rate(2 * n, 2 * n):.2f} at {2 * n} (monte carlo, normal metrics); "
+              "a \"no\" with every welch interval holding 0 is the seeds' noise as much as the "
+              "step's."]
+    walls = {f: [r["wall_s"] for r in g.values() if r["wall_s"]] for f, g in groups.items()}
+    if any(walls.values()):
+        lines += ["", "Wall time of a run, settling and flow (1 thread, two runs at once on the "
+                  "2-core machine, not a speed figure): " + ", ".join(
+                      f"C_dt {f}: {statistics.fmean(w):,.0f} s (mean of {len(w)})"
+                      for f, w in sorted(walls.items(), key=lambda x: float(x[0])) if w) + "."]
+    return lines, mean
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("results")
     ap.add_argument("--doc", required=True)
-    ap.add_argument("--figure")
+    ap.add_argument("--figure", help="the one-packing series' figure (where its runs are there)")
+    ap.add_argument("--seeds-figure", help="the seeds' figure")
     a = ap.parse_args()
     factors = runs(a.results, r"dt-([0-9.]+)")
     groups = {"0.1": runs(a.results, r"seed-([0-9]+)")}
@@ -150,47 +228,51 @@ def main():
         g = runs(a.results, rf"dt-{re.escape(f)}-seed-([0-9]+)")
         if g:
             groups[f] = g
-    if not factors or len(groups["0.1"]) < 2:
-        raise SystemExit(f"convergence: too few runs in {a.results} "
-                         f"(factors {sorted(factors)}, seeds {sorted(groups['0.1'])})")
-    order = sorted(factors, key=float)
-    finest = factors[order[0]]
+    if len(groups["0.1"]) < 2 or len(groups) < 2:
+        raise SystemExit(f"convergence: too few runs in {a.results} (seeds at 0.1: "
+                         f"{sorted(groups['0.1'], key=int)}, factors with seeds: {sorted(groups)})")
     spread = {k: statistics.stdev(r[k] for r in groups["0.1"].values()) for k, *_ in METRICS}
-    lines = ["From one packing (seed 1's), each C_dt against the finest, " + order[0] + ":", ""]
-    lines += packing_table(factors, finest, spread)
-    base = groups["0.1"]
-    lines += ["", f"The spread, the sample standard deviation of seeds {', '.join(sorted(base))} "
-              "at C_dt 0.1 (settled and flowing): " + ", ".join(
-                  f"{label} {spread[k]:.3g} {unit}" for k, label, unit, *_ in METRICS) +
-              "; their max − min: " + ", ".join(
-                  f"{max(r[k] for r in base.values()) - min(r[k] for r in base.values()):.3g}"
-                  for k, *_ in METRICS) + ".", ""]
-    largest_packing = None
-    for f in order[1:]:
-        if within(factors[f], finest, spread):
-            largest_packing = f
-        else:
-            break
-    lines.append("The largest C_dt with every metric of it and of every finer C_dt within that "
-                 f"spread of the {order[0]} run (the issue's rule): "
-                 f"**{largest_packing or 'none, not even 0.1'}**.")
-    lines += ["", "The same seeds at each C_dt, settled and flowing (in brackets: the mean "
-              "minus the 0.1 seeds' mean):", ""]
-    table, mean, largest = seeds_table(groups, spread)
-    lines += table
-    lines += ["", "The largest C_dt whose seeds' mean, and every finer C_dt's, lies within the "
-              f"0.1 seeds' standard deviation of their mean in every metric: **{largest}**."]
-    walls = [(f, factors[f]["wall_s"]) for f in order if factors[f]["wall_s"]]
-    if walls:
-        lines += ["", "Wall time of each flow from the packing (1 thread, two runs at once on the "
-                  "2-core machine, not a speed figure): " +
-                  ", ".join(f"C_dt {f}: {w:,.0f} s" for f, w in walls) + "."]
+    lines, mean = seeds_block(groups, spread)
     text = "\n".join(lines) + "\n"
-    write_block(BEGIN + "\n" + text + END + "\n", BEGIN, END, readme=a.doc,
-                program="convergence")
+    write_block(SEEDS_BEGIN + "\n" + text + SEEDS_END + "\n", SEEDS_BEGIN, SEEDS_END,
+                readme=a.doc, program="convergence")
+    print(text)
+    if a.seeds_figure:
+        plot_seeds(groups, mean, spread, a.seeds_figure)
+    if not factors:
+        print(f"convergence: no one-packing runs (dt-<C_dt>) in {a.results}: that block is "
+              "left as it stands")
+        return
+    text = "\n".join(packing_block(factors, groups["0.1"], spread)) + "\n"
+    write_block(BEGIN + "\n" + text + END + "\n", BEGIN, END, readme=a.doc, program="convergence")
     print(text)
     if a.figure:
-        plot(factors, order, groups, mean, spread, a.figure)
+        plot(factors, sorted(factors, key=float), groups, mean, spread, a.figure)
+
+
+def plot_seeds(groups, mean, spread, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(METRICS), figsize=(3.2 * len(METRICS), 3.0))
+    order = sorted(groups, key=float)
+    for ax, (k, label, unit, *_) in zip(axes, METRICS):
+        ref = mean["0.1"][k]
+        ax.axhspan(ref - spread[k], ref + spread[k], color="0.88",
+                   label="0.1 seeds' mean ± s.d.")
+        for f in order:
+            g = groups[f]
+            ax.plot([float(f)] * len(g), [r[k] for r in g.values()], "x", color="C3",
+                    label="seeds" if f == "0.1" else None)
+            ax.plot([float(f)], [mean[f][k]], "s", color="C0", mfc="none", ms=9,
+                    label="seeds' mean" if f == "0.1" else None)
+        ax.set_xticks([float(f) for f in order])
+        ax.set_title(f"{label} ({unit})", fontsize=9)
+        ax.set_xlabel("run.dt_factor")
+        ax.tick_params(labelsize=8)
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
 
 
 def plot(factors, order, groups, mean, spread, path):
