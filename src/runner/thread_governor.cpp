@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -77,28 +78,38 @@ CoreShare core_share(const TeamReading& start, const TeamReading& end, double wa
   return {by_wait, most, most > (by_wait ? waiting_share : preemptions_per_second)};
 }
 
+MachineTimes stat_times(const char* text, bool niced_are_free) {
+  MachineTimes t;
+  for (const char* line = text; line && std::strncmp(line, "cpu", 3) == 0;) {  // cpu lines first
+    if (line[3] != ' ') {
+      ++t.cpus;  // "cpu0 ...": one core
+    } else {
+      // "cpu  user nice system idle iowait irq softirq steal ...": the whole machine.
+      double field[8] = {};
+      const int n = std::sscanf(line + 3, "%lf %lf %lf %lf %lf %lf %lf %lf", &field[0], &field[1],
+                                &field[2], &field[3], &field[4], &field[5], &field[6], &field[7]);
+      if (n < 5) break;
+      for (int i = 0; i < n; ++i) t.all_ticks += field[i];
+      t.free_ticks = (niced_are_free ? field[1] : 0) + field[3] + field[4];
+    }
+    line = std::strchr(line, '\n');
+    if (line) ++line;
+  }
+  if (t.all_ticks <= 0) t.cpus = 0;
+  return t;
+}
+
 MachineTimes machine_times() {
   std::FILE* f = std::fopen("/proc/stat", "r");
   if (!f) return {};
-  MachineTimes t;
-  char line[512];
-  while (std::fgets(line, sizeof line, f)) {
-    if (std::strncmp(line, "cpu", 3) != 0) break;  // the cpu lines come first
-    if (line[3] != ' ') {
-      ++t.cpus;  // "cpu0 ...": one core
-      continue;
-    }
-    // "cpu  user nice system idle iowait irq softirq steal ...": the whole machine.
-    double field[8] = {};
-    const int n = std::sscanf(line + 3, "%lf %lf %lf %lf %lf %lf %lf %lf", &field[0], &field[1],
-                              &field[2], &field[3], &field[4], &field[5], &field[6], &field[7]);
-    if (n < 5) break;
-    for (int i = 0; i < n; ++i) t.all_ticks += field[i];
-    t.free_ticks = field[1] + field[3] + field[4];
-  }
+  // the cpu lines come first, under 100 bytes a core: 64 KiB holds those of ~600 cores.
+  static thread_local char text[1 << 16];
+  const std::size_t n = std::fread(text, 1, sizeof text - 1, f);
   std::fclose(f);
-  if (t.all_ticks <= 0) t.cpus = 0;
-  return t;
+  text[n] = 0;
+  errno = 0;
+  const int nice = getpriority(PRIO_PROCESS, 0);  // -1 is also a priority: errno tells
+  return stat_times(text, errno == 0 && nice <= 0);
 }
 
 double free_cores(const MachineTimes& start, const MachineTimes& end) {

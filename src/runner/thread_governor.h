@@ -31,13 +31,15 @@ struct CoreShare {
 CoreShare core_share(const TeamReading& start, const TeamReading& end, double wall_s);
 
 // the machine's cpu time so far (/proc/stat, in the kernel's ticks): all of it, and the part
-// no one wanted at its own priority (idle, waiting on a disk, or spent on niced programs,
-// which give way to a run at the default priority). cpus 0 where the kernel does not tell.
+// no one wanted at the run's priority (idle, waiting on a disk, and, for a run at the default
+// priority, spent on niced programs, which give way to it; a run that is niced itself may
+// find those its equals). cpus 0 where the kernel does not tell.
 struct MachineTimes {
   double free_ticks = 0, all_ticks = 0;
   int cpus = 0;
 };
-MachineTimes machine_times();
+MachineTimes stat_times(const char* proc_stat, bool niced_are_free);  // the file's text
+MachineTimes machine_times();  // this machine's now, for this process's priority
 // how many cores stood free between two readings: what a run on 1 thread looks at to take
 // its threads back, without a probe that costs it a window on a shared core.
 double free_cores(const MachineTimes& start, const MachineTimes& end);

@@ -50,6 +50,16 @@ TEST(ThreadGovernor, TheFreeCoresAreTheIdleAndNicedShareOfTheMachine) {
   // no reading, or a machine whose cpus changed between the two: no core is counted free.
   EXPECT_EQ(free_cores({}, end), 0);
   EXPECT_EQ(free_cores(start, {1200, 5200, 3}), 0);
+  // the file's text: niced time is free to a run at the default priority, not to a niced one.
+  const char* text =
+      "cpu  100 10 50 30 10 0 0 0 0 0\ncpu0 50 5 25 15 5 0 0 0 0 0\n"
+      "cpu1 50 5 25 15 5 0 0 0 0 0\nintr 12345 0 0\n";
+  const MachineTimes plain = stat_times(text, true), niced = stat_times(text, false);
+  EXPECT_EQ(plain.cpus, 2);
+  EXPECT_EQ(plain.all_ticks, 200);
+  EXPECT_EQ(plain.free_ticks, 10 + 30 + 10);
+  EXPECT_EQ(niced.free_ticks, 30 + 10);
+  EXPECT_EQ(stat_times("intr 1 2\n", true).cpus, 0);
   // this machine's own reading adds up.
   const MachineTimes now = machine_times();
   if (now.cpus > 0) {
