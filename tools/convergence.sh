@@ -18,7 +18,10 @@ while [ $# -gt 0 ]; do
   case $1 in
   --run) run=1 ;;
   --seeds)
-    [[ ${2:-} =~ ^[1-9][0-9]*$ ]] || { echo "convergence: --seeds takes a count, not '${2:-}'" >&2; exit 2; }
+    [[ ${2:-} =~ ^[1-9][0-9]*$ ]] || {
+      echo "convergence: --seeds takes a count, not '${2:-}'" >&2
+      exit 2
+    }
     seeds=$2
     shift ;;
   --seeds-only) packing_series=0 ;;
@@ -35,12 +38,14 @@ common=(run scenarios/L44-H15-a40.toml --threads 1 --force --set sample.mass_bas
   --set run.flow_time=2.5 --set contact.dashpot=stepped)
 factors=(0.05 0.1 0.2 0.3 0.4)
 lanes=${TALUS_LANES:-2}
+# each finished run's summary.json, run.json and timing.json are kept in data/convergence (the
+# record the doc's tables are made from, a few kB a run): a run there counts as made.
+record=data/convergence
+made() { [ -f "$1/summary.json" ] && grep -q '"dashpot": *"stepped"' "$1/run.json"; }
 make_run() {  # folder, then the talus arguments (in the background)
   local folder=$1
   shift
-  if [ -f "$folder/summary.json" ] && grep -q '"dashpot": *"stepped"' "$folder/run.json"; then
-    return
-  fi
+  if made "$folder" || made "$record/$(basename "$folder")"; then return; fi
   if [ "$run" = 0 ]; then echo "convergence: $folder missing (make it with --run)"; return; fi
   while [ "$(jobs -rp | wc -l)" -ge "$lanes" ]; do wait -n || true; done
   "$talus" "${common[@]}" --out "$folder" "$@" >"$folder.log" 2>&1 &
@@ -56,7 +61,10 @@ if [ "$packing_series" = 1 ]; then
   packing="$results/seed-1/settled_grains.csv"
   # the packing is written when seed 1's settling ends, minutes before its flow does.
   while [ "$run" = 1 ] && [ ! -f "$packing" ]; do
-    [ "$(jobs -rp | wc -l)" -gt 0 ] || { echo "convergence: no $packing" >&2; exit 1; }
+    [ "$(jobs -rp | wc -l)" -gt 0 ] || {
+      echo "convergence: no $packing (seed 1's run in $results makes it)" >&2
+      exit 1
+    }
     sleep 10
   done
   for f in "${factors[@]}"; do
@@ -70,6 +78,12 @@ if [ "$packing_series" = 1 ]; then
   done
 fi
 wait
-"$TALUS_PYTHON" tools/convergence_tables.py "$results" --doc docs/convergence.md \
+for folder in "$results"/*/; do
+  folder=${folder%/}
+  made "$folder" || continue
+  mkdir -p "$record/$(basename "$folder")"
+  cp "$folder"/{summary,run,timing}.json "$record/$(basename "$folder")/"
+done
+"$TALUS_PYTHON" tools/convergence_tables.py "$record" "$results" --doc docs/convergence.md \
   --figure docs/images/convergence.png --seeds-figure docs/images/convergence-seeds.png
 echo "convergence: docs/convergence.md and its figures written"

@@ -1,16 +1,15 @@
 #!/usr/bin/env python3
 """the time-step convergence study's table and figure, from the runs' files.
 
-usage: convergence_tables.py RESULTS_DIR --doc docs/convergence.md [--figure FIGURE.png]
+usage: convergence_tables.py RESULTS_DIR... --doc docs/convergence.md [--figure FIGURE.png]
                               [--seeds-figure FIGURE.png]
 
-reads RESULTS_DIR/dt-<C_dt>/ (one settled packing, flows at each run.dt_factor),
-RESULTS_DIR/seed-<n>/ (full runs at the default, one seed each) and
-RESULTS_DIR/dt-<C_dt>-seed-<n>/ (full runs at a larger factor): their summary.json, run.json
-and the wall time their .log ends with. two blocks of the doc: the one-packing series (written
-only where its runs are there) and the seeds' means (the default rule: the largest C_dt whose
-seeds' mean differs from the 0.1 seeds' mean by less than their sample standard deviation in
-every metric). every number is read from a file talus wrote; a missing run is named, never
+reads, in each RESULTS_DIR, dt-<C_dt>/ (one settled packing, flows at each run.dt_factor),
+seed-<n>/ (full runs at the default, one seed each) and dt-<C_dt>-seed-<n>/ (full runs at a
+larger factor): their summary.json, run.json and timing.json (or the wall time their .log ends
+with). two blocks of the doc: the one-packing series (written only where its runs are there)
+and the seeds' means (the default rule: the largest C_dt whose seeds' mean differs from the
+0.1 seeds' mean by less than their sample standard deviation in every metric). every number is read from a file talus wrote; a missing run is named, never
 filled in.
 """
 import argparse
@@ -38,6 +37,11 @@ METRICS = [
 
 
 def wall_time(folder):
+    """the run's own wall time: timing.json, else the line its .log ends with."""
+    try:
+        return load(os.path.join(folder, "timing.json"))["wall_seconds"]["total"]
+    except (OSError, KeyError):
+        pass
     try:
         with open(folder + ".log") as f:
             found = re.findall(r"wall time ([0-9.]+) s", f.read())
@@ -57,12 +61,14 @@ def facts(folder):
 
 
 def runs(results, pattern):
-    """folder name -> facts, for the folders whose name matches pattern (its group 1: the key)."""
+    """folder name -> facts, for the folders whose name matches pattern (its group 1: the key),
+    over the results folders in turn (a later folder's run of a name wins)."""
     out = {}
-    for folder in sorted(glob.glob(os.path.join(results, "*"))):
-        m = re.fullmatch(pattern, os.path.basename(folder))
-        if m and os.path.exists(os.path.join(folder, "summary.json")):
-            out[m.group(1)] = facts(folder)
+    for where in results:
+        for folder in sorted(glob.glob(os.path.join(where, "*"))):
+            m = re.fullmatch(pattern, os.path.basename(folder))
+            if m and os.path.exists(os.path.join(folder, "summary.json")):
+                out[m.group(1)] = facts(folder)
     return out
 
 
@@ -217,7 +223,7 @@ def seeds_block(groups, spread):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("results")
+    ap.add_argument("results", nargs="+", help="folders of runs (data/convergence: the record)")
     ap.add_argument("--doc", required=True)
     ap.add_argument("--figure", help="the one-packing series' figure (where its runs are there)")
     ap.add_argument("--seeds-figure", help="the seeds' figure")
@@ -229,7 +235,7 @@ def main():
         if g:
             groups[f] = g
     if len(groups["0.1"]) < 2 or len(groups) < 2:
-        raise SystemExit(f"convergence: too few runs in {a.results} (seeds at 0.1: "
+        raise SystemExit(f"convergence: too few runs in {' '.join(a.results)} (seeds at 0.1: "
                          f"{sorted(groups['0.1'], key=int)}, factors with seeds: {sorted(groups)})")
     spread = {k: statistics.stdev(r[k] for r in groups["0.1"].values()) for k, *_ in METRICS}
     lines, mean = seeds_block(groups, spread)
@@ -240,8 +246,8 @@ def main():
     if a.seeds_figure:
         plot_seeds(groups, mean, spread, a.seeds_figure)
     if not factors:
-        print(f"convergence: no one-packing runs (dt-<C_dt>) in {a.results}: that block is "
-              "left as it stands")
+        print("convergence: no one-packing runs (dt-<C_dt>) in "
+              f"{' '.join(a.results)}: that block is left as it stands")
         return
     text = "\n".join(packing_block(factors, groups["0.1"], spread)) + "\n"
     write_block(BEGIN + "\n" + text + END + "\n", BEGIN, END, readme=a.doc, program="convergence")
