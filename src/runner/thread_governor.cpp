@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -127,14 +128,19 @@ ThreadGovernor::ThreadGovernor(int threads, std::ostream* log)
   if (threads_ > 1) start_window(Clock::now());
 }
 
+int team_size(double free, int current, int most) {
+  // a thread for each core that stood free; free_share of a core counts as one (the kernel's
+  // own work, a reading's edges).
+  const int more = static_cast<int>(std::floor(free + 1 - free_share));
+  return std::clamp(current + std::max(more, 0), 1, most);
+}
+
 void ThreadGovernor::start_window(Clock::time_point now) {
   window_start_ = now;
-  // what the window's end is set against: the team's waits on all threads, the machine's free
-  // cores on one.
-  if (current_ > 1)
-    start_reading_ = read_team(current_);
-  else
-    start_times_ = machine_times();
+  // what the window's end is set against: the team's waits where there is a team, the
+  // machine's free cores where the run has fewer threads than its own.
+  if (current_ > 1) start_reading_ = read_team(current_);
+  if (current_ < threads_) start_times_ = machine_times();
 }
 
 void ThreadGovernor::use(int threads) {
@@ -149,29 +155,38 @@ void ThreadGovernor::check() {
   const bool on_one = current_ == 1;
   const bool by_wait = !start_reading_.waited_s.empty();  // the kernel keeps schedstat
   if (elapsed < (by_wait && !on_one ? wait_window : preemption_window)) return;
-  (on_one ? seconds_on_one_ : seconds_on_all_) += elapsed.count();
+  (on_one                 ? seconds_on_one_
+   : current_ == threads_ ? seconds_on_all_
+                          : seconds_on_fewer_) += elapsed.count();
+  const bool counts_cores = start_times_.cpus > 0 && current_ < threads_;
   if (on_one) {
     if (now < probe_due_) return start_window(now);
     // the machine's own count of free cores where it keeps one: no window on a shared core
-    // to find it still shared. without it, a probe.
-    if (start_times_.cpus > 0) {
+    // to find it still shared, and a team of the cores that stood free (one core taken of
+    // many leaves the others theirs). without it, a probe with all threads.
+    int team = threads_;
+    if (counts_cores) {
       const double free = free_cores(start_times_, machine_times());
       if (trace_) fmt::print(stderr, "governor: 1 thread, {:.2f} cores free\n", free);
-      if (free < free_share * (threads_ - 1)) return start_window(now);
+      team = team_size(free, 1, threads_);
+      if (team == 1) return start_window(now);
     }
-    use(threads_);
+    use(team);
     return start_window(now);
   }
   const CoreShare share = core_share(start_reading_, read_team(current_), elapsed.count());
   if (trace_) fmt::print(stderr, "governor: {} threads, {}\n", current_, reading_text(share));
   if (!share.taken) {
     backoff_ = first_backoff;  // the cores are ours
+    // a team smaller than the run's own grows by the cores that stood free beside it.
+    if (counts_cores) use(team_size(free_cores(start_times_, machine_times()), current_, threads_));
     return start_window(now);
   }
   ++give_ways_;
   if (log_ && give_ways_ == 1)
-    *log_ << fmt::format("  the cores are busy ({}): 1 thread until they are free\n",
-                         reading_text(share));
+    *log_ << fmt::format(
+        "  the cores are busy ({}): 1 thread, then as many as there are free cores\n",
+        reading_text(share));
   use(1);
   probe_due_ = now + std::chrono::duration_cast<Clock::duration>(backoff_);
   backoff_ = std::min<std::chrono::duration<double>>(backoff_ * 2, longest_backoff);
@@ -182,6 +197,7 @@ nlohmann::json ThreadGovernor::summary() const {
   return {{"threads", threads_},
           {"wall_s_on_all_threads", seconds_on_all_},
           {"wall_s_on_one_thread", seconds_on_one_},
+          {"wall_s_on_fewer_threads", seconds_on_fewer_},
           {"gave_way", give_ways_},
           {"sign", start_reading_.waited_s.empty() ? "preemptions" : "run-queue wait"}};
 }

@@ -1,8 +1,9 @@
 #pragma once
 // threads that give way when their cores are taken. a run on T > 1 threads whose threads wait
 // for a core (another program, or a second run, wants the same cores) stops waiting for a
-// descheduled team mate at every barrier: it steps on 1 thread until the machine shows the
-// cores free again (or, where it keeps no count, a probe finds them free). the results do not
+// descheduled team mate at every barrier: it steps on 1 thread, then on a team of as many
+// threads as the machine shows cores free (up to T), growing as more stand free (or, where
+// the machine keeps no count, a probe with all T finds them free). the results do not
 // depend on the thread count (the same bytes); only the wall time does: two 2-thread runs on 2
 // cores went 37 times slower each without it.
 #include <chrono>
@@ -43,6 +44,9 @@ MachineTimes machine_times();  // this machine's now, for this process's priorit
 // how many cores stood free between two readings: what a run on 1 thread looks at to take
 // its threads back, without a probe that costs it a window on a shared core.
 double free_cores(const MachineTimes& start, const MachineTimes& end);
+// the threads a team of `current` may grow to when `free` cores stood free beside it: one
+// for each, up to the run's `most` (16 threads with one core of 16 taken run on 15).
+int team_size(double free, int current, int most);
 std::string reading_text(const CoreShare&);  // for the log
 
 class ThreadGovernor {
@@ -61,10 +65,10 @@ class ThreadGovernor {
   // TALUS_GOVERNOR_TRACE set: each window's reading on stderr, to see this machine's rates.
   bool trace_;
   Clock::time_point window_start_, probe_due_;
-  TeamReading start_reading_;  // at the start of the last window on all threads
-  MachineTimes start_times_;   // at the start of the last window on one
+  TeamReading start_reading_;  // at the start of the last window on a team
+  MachineTimes start_times_;   // at the start of the last window on fewer than all
   std::chrono::duration<double> backoff_;
-  double seconds_on_one_ = 0, seconds_on_all_ = 0;
+  double seconds_on_one_ = 0, seconds_on_fewer_ = 0, seconds_on_all_ = 0;
   int give_ways_ = 0;
   void start_window(Clock::time_point now);
   void use(int threads);

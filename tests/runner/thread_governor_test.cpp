@@ -68,5 +68,24 @@ TEST(ThreadGovernor, TheFreeCoresAreTheIdleAndNicedShareOfTheMachine) {
   }
 }
 
+TEST(ThreadGovernor, ATeamTakesAThreadForEachCoreThatStoodFree) {
+  // 2 cores, 2 threads, one core busy beside the run's own thread: stay on 1.
+  EXPECT_EQ(team_size(0.05, 1, 2), 1);
+  EXPECT_EQ(team_size(0.79, 1, 2), 1);
+  // the busy core freed (0.8 of a core counts as one): both threads.
+  EXPECT_EQ(team_size(0.8, 1, 2), 2);
+  EXPECT_EQ(team_size(1.0, 1, 2), 2);
+  // 16 cores, one taken by another program: 15 threads, not 1 and not 16.
+  EXPECT_EQ(team_size(14.1, 1, 16), 15);
+  // that program ends: the team of 15 sees one core free beside it and grows to 16, no more.
+  EXPECT_EQ(team_size(1.0, 15, 16), 16);
+  EXPECT_EQ(team_size(5.0, 15, 16), 16);
+  // more threads asked than cores (4 on 2): a team of the cores there are.
+  EXPECT_EQ(team_size(0.97, 1, 4), 2);
+  EXPECT_EQ(team_size(0.02, 2, 4), 2);
+  // a reading a tick below zero grows nothing and shrinks nothing.
+  EXPECT_EQ(team_size(-0.01, 3, 4), 3);
+}
+
 }  // namespace
 }  // namespace talus::runner
