@@ -256,23 +256,24 @@ def main():
         plot(factors, sorted(factors, key=float), groups, mean, spread, a.figure)
 
 
-def plot_seeds(groups, mean, spread, path):
+def metric_panels():
+    """one panel a metric, side by side."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(METRICS), figsize=(3.2 * len(METRICS), 3.0))
-    order = sorted(groups, key=float)
-    for ax, (k, label, unit, *_) in zip(axes, METRICS):
-        ref = mean["0.1"][k]
-        ax.axhspan(ref - spread[k], ref + spread[k], color="0.88",
-                   label="0.1 seeds' mean ± s.d.")
-        for f in order:
-            g = groups[f]
-            ax.plot([float(f)] * len(g), [r[k] for r in g.values()], "x", color="C3",
-                    label="seeds" if f == "0.1" else None)
-            ax.plot([float(f)], [mean[f][k]], "s", color="C0", mfc="none", ms=9,
-                    label="seeds' mean" if f == "0.1" else None)
-        ax.set_xticks([float(f) for f in order])
+    return plt.subplots(1, len(METRICS), figsize=(3.2 * len(METRICS), 3.0))
+
+
+def seeds_and_means(ax, groups, mean, k):
+    for f, g in groups.items():
+        ax.plot([float(f)] * len(g), [r[k] for r in g.values()], "x", color="C3",
+                label="seeds" if f == "0.1" else None)
+        ax.plot([float(f)], [mean[f][k]], "s", color="C0", mfc="none", ms=9,
+                label="seeds' mean" if f == "0.1" else None)
+
+
+def finish(fig, axes, path):
+    for ax, (_, label, unit, *_) in zip(axes, METRICS):
         ax.set_title(f"{label} ({unit})", fontsize=9)
         ax.set_xlabel("run.dt_factor")
         ax.tick_params(labelsize=8)
@@ -281,28 +282,27 @@ def plot_seeds(groups, mean, spread, path):
     fig.savefig(path, dpi=120)
 
 
+def plot_seeds(groups, mean, spread, path):
+    fig, axes = metric_panels()
+    for ax, (k, *_) in zip(axes, METRICS):
+        ref = mean["0.1"][k]
+        ax.axhspan(ref - spread[k], ref + spread[k], color="0.88",
+                   label="0.1 seeds' mean ± s.d.")
+        seeds_and_means(ax, groups, mean, k)
+        ax.set_xticks([float(f) for f in sorted(groups, key=float)])
+    finish(fig, axes, path)
+
+
 def plot(factors, order, groups, mean, spread, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(METRICS), figsize=(3.2 * len(METRICS), 3.0))
+    fig, axes = metric_panels()
     x = [float(f) for f in order]
-    for ax, (k, label, unit, *_) in zip(axes, METRICS):
+    for ax, (k, *_) in zip(axes, METRICS):
         ref = factors[order[0]][k]
         ax.axhspan(ref - spread[k], ref + spread[k], color="0.88",
                    label=f"C_dt {order[0]} ± 0.1 seeds' s.d.")
         ax.plot(x, [factors[f][k] for f in order], "o-", color="C0", label="one packing")
-        for f, g in groups.items():
-            ax.plot([float(f)] * len(g), [r[k] for r in g.values()], "x", color="C3",
-                    label="seeds" if f == "0.1" else None)
-            ax.plot([float(f)], [mean[f][k]], "s", color="C3", mfc="none",
-                    label="seeds' mean" if f == "0.1" else None)
-        ax.set_title(f"{label} ({unit})", fontsize=9)
-        ax.set_xlabel("run.dt_factor")
-        ax.tick_params(labelsize=8)
-    axes[0].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
+        seeds_and_means(ax, groups, mean, k)
+    finish(fig, axes, path)
 
 
 if __name__ == "__main__":
