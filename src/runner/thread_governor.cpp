@@ -135,12 +135,14 @@ int team_size(double free, int current, int most) {
   return std::clamp(current + std::max(more, 0), 1, most);
 }
 
-void ThreadGovernor::start_window(Clock::time_point now) {
+void ThreadGovernor::start_window(Clock::time_point now, const TeamReading* team,
+                                  const MachineTimes* times) {
   window_start_ = now;
   // what the window's end is set against: the team's waits where there is a team, the
-  // machine's free cores where the run has fewer threads than its own.
-  if (current_ > 1) start_reading_ = read_team(current_);
-  if (current_ < threads_) start_times_ = machine_times();
+  // machine's free cores where the run has fewer threads than its own; the last window's end
+  // readings where it took them (the team's only while the thread count is unchanged).
+  if (current_ > 1) start_reading_ = team ? *team : read_team(current_);
+  if (current_ < threads_) start_times_ = times ? *times : machine_times();
 }
 
 void ThreadGovernor::use(int threads) {
@@ -165,22 +167,30 @@ void ThreadGovernor::check() {
     // to find it still shared, and a team of the cores that stood free (one core taken of
     // many leaves the others theirs). without it, a probe with all threads.
     int team = threads_;
+    MachineTimes end_times;
     if (counts_cores) {
-      const double free = free_cores(start_times_, machine_times());
+      end_times = machine_times();
+      const double free = free_cores(start_times_, end_times);
       if (trace_) fmt::print(stderr, "governor: 1 thread, {:.2f} cores free\n", free);
       team = team_size(free, 1, threads_);
-      if (team == 1) return start_window(now);
     }
     use(team);
-    return start_window(now);
+    return start_window(now, nullptr, counts_cores ? &end_times : nullptr);
   }
-  const CoreShare share = core_share(start_reading_, read_team(current_), elapsed.count());
+  const TeamReading end_team = read_team(current_);
+  const CoreShare share = core_share(start_reading_, end_team, elapsed.count());
   if (trace_) fmt::print(stderr, "governor: {} threads, {}\n", current_, reading_text(share));
   if (!share.taken) {
     backoff_ = first_backoff;  // the cores are ours
     // a team smaller than the run's own grows by the cores that stood free beside it.
-    if (counts_cores) use(team_size(free_cores(start_times_, machine_times()), current_, threads_));
-    return start_window(now);
+    const int before = current_;
+    MachineTimes end_times;
+    if (counts_cores) {
+      end_times = machine_times();
+      use(team_size(free_cores(start_times_, end_times), current_, threads_));
+    }
+    return start_window(now, current_ == before ? &end_team : nullptr,
+                        counts_cores ? &end_times : nullptr);
   }
   ++give_ways_;
   if (log_ && give_ways_ == 1)

@@ -70,7 +70,9 @@ class ThreadGovernor {
   std::chrono::duration<double> backoff_;
   double seconds_on_one_ = 0, seconds_on_fewer_ = 0, seconds_on_all_ = 0;
   int give_ways_ = 0;
-  void start_window(Clock::time_point now);
+  // a window from `now`; `team` and `times`: the last window's end readings, where taken.
+  void start_window(Clock::time_point now, const TeamReading* team = nullptr,
+                    const MachineTimes* times = nullptr);
   void use(int threads);
 };
 
