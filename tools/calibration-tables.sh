@@ -13,7 +13,10 @@ results=${1:-results}
 export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
 talus=build/talus
 [ -x "$talus" ] || tools/build.sh
-common=(--target flow_state.pooled.thickness_m=0.039 --seeds 3 --jobs 2 --threads 1
+# the record in the readme was made at the step before the time-step study (c_dt 0.1, the
+# continuous dashpot; docs/convergence.md): pinned so that a rerun makes that record again.
+record=(--set run.dt_factor=0.1 --set contact.dashpot=continuous)
+common=("${record[@]}" --target flow_state.pooled.thickness_m=0.039 --seeds 3 --jobs 2 --threads 1
         --set run.flow_time=1.8 --set settling.max_time=0.5)
 body=("$talus" calibrate scenarios/L44-H15-a40.toml --param contact.restitution
       --values 0.1,0.3,0.5,0.7,0.9 --out "$results/calibration-seeds" "${common[@]}")

@@ -13,8 +13,11 @@ export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
 talus=build/talus
 [ -x "$talus" ] || tools/build.sh
 folder="$results/L44-H15-a40-ensemble"
+# the record in the readme was made at the step before the time-step study (c_dt 0.1, the
+# continuous dashpot; docs/convergence.md): pinned so that a rerun makes that record again.
+record=(--set run.dt_factor=0.1 --set contact.dashpot=continuous)
 ensemble=("$talus" ensemble scenarios/L44-H15-a40.toml --seeds 8 --out "$folder" --jobs 2
-          --threads 1)
+          --threads 1 "${record[@]}")
 if [ "$run" = 1 ]; then "${ensemble[@]}"; fi
 if [ -f "$folder/sweep.json" ]; then
   # every case analysed by this build (a case finished by an older one lacks what it added),

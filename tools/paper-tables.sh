@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # the readme's comparison with the paper, end to end: tools/paper-tables.sh [--run] [RESULTS]
 #   --run   first make every run that RESULTS (default results/) lacks; one core each, two at
-#           a time (TALUS_LANES), about 35 min per full test on the 2-core machine (the commands
+#           a time (TALUS_LANES), about 10 min per full test on the 2-core machine (the commands
 #           below are the record of how each folder was made; each run's log is FOLDER.log).
 # then reports every run with its scenario's smoothing, overlays spheres on clumps (the
 # paper's figure 2) and writes the tables into README.md and RESULTS/paper-tables.md.
@@ -18,13 +18,18 @@ talus=build/talus
 # sample.mass_basis = "eq6"); the scenarios' default, "grading", weighs 1.11 x that.
 paper=(--threads 1 --force --set sample.mass_basis=eq6)
 lanes=${TALUS_LANES:-2}  # runs at once, one core each
+# the defaults the runs are made at, as this build states them (`talus keys`).
+default_of() { "$talus" keys | sed -n "s/^$1 = \"*\([^\" ]*\)\"* *#.*/\1/p" | head -1; }
+dashpot=$(default_of dashpot)
+dt_factor=$(default_of dt_factor)
 make_run() {  # folder, then the talus command that makes it (in the background)
   local folder=$1
   shift
-  # a folder is reused only when made with this weight and the default dashpot, "continuous"
-  # (a run older than the key has no dashpot in its run.json: it ran the continuous one).
+  # a folder is reused only when made with this weight and this build's time step and dashpot
+  # (a run before the step's study, at c_dt 0.1 with the continuous dashpot, is made again).
   if [ -f "$folder/summary.json" ] && grep -q '"mass_basis": *"eq6"' "$folder/run.json" &&
-    ! grep -q '"dashpot": *"stepped"' "$folder/run.json"; then
+    grep -q "\"dashpot\": *\"$dashpot\"" "$folder/run.json" &&
+    grep -q "\"dt_factor\": *$dt_factor\b" "$folder/run.json"; then
     return
   fi
   if [ "$run" = 0 ]; then echo "paper-tables: $folder missing (make it with --run)"; return; fi

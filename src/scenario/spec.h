@@ -80,7 +80,7 @@ struct ContactSpec {
   double restitution = 0.3;           // contact.restitution, normal
   double kt_over_kn = 2.0 / 7.0;      // contact.kt_over_kn
   std::string damping_mass = "body";  // contact.damping_mass: "body" or "member"
-  std::string dashpot = "continuous";  // contact.dashpot: "stepped" or "continuous"
+  std::string dashpot = "stepped";  // contact.dashpot: "stepped" or "continuous"
 };
 
 struct SettlingSpec {
@@ -92,7 +92,7 @@ struct SettlingSpec {
 struct RunSpec {
   double flow_time = 4.0;             // run.flow_time, s after gate removal
   double sampling_interval = 0.001;   // run.sampling_interval, s: force means and output rows
-  double dt_factor = 0.1;             // run.dt_factor: C_dt
+  double dt_factor = 0.3;             // run.dt_factor: C_dt (docs/convergence.md)
   std::int64_t seed = 1;              // run.seed
   double skin = 0.001;                // run.skin, m: verlet skin (speed only, not physics)
   std::int64_t sort_interval = 1000;  // run.sort_interval, least steps between sorts (speed)
