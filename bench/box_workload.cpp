@@ -43,7 +43,7 @@ constexpr double friction_deg = 30;                      // grain-grain and grai
 constexpr double restitution = 0.3;
 constexpr double kt_over_kn = 2.0 / 7.0;
 constexpr double dt_factor = 0.1;  // dt = 0.1 min sqrt(m_eff / k_n): the flume runs' c_dt until
-// 2026-12-22 (0.3 since), kept so that the rows of bench/results.csv compare across commits
+// 503fe23 (0.3 since), kept so that the rows of bench/results.csv compare across commits
 
 WallMaterial wall_material() {
   return {wall_modulus, friction_deg};

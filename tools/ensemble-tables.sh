@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # the readme's ensemble of L44-H15-a40, end to end: tools/ensemble-tables.sh [--run] [RESULTS]
 #   --run   first make (or continue) the 8-seed ensemble in RESULTS/L44-H15-a40-ensemble (default
-#           results/): two cases at a time, one thread each, about 30 min a pair on this 2-core
+#           results/): two cases at a time, one thread each, about 13 min a pair on this 2-core
 #           machine. without --run the tables are written from what the folder holds.
 # then copies its figure to docs/images and writes the tables into README.md.
 set -euo pipefail
@@ -13,11 +13,8 @@ export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
 talus=build/talus
 [ -x "$talus" ] || tools/build.sh
 folder="$results/L44-H15-a40-ensemble"
-# the record in the readme was made at the step before the time-step study (c_dt 0.1, the
-# continuous dashpot; docs/convergence.md): pinned so that a rerun makes that record again.
-record=(--set run.dt_factor=0.1 --set contact.dashpot=continuous)
 ensemble=("$talus" ensemble scenarios/L44-H15-a40.toml --seeds 8 --out "$folder" --jobs 2
-          --threads 1 "${record[@]}")
+          --threads 1)
 if [ "$run" = 1 ]; then "${ensemble[@]}"; fi
 if [ -f "$folder/sweep.json" ]; then
   # every case analysed by this build (a case finished by an older one lacks what it added),
