@@ -51,10 +51,11 @@ make_run() {  # folder, then the talus arguments (in the background)
   "$talus" "${common[@]}" --out "$folder" "$@" >"$folder.log" 2>&1 &
 }
 mkdir -p "$results"
-# seed by seed, the default and the candidate side by side: a study stopped early keeps
-# balanced groups (a rerun skips the finished runs).
+# seed by seed, the step before the study (0.1) and the one it chose (0.3, the default since
+# 503fe23) side by side: a study stopped early keeps balanced groups (a rerun skips the
+# finished runs). every run names its step, so that no default moves a folder's meaning.
 for seed in $(seq 1 "$seeds"); do
-  make_run "$results/seed-$seed" --set run.seed="$seed"
+  make_run "$results/seed-$seed" --set run.seed="$seed" --set run.dt_factor=0.1
   make_run "$results/dt-0.3-seed-$seed" --set run.seed="$seed" --set run.dt_factor=0.3
 done
 if [ "$packing_series" = 1 ]; then

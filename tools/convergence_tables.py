@@ -5,7 +5,7 @@ usage: convergence_tables.py RESULTS_DIR... --doc docs/convergence.md [--figure 
                               [--seeds-figure FIGURE.png]
 
 reads, in each RESULTS_DIR, dt-<C_dt>/ (one settled packing, flows at each run.dt_factor),
-seed-<n>/ (full runs at the default, one seed each) and dt-<C_dt>-seed-<n>/ (full runs at a
+seed-<n>/ (full runs at c_dt 0.1, one seed each) and dt-<C_dt>-seed-<n>/ (full runs at a
 larger factor): their summary.json, run.json and timing.json (or the wall time their .log ends
 with). two blocks of the doc: the one-packing series (written only where its runs are there)
 and the seeds' means (the default rule: the largest C_dt whose seeds' mean differs from the
