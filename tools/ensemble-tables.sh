@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # the readme's ensemble of L44-H15-a40, end to end: tools/ensemble-tables.sh [--run] [RESULTS]
 #   --run   first make (or continue) the 8-seed ensemble in RESULTS/L44-H15-a40-ensemble (default
-#           results/): two cases at a time, one thread each, about 13 min a pair on this 2-core
+#           results/): two cases at a time, one thread each, about 12 min a pair on this 2-core
 #           machine. without --run the tables are written from what the folder holds.
 # then copies its figure to docs/images and writes the tables into README.md.
 set -euo pipefail

@@ -80,7 +80,7 @@ struct ContactSpec {
   double restitution = 0.3;           // contact.restitution, normal
   double kt_over_kn = 2.0 / 7.0;      // contact.kt_over_kn
   std::string damping_mass = "body";  // contact.damping_mass: "body" or "member"
-  std::string dashpot = "stepped";  // contact.dashpot: "stepped" or "continuous"
+  std::string dashpot = "stepped";    // contact.dashpot: "stepped" or "continuous"
 };
 
 struct SettlingSpec {
