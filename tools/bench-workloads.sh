@@ -413,12 +413,16 @@ ratio() {  # a / b, or empty when either is missing
   if [ -n "$1" ] && [ -n "$2" ]; then awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a / b}'; fi
   return 0
 }
-full=results/L44-H15-a40/timing.json
-if [ -f "$full" ]; then
-  read -r full_threads full_s < <(/usr/bin/python3 -c "import json, sys
-t = json.load(open(sys.argv[1])); print(t['threads'], round(t['wall_seconds']['total']))" "$full")
+full=results/L44-H15-a40
+if [ -f "$full/timing.json" ]; then
+  # that run's own step and version: it may be older than this build.
+  read -r full_threads full_s full_dt full_version < <(/usr/bin/python3 -c "import json, sys
+t = json.load(open(sys.argv[1] + '/timing.json')); r = json.load(open(sys.argv[1] + '/run.json'))
+print(t['threads'], round(t['wall_seconds']['total']), r['scenario']['run']['dt_factor'],
+      r.get('talus_version', '?'))" "$full")
   target "full paper test, wall s on $full_threads threads (<= 180; stretch 120)" "$full_s" \
     "x <= 180"
+  echo "    (that run: C_dt $full_dt, talus $full_version, written $(date -r "$full/timing.json" +%F))"
 fi
 target "box, LAMMPS / talus per sphere-step at one dt, 1 thread (>= 2)" "$(ratio "$l1" "$b1")" \
   "x >= 2"
