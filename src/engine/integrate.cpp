@@ -136,7 +136,23 @@ inline void kick(BodyBlock& k, int j, double h, double damping) {
   }
 }
 
-template <bool Damped>
+// lane j's angular velocity from its momentum at its orientation: omega = R I^-1 R^T L.
+inline void lane_angular_velocity(BodyBlock& k, int j) {
+  const Rotation rotation = rotation_of(k.q[0][j], k.q[1][j], k.q[2][j], k.q[3][j]);
+  const auto& r = rotation.m;
+  double body[3];
+  for (int c = 0; c < 3; ++c)
+    body[c] =
+        (r[0][c] * k.l[0][j] + r[1][c] * k.l[1][j] + r[2][c] * k.l[2][j]) * k.inverse_inertia[c][j];
+  for (int c = 0; c < 3; ++c) k.w[c][j] = r[c][0] * body[0] + r[c][1] * body[1] + r[c][2] * body[2];
+}
+
+// Owed: the last step's second half comes first, in the same lanes: its kick (and, for the
+// damped kick that follows, the angular velocity it leaves) are the arithmetic of
+// second_half_block in the same order, so the bytes are those of the two passes; one load
+// and store of each body a step is saved. undamped, the angular velocity it would leave is
+// overwritten below unread, and is not computed.
+template <bool Damped, bool Owed>
 void first_half_block(State& state, long i0, int count, double dt, double damping) {
   BodyArrays& b = state.bodies;
   BodyBlock k;
@@ -148,6 +164,10 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
   const double h = 0.5 * dt;
 #pragma omp simd
   for (int j = 0; j < count; ++j) {
+    if constexpr (Owed) {
+      kick<Damped>(k, j, h, damping);
+      if constexpr (Damped) lane_angular_velocity(k, j);
+    }
     kick<Damped>(k, j, h, damping);
     for (int c = 0; c < 3; ++c) x[c][j] += dt * v[c][j];
     const double l0 = l[0][j], l1 = l[1][j], l2 = l[2][j];
@@ -256,19 +276,13 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
 template <bool Damped>
 void second_half_block(BodyArrays& b, long i0, int count, double dt, double damping) {
   BodyBlock k;
-  auto &v = k.v, &l = k.l, &w = k.w, &inverse_inertia = k.inverse_inertia;
-  auto& q = k.q;
+  auto &v = k.v, &l = k.l, &w = k.w;
   load_block(b, i0, count, dt, k);
   const double h = 0.5 * dt;
 #pragma omp simd
   for (int j = 0; j < count; ++j) {
     kick<Damped>(k, j, h, damping);
-    const Rotation rotation = rotation_of(q[0][j], q[1][j], q[2][j], q[3][j]);
-    const auto& r = rotation.m;
-    double body[3];
-    for (int c = 0; c < 3; ++c)
-      body[c] = (r[0][c] * l[0][j] + r[1][c] * l[1][j] + r[2][c] * l[2][j]) * inverse_inertia[c][j];
-    for (int c = 0; c < 3; ++c) w[c][j] = r[c][0] * body[0] + r[c][1] * body[1] + r[c][2] * body[2];
+    lane_angular_velocity(k, j);
   }
   for (int j = 0; j < count; ++j) {
     const long i = i0 + j;
@@ -292,10 +306,11 @@ void over_blocks(long n, const Block& run_block) {
   }
 }
 
-template <bool Damped>
+template <bool Damped, bool Owed>
 void first_half(State& state, double dt, double damping) {
-  over_blocks(static_cast<long>(state.bodies.size()),
-              [&](long i0, int count) { first_half_block<Damped>(state, i0, count, dt, damping); });
+  over_blocks(static_cast<long>(state.bodies.size()), [&](long i0, int count) {
+    first_half_block<Damped, Owed>(state, i0, count, dt, damping);
+  });
 }
 
 template <bool Damped>
@@ -309,9 +324,16 @@ void second_half(State& state, double dt, double damping) {
 
 void integrate_first_half(State& state, double dt, double numerical_damping) {
   if (numerical_damping == 0)
-    first_half<false>(state, dt, 0);
+    first_half<false, false>(state, dt, 0);
   else
-    first_half<true>(state, dt, numerical_damping);
+    first_half<true, false>(state, dt, numerical_damping);
+}
+
+void integrate_second_and_first_half(State& state, double dt, double numerical_damping) {
+  if (numerical_damping == 0)
+    first_half<false, true>(state, dt, 0);
+  else
+    first_half<true, true>(state, dt, numerical_damping);
 }
 
 void integrate_second_half(State& state, double dt, double numerical_damping) {

@@ -18,6 +18,10 @@ void integrate_first_half(State& state, double dt, double numerical_damping);
 // kick by dt/2 with the new forces. reads body forces; writes body velocities, momenta.
 void integrate_second_half(State& state, double dt, double numerical_damping);
 
+// the second half of one step and the first half of the next in one pass: the bytes of the
+// two calls (the same arithmetic in the same order), each body loaded and stored once.
+void integrate_second_and_first_half(State& state, double dt, double numerical_damping);
+
 // member positions and velocities from the body pose (after a pose is set by hand).
 void place_members(State& state);
 

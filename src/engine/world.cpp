@@ -41,6 +41,7 @@ World::World(Model model) : model_(std::move(model)), law_(law_constants(model_)
 }
 
 Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) {
+  complete_step();
   if (shape_index >= model_.shapes.size()) throw std::out_of_range("no such shape");
   if (!(diameter > 0)) throw std::invalid_argument("grain diameter must be > 0");
   const ClumpTemplate& shape = model_.shapes[shape_index];
@@ -91,6 +92,7 @@ Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) 
 }
 
 void World::set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors) {
+  complete_step();
   for (const Wall& w : walls) {
     if (w.type == WallType::box && !(w.half_extent.minCoeff() > 0))
       throw std::invalid_argument("wall '" + w.name + "': a box needs half extents > 0");
@@ -104,6 +106,7 @@ void World::set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors) {
 }
 
 void World::restore_state(State saved) {
+  second_half_owed_ = false;  // the saved state is a whole step
   saved.walls = state_.walls;
   state_ = std::move(saved);
   state_.neighbours_stale = true;
@@ -146,6 +149,13 @@ void World::compute_forces_with() {
   }
 }
 
+void World::complete_step() const {
+  if (!second_half_owed_) return;
+  StageTimer timer(stage_seconds_, Stage::integrate);
+  integrate_second_half(state_, dt_, numerical_damping_);
+  second_half_owed_ = false;
+}
+
 void World::step() {
   if (!(dt_ > 0)) throw std::logic_error("time step not set");
   if (!forces_current_) {
@@ -158,13 +168,13 @@ void World::step() {
   }
   {
     StageTimer timer(stage_seconds_, Stage::integrate);
-    integrate_first_half(state_, dt_, numerical_damping_);
+    if (second_half_owed_)
+      integrate_second_and_first_half(state_, dt_, numerical_damping_);
+    else
+      integrate_first_half(state_, dt_, numerical_damping_);
   }
   compute_forces();
-  {
-    StageTimer timer(stage_seconds_, Stage::integrate);
-    integrate_second_half(state_, dt_, numerical_damping_);
-  }
+  second_half_owed_ = true;
   {
     StageTimer timer(stage_seconds_, Stage::sensors);
     accumulate_sensors(state_, sensors_);

@@ -3,7 +3,10 @@
 //   integrate (first half) -> refresh neighbours (if a left-out pair could touch; first a
 //   spatial sort when Model::sort_interval steps have passed) -> contacts -> gather ->
 //   integrate (second half) -> sensors
-// output triggers belong to the caller (the runner), which steps the world.
+// output triggers belong to the caller (the runner), which steps the world. a step leaves its
+// second half owed: the next step does it in the pass of its first half (one load and store
+// of each body instead of two), and anything that looks at the state (state(), a setter)
+// has it done first, so that it always sees the whole step.
 #include <array>
 #include <string_view>
 
@@ -37,11 +40,15 @@ class World {
   void set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors = {});
   // the pairs' damping follows dt (restitution.h): their constants are set again at the next step.
   void set_time_step(double dt) {
+    complete_step();
     dt_ = dt;
     law_.dt = dt;
     pair_constants_stale_ = true;
   }
-  void set_numerical_damping(double damping) { numerical_damping_ = damping; }
+  void set_numerical_damping(double damping) {
+    complete_step();
+    numerical_damping_ = damping;
+  }
 
   void step();
 
@@ -51,8 +58,14 @@ class World {
   void restore_state(State saved);
 
   const Model& model() const { return model_; }
-  const State& state() const { return state_; }
-  State& state() { return state_; }
+  const State& state() const {
+    complete_step();
+    return state_;
+  }
+  State& state() {
+    complete_step();
+    return state_;
+  }
   SensorSums& sensors() { return sensors_; }
   const SensorSums& sensors() const { return sensors_; }
   double time_step() const { return dt_; }
@@ -63,13 +76,17 @@ class World {
  private:
   Model model_;
   LawConstants law_;
-  State state_;
+  // mutable: a const look at the state completes the owed half step first (complete_step).
+  mutable State state_;
   SensorSums sensors_;
   double dt_ = 1e-6;
   double numerical_damping_ = 0;
   bool forces_current_ = false;
   bool pair_constants_stale_ = true;
-  std::array<double, stage_names.size()> stage_seconds_{};
+  mutable bool second_half_owed_ = false;
+  mutable std::array<double, stage_names.size()> stage_seconds_{};
+  // the owed second half of the last step, if any.
+  void complete_step() const;
   void compute_forces();
   template <class Law>
   void compute_forces_with();

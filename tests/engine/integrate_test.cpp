@@ -1,10 +1,12 @@
 // analytic trajectories: free fall, a dyad sliding down a rough slope, a dyad at rest below
-// its friction angle, and a free symmetric top precessing.
+// its friction angle, and a free symmetric top precessing; and the owed second half (world.h)
+// changes no byte.
 #include "engine/integrate.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "engine/contact_law.h"
@@ -111,6 +113,54 @@ TEST(Integrate, FreeSymmetricTopPrecessesAtTheAnalyticRateAndKeepsItsEnergy) {
   }
   EXPECT_NEAR(unwrapped / (steps * dt), rate, 1e-4 * rate);
   EXPECT_NEAR(kinetic_energy(world.state()).rotational, energy0, 1e-9 * energy0);
+}
+
+// eight tumbling dyads dropped in a pile on a floor, stepped with or without a look at the
+// state after every step: a look completes the owed second half on its own, the next step
+// then does its first half alone; without, the two halves share one pass. the bytes of every
+// body array must not tell them apart, damped (settling) or not.
+World tumbling_pile(double damping) {
+  Model model = test_model(0.3);
+  model.gravity = Vec3(3.0, 0, -9.0);
+  World world(model);
+  world.set_walls({floor_wall(2.0, 25)});
+  for (int i = 0; i < 8; ++i) {
+    BodyPose pose;
+    pose.position = Vec3(0.012 * (i % 4), 0.011 * (i / 4), 0.008 + 0.013 * i);
+    pose.orientation = Quat(Eigen::AngleAxisd(0.7 * i, Vec3(1, 0.3 * i, 0.5).normalized()));
+    pose.velocity = Vec3(0.1 * i, -0.05, -0.2);
+    pose.angular_velocity = Vec3(5.0 - i, 2.0 * i, 3.0);
+    world.add_body(dyad_shape, 0.012 + 0.001 * i, pose);
+  }
+  world.set_time_step(2e-6);
+  world.set_numerical_damping(damping);
+  return world;
+}
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Integrate, LookingAtTheStateBetweenStepsChangesNoByte) {
+  for (const double damping : {0.0, 0.3}) {
+    World looked = tumbling_pile(damping), left = tumbling_pile(damping);
+    double fastest = 0;
+    for (int i = 0; i < 20000; ++i) {
+      looked.step();
+      for (const Vec3& v : looked.state().bodies.velocity) fastest = std::max(fastest, v.norm());
+      left.step();
+    }
+    const BodyArrays &a = looked.state().bodies, &b = left.state().bodies;
+    EXPECT_GT(fastest, 0.2);  // the pile moved: the kicks did something
+    EXPECT_EQ(looked.state().step, left.state().step);
+    EXPECT_TRUE(same_bytes(a.position, b.position)) << "damping " << damping;
+    EXPECT_TRUE(same_bytes(a.velocity, b.velocity)) << "damping " << damping;
+    EXPECT_TRUE(same_bytes(a.orientation, b.orientation)) << "damping " << damping;
+    EXPECT_TRUE(same_bytes(a.angular_momentum, b.angular_momentum)) << "damping " << damping;
+    EXPECT_TRUE(same_bytes(a.angular_velocity, b.angular_velocity)) << "damping " << damping;
+    EXPECT_TRUE(same_bytes(a.force, b.force)) << "damping " << damping;
+  }
 }
 
 }  // namespace
