@@ -139,11 +139,13 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
 }
 
 // whether pair k is apart: the test of the law's kernel, in scalars.
-inline bool apart(const SphereArrays& s, const SpherePairs& p, long k) {
-  const Index a = p.a[k], b = p.b[k];
-  const double d[3] = {s.position[b][0] - s.position[a][0], s.position[b][1] - s.position[a][1],
-                       s.position[b][2] - s.position[a][2]};
-  const double reach = s.radius[a] + s.radius[b];
+inline bool apart(const Index* pa, const Index* pb, const Vec3* position, const double* radius,
+                  long k) {
+  const Index a = pa[k], b = pb[k];
+  const double* xa = position[a].data();
+  const double* xb = position[b].data();
+  const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+  const double reach = radius[a] + radius[b];
   return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] >= reach * reach;
 }
 
@@ -176,8 +178,11 @@ void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
     // about half the candidates of a dense heap are apart, a branch on it mispredicts.
     long touching[pair_block], away[pair_block];
     int count = 0, count_away = 0;
+    const Index *pa = p.a.data(), *pb = p.b.data();
+    const Vec3* position = state.spheres.position.data();
+    const double* radius = state.spheres.radius.data();
     for (long k = begin; k < end; ++k) {
-      const bool off = apart(state.spheres, p, k);
+      const bool off = apart(pa, pb, position, radius, k);
       touching[count] = k;
       away[count_away] = k;
       count += !off;
