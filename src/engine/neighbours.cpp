@@ -173,37 +173,50 @@ Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double 
   return g;
 }
 
-// partners of sphere a with a larger stable id, by storage index.
-void collect_partners(const Grid& g, const SphereArrays& s, Index a, double skin,
-                      std::vector<Index>& out) {
+// partners of sphere a with a larger stable id, by storage index: the first n of `out`, n
+// returned. `out` only grows, so that it is not filled with zeros anew for every sphere.
+size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double skin,
+                        std::vector<Index>& out) {
   int ix, iy, iz;
   g.cell_of(s.position[a], ix, iy, iz);
   const double* xa = s.position[a].data();
   const double ra = s.radius[a];
   const Index id_a = s.id[a], body_a = s.body[a];
-  size_t count = 0;
+  // a row of three cells is one run of members (cells are numbered along x): the runs first,
+  // so that the list is sized once, not once a row.
+  Index first[9], last[9];
+  int rows = 0;
+  size_t total = 0;
   for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.nz - 1); ++z) {
     for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.ny - 1); ++y) {
-      // a row of three cells is one run of members: cells are numbered along x.
       const int row = (z * g.ny + y) * g.nx;
-      const Index first = g.cell_begin[row + std::max(ix - 1, 0)];
-      const Index last = g.cell_begin[row + std::min(ix + 1, g.nx - 1) + 1];
-      out.resize(count + (last - first));
-      // without branches: whether a member is a partner (a larger id, another clump, in
-      // reach) is a coin toss for the predictor, so each is written and counted by the test.
-      for (Index k = first; k < last; ++k) {
-        const Index b = g.members[k];
-        const double* xb = s.position[b].data();
-        const double d0 = xb[0] - xa[0], d1 = xb[1] - xa[1], d2 = xb[2] - xa[2];
-        const double reach = ra + s.radius[b] + skin;
-        out[count] = b;
-        count += (s.id[b] > id_a) & (s.body[b] != body_a) &
-                 (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach);
-      }
+      first[rows] = g.cell_begin[row + std::max(ix - 1, 0)];
+      last[rows] = g.cell_begin[row + std::min(ix + 1, g.nx - 1) + 1];
+      total += last[rows] - first[rows];
+      ++rows;
     }
   }
-  out.resize(count);
-  std::sort(out.begin(), out.end());
+  if (out.size() < total) out.resize(total);
+  const Index* members = g.members.data();
+  const Vec3* position = s.position.data();
+  const double* radius = s.radius.data();
+  const Index *id = s.id.data(), *body = s.body.data();
+  Index* partner = out.data();
+  size_t count = 0;
+  for (int r = 0; r < rows; ++r) {
+    // without branches: whether a member is a partner (a larger id, another clump, in
+    // reach) is a coin toss for the predictor, so each is written and counted by the test.
+    for (Index k = first[r]; k < last[r]; ++k) {
+      const Index b = members[k];
+      const double* xb = position[b].data();
+      const double d0 = xb[0] - xa[0], d1 = xb[1] - xa[1], d2 = xb[2] - xa[2];
+      const double reach = ra + radius[b] + skin;
+      partner[count] = b;
+      count += (id[b] > id_a) & (body[b] != body_a) & (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach);
+    }
+  }
+  std::sort(partner, partner + count);
+  return count;
 }
 
 // the old spring of each new pair, by a merge walk over two lists sorted the same way.
@@ -257,11 +270,11 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
         count[a + 1] = 0;
         continue;
       }
-      collect_partners(grid, s, a, skin, partners);
-      count[a + 1] = static_cast<Index>(partners.size());
-      for (Index b : partners) {
+      const size_t found = collect_partners(grid, s, a, skin, partners);
+      count[a + 1] = static_cast<Index>(found);
+      for (size_t j = 0; j < found; ++j) {
         local_a[t].push_back(a);
-        local_b[t].push_back(b);
+        local_b[t].push_back(partners[j]);
       }
     }
   }
