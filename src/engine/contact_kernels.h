@@ -161,19 +161,54 @@ inline void forget(SpherePairs& p, ContactLoads& loads, long k) {
   }
 }
 
+// the threads' ranges moved towards equal times: where each thread's share of the pass's
+// time, spread evenly over its range, sums to k/used of the whole, then halfway there from
+// where they were (a preempted thread's one slow pass then moves them by half). equal ranges
+// of pairs were not equal work: a range in a deposit touches more than one in the sparse
+// front (0.3 s of flow from a packing, 2 threads: 6.9 against 5.9 s busy).
+inline void balance_pair_split(std::vector<double>& split, const std::vector<double>& busy) {
+  const size_t used = busy.size();
+  double total = 0;  // unit: s
+  for (double b : busy) total += b;
+  if (used < 2 || !(total > 0)) return;
+  std::vector<double> next(split);
+  size_t r = 0;
+  double below = 0;  // unit: s, the time of the ranges before range r
+  for (size_t k = 1; k < used; ++k) {
+    const double target = total * static_cast<double>(k) / static_cast<double>(used);
+    while (r + 1 < used && below + busy[r] < target) below += busy[r++];
+    const double within = busy[r] > 0 ? std::clamp((target - below) / busy[r], 0.0, 1.0) : 0.5;
+    next[k] = split[r] + within * (split[r + 1] - split[r]);
+  }
+  for (size_t k = 1; k < used; ++k) split[k] = 0.5 * (split[k] + next[k]);
+}
+
 }  // namespace contact_detail
 
 // each thread takes a contiguous range of pairs and fills blocks with its touching ones: in a
-// flow most candidate pairs are apart, and the law's vector loop then runs on full blocks.
+// flow most candidate pairs are apart, and the law's vector loop then runs on full blocks. the
+// ranges follow the threads' times (balance_pair_split).
 template <class Law>
 void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
   using namespace contact_detail;
   SpherePairs& p = state.pairs;
   const long m = static_cast<long>(p.size());
-#pragma omp parallel
+  const int team = omp_get_max_threads();
+  std::vector<double>& split = state.pair_split;
+  if (split.size() != static_cast<size_t>(team) + 1) {
+    split.resize(team + 1);
+    for (int t = 0; t <= team; ++t) split[t] = static_cast<double>(t) / team;
+  }
+  std::vector<double> busy(team, 0.0);  // unit: s
+  int got = team;                       // the team's size, as thread 0 saw it
+#pragma omp parallel num_threads(team)
   {
     const long t = omp_get_thread_num(), used = omp_get_num_threads();
-    const long begin = m * t / used, end = m * (t + 1) / used;
+    const double started = omp_get_wtime();
+    // a smaller team than asked for (never in practice) takes equal ranges.
+    if (t == 0) got = static_cast<int>(used);
+    const long begin = used == team ? std::lround(m * split[t]) : m * t / used;
+    const long end = used == team ? std::lround(m * split[t + 1]) : m * (t + 1) / used;
     // both lists filled without a branch (a pair goes to one, the index is written to both):
     // about half the candidates of a dense heap are apart, a branch on it mispredicts.
     long touching[pair_block], away[pair_block];
@@ -201,7 +236,9 @@ void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
     if (count > 0)
       sphere_sphere_block<Law>(state.spheres, state.bodies.angular_velocity, p, state.loads, law,
                                dt, touching, count);
+    if (t < team) busy[t] = omp_get_wtime() - started;
   }
+  if (got == team) balance_pair_split(split, busy);
 }
 
 namespace contact_detail {

@@ -139,6 +139,10 @@ struct State {
   // unit: m; the middle of the members' displacements at the last rebuild check, about which
   // the next check measures them (neighbours_need_refresh). speed only, zero at each build.
   Vec3 drift_centre = Vec3::Zero();
+  // speed only: where the threads' ranges of sphere pairs meet, as fractions of the list (0 ..
+  // 1), moved after each contact pass towards equal times (contact_kernels.h). a pair's
+  // arithmetic is its own, so no result depends on it.
+  std::vector<double> pair_split;
 };
 
 }  // namespace talus
