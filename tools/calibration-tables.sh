@@ -2,9 +2,9 @@
 # the readme's seeded calibration of epsilon: tools/calibration-tables.sh [--run] [RESULTS]
 #   --run   first make (or continue) the sweeps in RESULTS/calibration-seeds (body damping mass,
 #           epsilon 0.1 ... 0.9) and RESULTS/calibration-seeds-member (0.3), 3 seeds a value,
-#           1.8 s of flow: two cases at a time, one thread each, about 20 min a pair on this
-#           2-core machine (2.5 h for the body sweep). without --run the table is written from
-#           what the folders hold.
+#           1.8 s of flow: two cases at a time, one thread each, about 5 min a pair on this
+#           2-core machine at the default step (~50 min for both sweeps; 2.5 h at c_dt 0.1).
+#           without --run the table is written from what the folders hold.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 run=0
@@ -13,10 +13,9 @@ results=${1:-results}
 export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
 talus=build/talus
 [ -x "$talus" ] || tools/build.sh
-# the record in the readme was made at the step before the time-step study (c_dt 0.1, the
-# continuous dashpot; docs/convergence.md): pinned so that a rerun makes that record again.
-record=(--set run.dt_factor=0.1 --set contact.dashpot=continuous)
-common=("${record[@]}" --target flow_state.pooled.thickness_m=0.039 --seeds 3 --jobs 2 --threads 1
+# at the build's default step (c_dt 0.3, the stepped dashpot since 503fe23); a folder made at
+# another step is refused by `talus calibrate` as another plan (--force or a new folder).
+common=(--target flow_state.pooled.thickness_m=0.039 --seeds 3 --jobs 2 --threads 1
         --set run.flow_time=1.8 --set settling.max_time=0.5)
 body=("$talus" calibrate scenarios/L44-H15-a40.toml --param contact.restitution
       --values 0.1,0.3,0.5,0.7,0.9 --out "$results/calibration-seeds" "${common[@]}")
