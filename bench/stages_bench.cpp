@@ -58,6 +58,12 @@ void BM_integrate_second_half(benchmark::State& state) {
   for (auto _ : state) integrate_second_half(world.state(), world.time_step(), 0.0);
   per_sphere(state, world);
 }
+// the pass a step makes when the last one left its second half owed (world.h): both halves.
+void BM_integrate_second_and_first_half(benchmark::State& state) {
+  World& world = settled_heap();
+  for (auto _ : state) integrate_second_and_first_half(world.state(), world.time_step(), 0.0);
+  per_sphere(state, world);
+}
 void BM_neighbour_rebuild(benchmark::State& state) {
   World& world = settled_heap();
   for (auto _ : state) {
@@ -99,6 +105,7 @@ void BM_gather(benchmark::State& state) {
 BENCHMARK(BM_step);
 BENCHMARK(BM_integrate_first_half);
 BENCHMARK(BM_integrate_second_half);
+BENCHMARK(BM_integrate_second_and_first_half);
 BENCHMARK(BM_neighbour_rebuild);
 BENCHMARK(BM_refresh_check);
 BENCHMARK(BM_sphere_sphere);
