@@ -138,7 +138,9 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
   }
 }
 
-// whether pair k is apart: the test of the law's kernel, in scalars.
+// whether pair k is apart: the test of the law's kernel, in scalars. by raw pointers: through
+// the vectors gcc loaded their data pointers again for every candidate (5 loads), as the lists
+// the scan fills are stores it could not tell from them.
 inline bool apart(const Index* pa, const Index* pb, const Vec3* position, const double* radius,
                   long k) {
   const Index a = pa[k], b = pb[k];
