@@ -2,8 +2,9 @@
 # the readme's seeded calibration of epsilon: tools/calibration-tables.sh [--run] [RESULTS]
 #   --run   first make (or continue) the sweeps in RESULTS/calibration-seeds (body damping mass,
 #           epsilon 0.1 ... 0.9) and RESULTS/calibration-seeds-member (0.3), 3 seeds a value,
-#           1.8 s of flow: two cases at a time, one thread each, about 5 min a pair on this
-#           2-core machine at the default step (~50 min for both sweeps; 2.5 h at c_dt 0.1).
+#           1.8 s of flow: two cases at a time, one thread each, about 3 min a pair on this
+#           2-core machine at the default step (32 min for both sweeps at 7dae5f9; 2.5 h at
+#           c_dt 0.1).
 #           without --run the table is written from what the folders hold.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,12 +1,13 @@
 #pragma once
 // a simulation: the model, the state, and the step as a fixed list of named, timed stages:
-//   integrate (first half) -> refresh neighbours (if a left-out pair could touch; first a
-//   spatial sort when Model::sort_interval steps have passed) -> contacts -> gather ->
-//   integrate (second half) -> sensors
-// output triggers belong to the caller (the runner), which steps the world. a step leaves its
-// second half owed: the next step does it in the pass of its first half (one load and store
-// of each body instead of two), and anything that looks at the state (state(), a setter)
-// has it done first, so that it always sees the whole step.
+//   integrate (first half; with the last step's owed second half first) -> refresh
+//   neighbours (if a left-out pair could touch; first a spatial sort when
+//   Model::sort_interval steps have passed) -> contacts -> gather -> sensors
+// a step leaves its second half (the kick with the new forces) owed: the next step does it in
+// the pass of its first half (one load and store of each body instead of two), and anything
+// that looks at the state (state(), a setter) has it done first, so that it always sees the
+// whole step. the sensors read only the wall pairs' forces, which the owed half leaves as
+// they are. output triggers belong to the caller (the runner), which steps the world.
 #include <array>
 #include <string_view>
 
