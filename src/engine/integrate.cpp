@@ -116,14 +116,22 @@ void load_block(const BodyArrays& b, long i0, int count, double dt, BodyBlock& k
       k.f[c][j] = b.force[i][c];
       k.t[c][j] = b.torque[i][c];
       k.w[c][j] = b.angular_velocity[i][c];
-      k.inverse_inertia[c][j] = 1 / b.inertia[i][c];
+      k.inverse_inertia[c][j] = b.inertia[i][c];
     }
     const Quat& o = b.orientation[i];
     k.q[0][j] = o.w();
     k.q[1][j] = o.x();
     k.q[2][j] = o.y();
     k.q[3][j] = o.z();
-    k.h_over_m[j] = 0.5 * dt / b.mass[i];
+    k.h_over_m[j] = b.mass[i];
+  }
+  // the four divisions a body in a vector loop of their own: in the copy above they were
+  // scalar, one after the other (the same quotients, so the same bytes).
+  const double h = 0.5 * dt;
+#pragma omp simd
+  for (int j = 0; j < count; ++j) {
+    for (int c = 0; c < 3; ++c) k.inverse_inertia[c][j] = 1 / k.inverse_inertia[c][j];
+    k.h_over_m[j] = h / k.h_over_m[j];
   }
 }
 
