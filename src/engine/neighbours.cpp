@@ -7,6 +7,7 @@
 #include <numeric>
 #include <ranges>
 
+#include "engine/counting_sort.h"
 #include "engine/spatial_sort.h"
 
 namespace talus {
@@ -135,15 +136,22 @@ struct Grid {
 
 Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double skin) {
   Grid g;
-  const size_t n = s.size();
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  double largest = 0;
-  for (size_t i = 0; i < n; ++i) {
+  const long n = static_cast<long>(s.size());
+  constexpr double far = 1e300;
+  double lo0 = far, lo1 = far, lo2 = far, hi0 = -far, hi1 = -far, hi2 = -far;  // unit: m
+  double largest = 0;                                                          // unit: m
+  // clang-format off
+#pragma omp parallel for schedule(static) reduction(min : lo0, lo1, lo2) \
+    reduction(max : hi0, hi1, hi2, largest)
+  // clang-format on
+  for (long i = 0; i < n; ++i) {
     largest = std::max(largest, s.radius[i]);
     if (!tracked[i]) continue;
-    lo = lo.cwiseMin(s.position[i]);
-    hi = hi.cwiseMax(s.position[i]);
+    const double* x = s.position[i].data();
+    lo0 = std::min(lo0, x[0]), lo1 = std::min(lo1, x[1]), lo2 = std::min(lo2, x[2]);
+    hi0 = std::max(hi0, x[0]), hi1 = std::max(hi1, x[1]), hi2 = std::max(hi2, x[2]);
   }
+  Vec3 lo(lo0, lo1, lo2), hi(hi0, hi1, hi2);
   if (lo.x() > hi.x()) lo = hi = Vec3::Zero();  // nothing inside: an empty one-cell grid
   g.cell = 2 * largest + skin;
   g.lower = lo;
@@ -157,19 +165,14 @@ Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double 
   g.ny = count(hi.y() - lo.y());
   g.nz = count(hi.z() - lo.z());
   const size_t cells = static_cast<size_t>(g.nx) * g.ny * g.nz;
+  // each sphere's cell (three divisions), an untracked one past the last.
   std::vector<Index> cell_of(n);
-  g.cell_begin.assign(cells + 1, 0);
-  int ix, iy, iz;
-  for (size_t i = 0; i < n; ++i) {
-    if (!tracked[i]) continue;
-    cell_of[i] = g.cell_of(s.position[i], ix, iy, iz);
-    ++g.cell_begin[cell_of[i] + 1];
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    int ix, iy, iz;
+    cell_of[i] = tracked[i] ? g.cell_of(s.position[i], ix, iy, iz) : static_cast<Index>(cells);
   }
-  for (size_t c = 0; c < cells; ++c) g.cell_begin[c + 1] += g.cell_begin[c];
-  g.members.resize(g.cell_begin[cells]);
-  std::vector<Index> fill(g.cell_begin.begin(), g.cell_begin.end() - 1);
-  for (size_t i = 0; i < n; ++i)
-    if (tracked[i]) g.members[fill[cell_of[i]]++] = static_cast<Index>(i);
+  stable_counting_sort(cell_of, cells, g.cell_begin, g.members);
   return g;
 }
 
@@ -300,12 +303,7 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
   for (Index i = 0; i < n; ++i)
     fresh.outgoing_begin[i + 1] = fresh.outgoing_begin[i] + count[i + 1];
   // incoming lists: a counting sort over b, stable in pair order, hence ascending in a.
-  fresh.incoming_begin.assign(n + 1, 0);
-  for (size_t k = 0; k < m; ++k) ++fresh.incoming_begin[fresh.b[k] + 1];
-  for (Index i = 0; i < n; ++i) fresh.incoming_begin[i + 1] += fresh.incoming_begin[i];
-  fresh.incoming.resize(m);
-  std::vector<Index> fill(fresh.incoming_begin.begin(), fresh.incoming_begin.end() - 1);
-  for (size_t k = 0; k < m; ++k) fresh.incoming[fill[fresh.b[k]]++] = static_cast<Index>(k);
+  stable_counting_sort(fresh.b, n, fresh.incoming_begin, fresh.incoming);
   state.pairs = std::move(fresh);
 }
 
@@ -428,7 +426,12 @@ void assign_load_slots(State& state) {
       w.ranked_wall[r] = w.wall[k];
     }
   }
-  loads.slot.assign(loads.begin[n], Load{Vec3::Zero(), Vec3::Zero()});
+  // zeros for every slot (a pair apart stores none), in parallel: 2.7 mb in the paper test.
+  loads.slot.resize(loads.begin[n]);
+  Load* slot = loads.slot.data();
+  const long slots = static_cast<long>(loads.slot.size());
+#pragma omp parallel for schedule(static)
+  for (long q = 0; q < slots; ++q) slot[q] = Load{Vec3::Zero(), Vec3::Zero()};
 }
 
 }  // namespace
@@ -436,12 +439,18 @@ void assign_load_slots(State& state) {
 void refresh_neighbours(State& state, const Model& model) {
   if (state.spheres.size() == 0) return;
   const SphereArrays& s = state.spheres;
-  std::vector<char> tracked(s.size());
-  for (size_t i = 0; i < s.size(); ++i) tracked[i] = in_domain(model, s.position[i]);
+  const long n = static_cast<long>(s.size());
+  std::vector<char> tracked(n);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) tracked[i] = in_domain(model, s.position[i]);
   build_sphere_pairs(state, tracked, model.skin);
   build_wall_pairs(state, tracked, model.skin);
   assign_load_slots(state);
-  state.spheres.position_at_build = state.spheres.position;
+  state.spheres.position_at_build.resize(n);
+  const Vec3* x = s.position.data();
+  Vec3* built = state.spheres.position_at_build.data();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) built[i] = x[i];
   state.drift_centre = Vec3::Zero();
   state.neighbours_stale = false;
   ++state.neighbour_builds;
