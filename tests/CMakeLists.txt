@@ -25,6 +25,7 @@ talus_test(engine_tests
   engine/integrate_test.cpp
   engine/neighbours_test.cpp
   engine/spatial_sort_test.cpp
+  engine/thread_split_test.cpp
   engine/sensors_test.cpp
   engine/divergence_test.cpp)
 

@@ -163,54 +163,16 @@ inline void forget(SpherePairs& p, ContactLoads& loads, long k) {
   }
 }
 
-// the threads' ranges moved towards equal times: where each thread's share of the pass's
-// time, spread evenly over its range, sums to k/used of the whole, then halfway there from
-// where they were (a preempted thread's one slow pass then moves them by half). equal ranges
-// of pairs were not equal work: a range in a deposit touches more than one in the sparse
-// front (0.3 s of flow from a packing, 2 threads: 6.9 against 5.9 s busy).
-inline void balance_pair_split(std::vector<double>& split, const std::vector<double>& busy) {
-  const size_t used = busy.size();
-  double total = 0;  // unit: s
-  for (double b : busy) total += b;
-  if (used < 2 || !(total > 0)) return;
-  std::vector<double> next(split);
-  size_t r = 0;
-  double below = 0;  // unit: s, the time of the ranges before range r
-  for (size_t k = 1; k < used; ++k) {
-    const double target = total * static_cast<double>(k) / static_cast<double>(used);
-    while (r + 1 < used && below + busy[r] < target) below += busy[r++];
-    const double within = busy[r] > 0 ? std::clamp((target - below) / busy[r], 0.0, 1.0) : 0.5;
-    next[k] = split[r] + within * (split[r + 1] - split[r]);
-  }
-  for (size_t k = 1; k < used; ++k) split[k] = 0.5 * (split[k] + next[k]);
-}
-
 }  // namespace contact_detail
 
 // each thread takes a contiguous range of pairs and fills blocks with its touching ones: in a
 // flow most candidate pairs are apart, and the law's vector loop then runs on full blocks. the
-// ranges follow the threads' times (balance_pair_split).
+// ranges follow the threads' times (thread_split.h).
 template <class Law>
 void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
   using namespace contact_detail;
   SpherePairs& p = state.pairs;
-  const long m = static_cast<long>(p.size());
-  const int team = omp_get_max_threads();
-  std::vector<double>& split = state.pair_split;
-  if (split.size() != static_cast<size_t>(team) + 1) {
-    split.resize(team + 1);
-    for (int t = 0; t <= team; ++t) split[t] = static_cast<double>(t) / team;
-  }
-  std::vector<double> busy(team, 0.0);  // unit: s
-  int got = team;                       // the team's size, as thread 0 saw it
-#pragma omp parallel num_threads(team)
-  {
-    const long t = omp_get_thread_num(), used = omp_get_num_threads();
-    const double started = omp_get_wtime();
-    // a smaller team than asked for (never in practice) takes equal ranges.
-    if (t == 0) got = static_cast<int>(used);
-    const long begin = used == team ? std::lround(m * split[t]) : m * t / used;
-    const long end = used == team ? std::lround(m * split[t + 1]) : m * (t + 1) / used;
+  split_for(state.splits.pairs, static_cast<long>(p.size()), [&](long begin, long end) {
     // both lists filled without a branch (a pair goes to one, the index is written to both):
     // about half the candidates of a dense heap are apart, a branch on it mispredicts.
     long touching[pair_block], away[pair_block];
@@ -238,9 +200,7 @@ void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
     if (count > 0)
       sphere_sphere_block<Law>(state.spheres, state.bodies.angular_velocity, p, state.loads, law,
                                dt, touching, count);
-    if (t < team) busy[t] = omp_get_wtime() - started;
-  }
-  if (got == team) balance_pair_split(split, busy);
+  });
 }
 
 namespace contact_detail {
@@ -253,67 +213,68 @@ namespace contact_detail {
 // and wall w is frames[w]: the loop then reads neither list, as before there were types.
 template <class Law, class Frame, bool every_pair = false>
 void wall_kernel(State& state, const std::vector<Frame>& frames, const std::vector<Index>& list,
-                 const LawConstants& law, double dt) {
+                 const LawConstants& law, double dt, ThreadSplit& split) {
   const SphereArrays& s = state.spheres;
   const std::vector<Vec3>& omega = state.bodies.angular_velocity;
   WallPairs& p = state.wall_pairs;
   const std::vector<std::uint32_t>& frame_index = p.frames.index;
   const long m = static_cast<long>(list.size());
-#pragma omp parallel for schedule(static)
-  for (long j = 0; j < m; ++j) {
-    const Index k = every_pair ? static_cast<Index>(j) : list[j];
-    const Index b = p.sphere[k];
-    const Frame& wall = frames[every_pair ? p.wall[k] : frame_index[p.wall[k]]];
-    const double* x = s.position[b].data();
-    double touch[3];
-    const bool inside = closest_point(wall, x, touch);  // a constant false but for a solid
-    const double d[3] = {x[0] - touch[0], x[1] - touch[1], x[2] - touch[2]};
-    const double r = s.radius[b];
-    const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    const Index rank = p.rank[k];
-    double* force = p.force[rank].data();
-    double* spring = p.spring[k].data();
-    double* torque = state.loads.slot[p.slot[k]].torque.data();
-    double* share = state.loads.slot[p.slot[k]].force.data();
-    const bool apart = !inside && dist2 >= r * r;
-    p.touching[rank] = !apart;
-    if (apart) {
-      for (int c = 0; c < 3; ++c) share[c] = 0;
-      for (int c = 0; c < 3; ++c) force[c] = spring[c] = torque[c] = 0;
-      continue;
+  split_for(split, m, [&](long from, long to) {
+    for (long j = from; j < to; ++j) {
+      const Index k = every_pair ? static_cast<Index>(j) : list[j];
+      const Index b = p.sphere[k];
+      const Frame& wall = frames[every_pair ? p.wall[k] : frame_index[p.wall[k]]];
+      const double* x = s.position[b].data();
+      double touch[3];
+      const bool inside = closest_point(wall, x, touch);  // a constant false but for a solid
+      const double d[3] = {x[0] - touch[0], x[1] - touch[1], x[2] - touch[2]};
+      const double r = s.radius[b];
+      const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      const Index rank = p.rank[k];
+      double* force = p.force[rank].data();
+      double* spring = p.spring[k].data();
+      double* torque = state.loads.slot[p.slot[k]].torque.data();
+      double* share = state.loads.slot[p.slot[k]].force.data();
+      const bool apart = !inside && dist2 >= r * r;
+      p.touching[rank] = !apart;
+      if (apart) {
+        for (int c = 0; c < 3; ++c) share[c] = 0;
+        for (int c = 0; c < 3; ++c) force[c] = spring[c] = torque[c] = 0;
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      const double signed_dist = inside ? -dist : dist;  // unit: m, < 0 inside a solid
+      double n[3];
+      if (dist > 0) {
+        const double inverse = 1 / signed_dist;
+        for (int c = 0; c < 3; ++c) n[c] = d[c] * inverse;
+      } else {
+        // a centre on the surface itself has no direction to it: the frame's normal there.
+        fallback_normal(wall, x, n);
+      }
+      const double overlap = r - signed_dist;
+      const double half = 0.5 * overlap;
+      double contact[3], arm[3];
+      for (int c = 0; c < 3; ++c) {
+        contact[c] = touch[c] - half * n[c];
+        arm[c] = contact[c] - x[c];
+      }
+      double spin[3];
+      cross(omega[s.body[b]].data(), arm, spin);
+      const double* vb = s.velocity[b].data();
+      const double u[3] = {vb[0] + spin[0], vb[1] + spin[1], vb[2] + spin[2]};
+      constexpr size_t width = pair_doubles<Law>;
+      const typename Law::Pair pair = load_pair<Law>(&p.constants[k * width]);
+      double f[3];
+      Law::force(n, overlap, u, pair, law, wall.friction, dt, spring, f);
+      cross(arm, f, torque);
+      double* point = p.contact_point[rank].data();
+      for (int c = 0; c < 3; ++c) {
+        force[c] = share[c] = f[c];
+        point[c] = contact[c];
+      }
     }
-    const double dist = std::sqrt(dist2);
-    const double signed_dist = inside ? -dist : dist;  // unit: m, < 0 inside a solid
-    double n[3];
-    if (dist > 0) {
-      const double inverse = 1 / signed_dist;
-      for (int c = 0; c < 3; ++c) n[c] = d[c] * inverse;
-    } else {
-      // a centre on the surface itself has no direction to it: the frame's normal there.
-      fallback_normal(wall, x, n);
-    }
-    const double overlap = r - signed_dist;
-    const double half = 0.5 * overlap;
-    double contact[3], arm[3];
-    for (int c = 0; c < 3; ++c) {
-      contact[c] = touch[c] - half * n[c];
-      arm[c] = contact[c] - x[c];
-    }
-    double spin[3];
-    cross(omega[s.body[b]].data(), arm, spin);
-    const double* vb = s.velocity[b].data();
-    const double u[3] = {vb[0] + spin[0], vb[1] + spin[1], vb[2] + spin[2]};
-    constexpr size_t width = pair_doubles<Law>;
-    const typename Law::Pair pair = load_pair<Law>(&p.constants[k * width]);
-    double f[3];
-    Law::force(n, overlap, u, pair, law, wall.friction, dt, spring, f);
-    cross(arm, f, torque);
-    double* point = p.contact_point[rank].data();
-    for (int c = 0; c < 3; ++c) {
-      force[c] = share[c] = f[c];
-      point[c] = contact[c];
-    }
-  }
+  });
 }
 
 // the seam rule for triangle meshes (contacts.cpp): law-free, after the triangles' kernel.
@@ -329,15 +290,21 @@ void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
   const WallFrames& f = p.frames;
   const auto& by_type = p.by_type;
   const std::vector<Index>& rectangles = by_type[static_cast<int>(WallType::rectangle)];
+  auto& splits = state.splits.walls;
+  ThreadSplit& rectangle_split = splits[static_cast<int>(WallType::rectangle)];
   if (f.rectangles.size() == f.type.size()) {
-    wall_kernel<Law, RectangleFrame, true>(state, f.rectangles, rectangles, law, dt);
+    wall_kernel<Law, RectangleFrame, true>(state, f.rectangles, rectangles, law, dt,
+                                           rectangle_split);
     return;
   }
-  if (!rectangles.empty()) wall_kernel<Law>(state, f.rectangles, rectangles, law, dt);
+  if (!rectangles.empty())
+    wall_kernel<Law>(state, f.rectangles, rectangles, law, dt, rectangle_split);
   if (!by_type[static_cast<int>(WallType::box)].empty())
-    wall_kernel<Law>(state, f.boxes, by_type[static_cast<int>(WallType::box)], law, dt);
+    wall_kernel<Law>(state, f.boxes, by_type[static_cast<int>(WallType::box)], law, dt,
+                     splits[static_cast<int>(WallType::box)]);
   if (!by_type[static_cast<int>(WallType::triangle)].empty()) {
-    wall_kernel<Law>(state, f.triangles, by_type[static_cast<int>(WallType::triangle)], law, dt);
+    wall_kernel<Law>(state, f.triangles, by_type[static_cast<int>(WallType::triangle)], law, dt,
+                     splits[static_cast<int>(WallType::triangle)]);
     if (!p.seam_spheres.empty()) drop_seam_duplicates(state);
   }
 }

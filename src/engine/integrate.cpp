@@ -302,30 +302,32 @@ void second_half_block(BodyArrays& b, long i0, int count, double dt, double damp
   }
 }
 
-// whole blocks of bodies in parallel, in order; every body's arithmetic is its own, so the
-// split changes no result.
+// whole blocks of bodies in parallel, in order, each thread a range of blocks that follows the
+// threads' times (thread_split.h); every body's arithmetic is its own, so the split changes no
+// result.
 template <class Block>
-void over_blocks(long n, const Block& run_block) {
+void over_blocks(ThreadSplit& split, long n, const Block& run_block) {
   const long blocks = (n + block - 1) / block;
-#pragma omp parallel for schedule(static)
-  for (long k = 0; k < blocks; ++k) {
-    const long i0 = k * block;
-    run_block(i0, static_cast<int>(std::min<long>(block, n - i0)));
-  }
+  split_for(split, blocks, [&](long from, long to) {
+    for (long k = from; k < to; ++k) {
+      const long i0 = k * block;
+      run_block(i0, static_cast<int>(std::min<long>(block, n - i0)));
+    }
+  });
 }
 
 template <bool Damped, bool Owed>
 void first_half(State& state, double dt, double damping) {
-  over_blocks(static_cast<long>(state.bodies.size()), [&](long i0, int count) {
-    first_half_block<Damped, Owed>(state, i0, count, dt, damping);
-  });
+  over_blocks(
+      state.splits.first_half, static_cast<long>(state.bodies.size()),
+      [&](long i0, int count) { first_half_block<Damped, Owed>(state, i0, count, dt, damping); });
 }
 
 template <bool Damped>
 void second_half(State& state, double dt, double damping) {
-  over_blocks(static_cast<long>(state.bodies.size()), [&](long i0, int count) {
-    second_half_block<Damped>(state.bodies, i0, count, dt, damping);
-  });
+  over_blocks(
+      state.splits.second_half, static_cast<long>(state.bodies.size()),
+      [&](long i0, int count) { second_half_block<Damped>(state.bodies, i0, count, dt, damping); });
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/thread_split.h"
 #include "engine/vec.h"
 #include "engine/wall.h"
 #include "engine/wall_frames.h"
@@ -139,10 +140,13 @@ struct State {
   // unit: m; the middle of the members' displacements at the last rebuild check, about which
   // the next check measures them (neighbours_need_refresh). speed only, zero at each build.
   Vec3 drift_centre = Vec3::Zero();
-  // speed only: where the threads' ranges of sphere pairs meet, as fractions of the list (0 ..
-  // 1), moved after each contact pass towards equal times (contact_kernels.h). a pair's
-  // arithmetic is its own, so no result depends on it.
-  std::vector<double> pair_split;
+  // speed only: where the threads' ranges meet in each parallel pass, moved after each pass
+  // towards equal times (thread_split.h). a body's or pair's arithmetic is its own, so no
+  // result depends on them.
+  struct Splits {
+    ThreadSplit pairs, first_half, second_half, gather;
+    std::array<ThreadSplit, wall_type_count> walls;  // by wall type
+  } splits;
 };
 
 }  // namespace talus

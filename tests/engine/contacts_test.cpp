@@ -238,29 +238,5 @@ TEST(ContactLaw, NoAttractionWhileSeparatingFast) {
   EXPECT_EQ(contact_force(g, p, Vec3::Zero(), 0.01).force.z(), 0.0);
 }
 
-// the threads' ranges of pairs move towards equal times: a thread that took 3 s over half the
-// list and one that took 1 s over the other half. with the time spread evenly over each range,
-// equal shares (2 s) meet at a third of the list; the split moves halfway there.
-TEST(PairSplit, MovesHalfwayToEqualTimes) {
-  std::vector<double> split{0.0, 0.5, 1.0};
-  contact_detail::balance_pair_split(split, {3.0, 1.0});
-  EXPECT_NEAR(split[1], 0.5 * (0.5 + 1.0 / 3.0), 1e-15);
-  EXPECT_EQ(split[0], 0.0);
-  EXPECT_EQ(split[2], 1.0);
-  // repeated with times that follow the work, it settles where the work is equal.
-  for (int i = 0; i < 60; ++i) {
-    const double left = 3.0 * std::min(split[1], 0.5) / 0.5 + (split[1] > 0.5 ? split[1] - 0.5 : 0);
-    const double right = 3.0 + 0.5 - left;  // 3 s of work in [0, 0.5), 0.5 s in [0.5, 1)
-    contact_detail::balance_pair_split(split, {left, right});
-  }
-  EXPECT_NEAR(3.0 * split[1] / 0.5, 1.75, 1e-6);  // both threads 1.75 s
-  // three threads, one idle range: the boundaries stay ordered within the list.
-  std::vector<double> three{0.0, 1.0 / 3, 2.0 / 3, 1.0};
-  contact_detail::balance_pair_split(three, {0.0, 2.0, 1.0});
-  EXPECT_LE(0.0, three[1]);
-  EXPECT_LE(three[1], three[2]);
-  EXPECT_LE(three[2], 1.0);
-}
-
 }  // namespace
 }  // namespace talus
