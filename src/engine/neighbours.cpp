@@ -121,6 +121,10 @@ struct Grid {
   int nx = 1, ny = 1, nz = 1;
   std::vector<Index> cell_begin;  // (n_cells + 1)
   std::vector<Index> members;     // sphere indices, by cell, ascending within a cell
+  // the members' position, radius, id and body by component, copied in member order and all
+  // as doubles (ids below 2^53 are exact): the partner search tests a row of cells in one
+  // vector loop. unit: m for x, y, z, radius.
+  std::vector<double> x, y, z, radius, id, body;
 
   int clamp_axis(double x, double lo, int n) const {
     const int c = static_cast<int>(std::floor((x - lo) / cell));
@@ -173,20 +177,30 @@ Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double 
     cell_of[i] = tracked[i] ? g.cell_of(s.position[i], ix, iy, iz) : static_cast<Index>(cells);
   }
   stable_counting_sort(cell_of, cells, g.cell_begin, g.members);
+  const long tracked_count = static_cast<long>(g.members.size());
+  for (auto* v : {&g.x, &g.y, &g.z, &g.radius, &g.id, &g.body}) v->resize(tracked_count);
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < tracked_count; ++k) {
+    const Index b = g.members[k];
+    const double* x = s.position[b].data();
+    g.x[k] = x[0], g.y[k] = x[1], g.z[k] = x[2];
+    g.radius[k] = s.radius[b], g.id[k] = s.id[b], g.body[k] = s.body[b];
+  }
   return g;
 }
 
 // partners of sphere a with a larger stable id, by storage index: the first n of `out`, n
-// returned. `out` only grows, so that it is not filled with zeros anew for every sphere.
+// returned. `out` and `hit` (scratch) only grow, so that they are not filled anew for each
+// sphere.
 size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double skin,
-                        std::vector<Index>& out) {
+                        std::vector<Index>& out, std::vector<double>& hit) {
   int ix, iy, iz;
   g.cell_of(s.position[a], ix, iy, iz);
-  const double* xa = s.position[a].data();
+  const double xa = s.position[a].x(), ya = s.position[a].y(), za = s.position[a].z();
   const double ra = s.radius[a];
-  const Index id_a = s.id[a], body_a = s.body[a];
+  const double id_a = s.id[a], body_a = s.body[a];
   // a row of three cells is one run of members (cells are numbered along x): the runs first,
-  // so that the list is sized once, not once a row.
+  // so that the lists are sized once, not once a row.
   Index first[9], last[9];
   int rows = 0;
   size_t total = 0;
@@ -200,22 +214,33 @@ size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double sk
     }
   }
   if (out.size() < total) out.resize(total);
-  const Index* members = g.members.data();
-  const Vec3* position = s.position.data();
-  const double* radius = s.radius.data();
-  const Index *id = s.id.data(), *body = s.body.data();
-  Index* partner = out.data();
-  size_t count = 0;
+  if (hit.size() < total) hit.resize(total);
+  const double *px = g.x.data(), *py = g.y.data(), *pz = g.z.data();
+  const double *pr = g.radius.data(), *pid = g.id.data(), *pbody = g.body.data();
+  double* h = hit.data();
+  // the tests, a row at a time in a vector loop: 1 or 0 for each member. about 3 % of the
+  // members tested are partners (a larger id, another clump, in reach).
   for (int r = 0; r < rows; ++r) {
-    // without branches: whether a member is a partner (a larger id, another clump, in
-    // reach) is a coin toss for the predictor, so each is written and counted by the test.
-    for (Index k = first[r]; k < last[r]; ++k) {
-      const Index b = members[k];
-      const double* xb = position[b].data();
-      const double d0 = xb[0] - xa[0], d1 = xb[1] - xa[1], d2 = xb[2] - xa[2];
-      const double reach = ra + radius[b] + skin;
-      partner[count] = b;
-      count += (id[b] > id_a) & (body[b] != body_a) & (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach);
+    const long from = first[r], count = last[r] - first[r];
+    // vectorised (checked): the search's tests, 4 members an avx2 instruction.
+    for (long j = 0; j < count; ++j) {
+      const long k = from + j;
+      const double d0 = px[k] - xa, d1 = py[k] - ya, d2 = pz[k] - za;
+      const double reach = ra + pr[k] + skin;
+      const bool partner =
+          (pid[k] > id_a) & (pbody[k] != body_a) & (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach);
+      h[j] = partner ? 1.0 : 0.0;
+    }
+    h += count;
+  }
+  // then the partners kept without branches: each member is written and counted by its test.
+  const Index* members = g.members.data();
+  Index* partner = out.data();
+  size_t count = 0, j = 0;
+  for (int r = 0; r < rows; ++r) {
+    for (Index k = first[r]; k < last[r]; ++k, ++j) {
+      partner[count] = members[k];
+      count += hit[j] != 0;
     }
   }
   std::sort(partner, partner + count);
@@ -268,12 +293,13 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
     const Index begin = static_cast<Index>(static_cast<size_t>(n) * t / used);
     const Index end = static_cast<Index>(static_cast<size_t>(n) * (t + 1) / used);
     std::vector<Index> partners;
+    std::vector<double> hit;
     for (Index a = begin; a < end; ++a) {
       if (!tracked[a]) {
         count[a + 1] = 0;
         continue;
       }
-      const size_t found = collect_partners(grid, s, a, skin, partners);
+      const size_t found = collect_partners(grid, s, a, skin, partners, hit);
       count[a + 1] = static_cast<Index>(found);
       for (size_t j = 0; j < found; ++j) {
         local_a[t].push_back(a);
