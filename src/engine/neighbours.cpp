@@ -193,7 +193,7 @@ Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double 
 // returned. `out` and `hit` (scratch) only grow, so that they are not filled anew for each
 // sphere.
 size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double skin,
-                        std::vector<Index>& out, std::vector<double>& hit) {
+                        std::vector<Index>& out, std::vector<long>& hit) {
   int ix, iy, iz;
   g.cell_of(s.position[a], ix, iy, iz);
   const double xa = s.position[a].x(), ya = s.position[a].y(), za = s.position[a].z();
@@ -217,8 +217,9 @@ size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double sk
   if (hit.size() < total) hit.resize(total);
   const double *px = g.x.data(), *py = g.y.data(), *pz = g.z.data();
   const double *pr = g.radius.data(), *pid = g.id.data(), *pbody = g.body.data();
-  double* h = hit.data();
-  // the tests, a row at a time in a vector loop: 1 or 0 for each member. about 3 % of the
+  long* h = hit.data();
+  // the tests, a row at a time in a vector loop: 1 or 0 for each member (a long: the width of
+  // a double lane). about 3 % of the
   // members tested are partners (a larger id, another clump, in reach).
   for (int r = 0; r < rows; ++r) {
     const long from = first[r], count = last[r] - first[r];
@@ -229,7 +230,7 @@ size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double sk
       const double reach = ra + pr[k] + skin;
       const bool partner =
           (pid[k] > id_a) & (pbody[k] != body_a) & (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach);
-      h[j] = partner ? 1.0 : 0.0;
+      h[j] = partner;
     }
     h += count;
   }
@@ -240,7 +241,7 @@ size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double sk
   for (int r = 0; r < rows; ++r) {
     for (Index k = first[r]; k < last[r]; ++k, ++j) {
       partner[count] = members[k];
-      count += hit[j] != 0;
+      count += hit[j];
     }
   }
   std::sort(partner, partner + count);
@@ -293,7 +294,7 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
     const Index begin = static_cast<Index>(static_cast<size_t>(n) * t / used);
     const Index end = static_cast<Index>(static_cast<size_t>(n) * (t + 1) / used);
     std::vector<Index> partners;
-    std::vector<double> hit;
+    std::vector<long> hit;
     for (Index a = begin; a < end; ++a) {
       if (!tracked[a]) {
         count[a + 1] = 0;
