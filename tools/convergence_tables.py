@@ -198,12 +198,45 @@ def no_effect_pass_rate(n_base, n_other, trials=4000):
     return passed / trials
 
 
+def equal_spread_range(n_other, n_base, trials=20000):
+    """the 2.5 % and 97.5 % points of s.d.(n_other seeds) / s.d.(n_base seeds) when both come
+    from one normal spread (monte carlo, a fixed seed: the same text each time). for 6 and 6
+    seeds the f distribution gives 0.374 to 2.67."""
+    rng = random.Random(2)
+    ratios = sorted(statistics.stdev([rng.gauss(0, 1) for _ in range(n_other)]) /
+                    statistics.stdev([rng.gauss(0, 1) for _ in range(n_base)])
+                    for _ in range(trials))
+    return ratios[int(0.025 * trials)], ratios[int(0.975 * trials) - 1]
+
+
+def spread_lines(groups):
+    """whether a step changes the seed-to-seed spread: each factor's s.d. over the 0.1 seeds',
+    metric by metric, against the range that ratio takes for one spread."""
+    base = groups["0.1"]
+    lines = []
+    for f in sorted((f for f in groups if f != "0.1" and len(groups[f]) >= 2), key=float):
+        lo, hi = equal_spread_range(len(groups[f]), len(base))
+        parts = []
+        for k, label, *_ in METRICS:
+            a = statistics.stdev(r[k] for r in groups[f].values())
+            b = statistics.stdev(r[k] for r in base.values())
+            ratio = a / b if b > 0 else float("inf")
+            parts.append(f"{label} {ratio:.2f}" + ("" if lo <= ratio <= hi else " (outside)"))
+        lines += ["", f"Does C_dt {f} change the seeds' spread? Its seeds' standard deviation over "
+                  f"the 0.1 seeds', metric by metric: {', '.join(parts)}; for {len(groups[f])} "
+                  f"and {len(base)} seeds of one spread that ratio lies within {lo:.2f} to "
+                  f"{hi:.2f} 95 % of the time (monte carlo, normal metrics)."]
+    return lines
+
+
 def seeds_block(groups, spread):
     lines = ["The seeds at each C_dt, settled and flowing (in brackets: the mean minus the 0.1 "
              "seeds' mean):", ""]
     table, mean, largest = seeds_table(groups, spread)
     lines += table
-    lines += ["", spread_line(groups["0.1"], spread), "",
+    lines += ["", spread_line(groups["0.1"], spread)]
+    lines += spread_lines(groups)
+    lines += ["",
               "The largest C_dt whose seeds' mean, and every finer C_dt's, lies within the "
               f"0.1 seeds' standard deviation of their mean in every metric: **{largest}**."]
     n = len(groups["0.1"])
