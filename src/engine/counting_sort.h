@@ -20,7 +20,7 @@ void stable_counting_sort(const std::vector<Index>& keys, size_t buckets, std::v
   const int team = omp_get_max_threads();
   // thread t's count in bucket c at [t * buckets + c], then where its first one goes.
   std::vector<Index> at(static_cast<size_t>(team) * buckets, 0);
-  begin.assign(buckets + 1, 0);
+  begin.resize(buckets + 1);  // every entry is set below
 #pragma omp parallel num_threads(team)
   {
     const size_t t = omp_get_thread_num(), used = omp_get_num_threads();
