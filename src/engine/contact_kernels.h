@@ -4,10 +4,8 @@
 // includes this and gets them built for it. the geometry is the law's seam: a law sees only
 // the normal, the overlap, the relative velocity at the contact, its pair constants, the
 // global constants, dt and the spring.
-#include <omp.h>
-
-#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "engine/contacts.h"

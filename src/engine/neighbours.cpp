@@ -218,9 +218,9 @@ size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double sk
   const double *px = g.x.data(), *py = g.y.data(), *pz = g.z.data();
   const double *pr = g.radius.data(), *pid = g.id.data(), *pbody = g.body.data();
   long* h = hit.data();
-  // the tests, a row at a time in a vector loop: 1 or 0 for each member (a long: the width of
-  // a double lane). about 3 % of the
-  // members tested are partners (a larger id, another clump, in reach).
+  // the tests, a row at a time in a vector loop: 1 or 0 for each member, as a long (the width
+  // of a double lane). about 3 % of the members tested are partners (a larger id, another
+  // clump, in reach).
   for (int r = 0; r < rows; ++r) {
     const long from = first[r], count = last[r] - first[r];
     // vectorised (checked): the search's tests, 4 members an avx2 instruction.
