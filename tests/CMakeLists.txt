@@ -22,6 +22,7 @@ talus_test(engine_tests
   engine/clump_template_test.cpp
   engine/contacts_test.cpp
   engine/counting_sort_test.cpp
+  engine/gather_test.cpp
   engine/integrate_test.cpp
   engine/neighbours_test.cpp
   engine/spatial_sort_test.cpp
