@@ -4,8 +4,6 @@
 // includes this and gets them built for it. the geometry is the law's seam: a law sees only
 // the normal, the overlap, the relative velocity at the contact, its pair constants, the
 // global constants, dt and the spring.
-#include <omp.h>
-
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -138,6 +136,19 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
   }
 }
 
+// whether pair k is apart: the test of the law's kernel, in scalars. by raw pointers: through
+// the vectors gcc loaded their data pointers again for every candidate (5 loads), as the lists
+// the scan fills are stores it could not tell from them.
+inline bool apart(const Index* pa, const Index* pb, const Vec3* position, const double* radius,
+                  long k) {
+  const Index a = pa[k], b = pb[k];
+  const double* xa = position[a].data();
+  const double* xb = position[b].data();
+  const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+  const double reach = radius[a] + radius[b];
+  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] >= reach * reach;
+}
+
 // a pair apart: its spring is forgotten and it passes nothing on. one that was apart the step
 // before holds zeros already: a byte read and no stores.
 inline void forget(SpherePairs& p, ContactLoads& loads, long k) {
@@ -152,108 +163,42 @@ inline void forget(SpherePairs& p, ContactLoads& loads, long k) {
 
 }  // namespace contact_detail
 
-namespace contact_detail {
-
-// candidates from..to of the scan through the law or forgotten: the near list's entries, or
-// for a full pass every candidate, the pairs within reach + margin then written to `near`
-// (room for to - from) and their count returned. the lists are filled without a branch (an
-// index is written to each list and counted in one): about half the candidates of a dense heap
-// are apart, a branch on it mispredicts. by raw pointers: through the vectors gcc loaded their
-// data pointers again for every candidate (5 loads), as the lists are stores it could not tell
-// from them.
-template <class Law, bool full>
-long scan_pairs(State& state, const LawConstants& law, double dt, long from, long to, Index* near) {
-  SpherePairs& p = state.pairs;
-  const Index* list = p.near.data();
-  long kept = 0;
-  long touching[pair_block], away[pair_block];
-  int count = 0, count_away = 0;
-  const Index *pa = p.a.data(), *pb = p.b.data();
-  const Vec3* position = state.spheres.position.data();
-  const double* radius = state.spheres.radius.data();
-  const double margin = p.near_margin;  // unit: m
-  for (long j = from; j < to; ++j) {
-    const long k = full ? j : list[j];
-    const Index a = pa[k], b = pb[k];
-    const double* xa = position[a].data();
-    const double* xb = position[b].data();
-    const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
-    const double reach = radius[a] + radius[b];
-    const double dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    const bool off = dist2 >= reach * reach;  // the test of the law's kernel
-    if constexpr (full) {
-      near[kept] = static_cast<Index>(k);
-      kept += dist2 < (reach + margin) * (reach + margin);
-    }
-    touching[count] = k;
-    away[count_away] = k;
-    count += !off;
-    count_away += off;
-    if (count == pair_block) {
-      sphere_sphere_block<Law>(state.spheres, state.bodies.angular_velocity, p, state.loads, law,
-                               dt, touching, count);
-      count = 0;
-    }
-    if (count_away == pair_block) {
-      for (int q = 0; q < count_away; ++q) forget(p, state.loads, away[q]);
-      count_away = 0;
-    }
-  }
-  for (int q = 0; q < count_away; ++q) forget(p, state.loads, away[q]);
-  if (count > 0)
-    sphere_sphere_block<Law>(state.spheres, state.bodies.angular_velocity, p, state.loads, law, dt,
-                             touching, count);
-  return kept;
-}
-
-}  // namespace contact_detail
-
-// each thread takes a contiguous range of candidates and fills blocks with its touching ones:
-// in a flow most candidate pairs are apart, and the law's vector loop then runs on full
-// blocks. the ranges follow the threads' times (thread_split.h). while the near list holds
-// (state.h) the scan runs over it alone; otherwise a full pass over every candidate makes it
-// again, each thread its own part, joined in order (ascending).
+// each thread takes a contiguous range of pairs and fills blocks with its touching ones: in a
+// flow most candidate pairs are apart, and the law's vector loop then runs on full blocks. the
+// ranges follow the threads' times (thread_split.h).
 template <class Law>
 void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
   using namespace contact_detail;
   SpherePairs& p = state.pairs;
-  if (p.near_checked) {
-    p.near_checked = false;
-    split_for(state.splits.near_pairs, static_cast<long>(p.near.size()), [&](long from, long to) {
-      scan_pairs<Law, false>(state, law, dt, from, to, nullptr);
-    });
-    return;
-  }
-  // a thread's part of the list, then joined; each sized once to its range.
-  std::vector<std::vector<Index>>& parts = p.near_parts;
-  const size_t team = static_cast<size_t>(omp_get_max_threads());
-  if (parts.size() != team) parts.assign(team, {});
-  std::vector<long> kept(team, 0);
-  split_for(state.splits.pairs, static_cast<long>(p.size()), [&](long from, long to) {
-    std::vector<Index>& part = parts[omp_get_thread_num()];
-    if (part.size() < static_cast<size_t>(to - from)) part.resize(to - from);
-    kept[omp_get_thread_num()] = scan_pairs<Law, true>(state, law, dt, from, to, part.data());
+  split_for(state.splits.pairs, static_cast<long>(p.size()), [&](long begin, long end) {
+    // both lists filled without a branch (a pair goes to one, the index is written to both):
+    // about half the candidates of a dense heap are apart, a branch on it mispredicts.
+    long touching[pair_block], away[pair_block];
+    int count = 0, count_away = 0;
+    const Index *pa = p.a.data(), *pb = p.b.data();
+    const Vec3* position = state.spheres.position.data();
+    const double* radius = state.spheres.radius.data();
+    for (long k = begin; k < end; ++k) {
+      const bool off = apart(pa, pb, position, radius, k);
+      touching[count] = k;
+      away[count_away] = k;
+      count += !off;
+      count_away += off;
+      if (count == pair_block) {
+        sphere_sphere_block<Law>(state.spheres, state.bodies.angular_velocity, p, state.loads, law,
+                                 dt, touching, count);
+        count = 0;
+      }
+      if (count_away == pair_block) {
+        for (int j = 0; j < count_away; ++j) forget(p, state.loads, away[j]);
+        count_away = 0;
+      }
+    }
+    for (int j = 0; j < count_away; ++j) forget(p, state.loads, away[j]);
+    if (count > 0)
+      sphere_sphere_block<Law>(state.spheres, state.bodies.angular_velocity, p, state.loads, law,
+                               dt, touching, count);
   });
-  p.near.clear();
-  for (size_t t = 0; t < team; ++t)
-    p.near.insert(p.near.end(), parts[t].begin(), parts[t].begin() + kept[t]);
-  // where each member was, nan for one without a candidate (it meets nothing before a build).
-  // pairs not made by a build (a test's) have no margin and no per-sphere lists: no near list.
-  const long n = static_cast<long>(state.spheres.size());
-  if (!(p.near_margin > 0) || p.outgoing_begin.size() != static_cast<size_t>(n) + 1 ||
-      p.incoming_begin.size() != static_cast<size_t>(n) + 1) {
-    p.scanned_at.clear();
-    return;
-  }
-  p.scanned_at.resize(n);
-  const Index *outgoing = p.outgoing_begin.data(), *incoming = p.incoming_begin.data();
-  const Vec3* x = state.spheres.position.data();
-  Vec3* at = p.scanned_at.data();
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    const bool paired = outgoing[i + 1] > outgoing[i] || incoming[i + 1] > incoming[i];
-    at[i] = paired ? x[i] : Vec3::Constant(std::nan(""));
-  }
 }
 
 namespace contact_detail {

@@ -39,73 +39,30 @@ struct Displacements {
   bool back = false;    // a sphere outside the domain at the build came back in
   double largest2 = 0;  // unit: m^2, the largest squared displacement
   double spread2 = 0;   // unit: m^2, the largest squared displacement about c
-  // unit: m^2; the squared diagonal of the box of the members' moves since the pair scan's last
-  // full pass (when asked for): no two members' gap closed by more than its root since (the
-  // near list, state.h).
-  double closing2 = 0;
 };
 
-// the moves since the scan's full pass, `scanned` (3 a member), in the same parallel region:
-// over the positions as flat arrays, 8 doubles an instruction. every 24 doubles (8 members)
-// hold each component at the same places, so 24 running minima and maxima a thread, then the
-// three components' from them. members without a candidate pair hold nan in scanned_at (the
-// scan) and drop out: a nan never wins a min or a max written as below. cost: a stream of two
-// arrays.
-Displacements displacements(const Moves& m, const Vec3& c, const double* scanned = nullptr) {
+Displacements displacements(const Moves& m, const Vec3& c) {
   const double *x = m.x, *built = m.built, *lo = m.lo, *hi = m.hi;
   const double c0 = c.x(), c1 = c.y(), c2 = c.z();
   int back = 0;
   double largest2 = 0, spread2 = 0;  // unit: m^2
-  const long flat = 3 * m.n, whole = flat - flat % 24;
-  constexpr double far = 1e300;
-  double low[3] = {far, far, far}, high[3] = {-far, -far, -far};  // unit: m, the moves' box
-#pragma omp parallel
-  {
-    // every step, so written without branches (| not ||, selects): vectorised (checked). a
-    // sphere outside the domain at the build counts only when it comes back in.
-    // clang-format off
-#pragma omp for simd schedule(static) reduction(| : back) reduction(max : largest2, spread2) \
-    nowait
-    // clang-format on
-    for (long i = 0; i < m.n; ++i) {
-      const double* p = x + 3 * i;
-      const double* q = built + 3 * i;
-      const bool was_inside = inside_box(q, lo, hi), inside = inside_box(p, lo, hi);
-      const double d0 = p[0] - q[0], d1 = p[1] - q[1], d2 = p[2] - q[2];
-      const double e0 = d0 - c0, e1 = d1 - c1, e2 = d2 - c2;
-      back |= !was_inside & inside;
-      largest2 = std::max(largest2, was_inside ? d0 * d0 + d1 * d1 + d2 * d2 : 0.0);
-      spread2 = std::max(spread2, was_inside ? e0 * e0 + e1 * e1 + e2 * e2 : 0.0);
-    }
-    if (scanned) {
-      alignas(64) double least[24], most[24];
-      for (int l = 0; l < 24; ++l) least[l] = far, most[l] = -far;
-#pragma omp for schedule(static) nowait
-      for (long t = 0; t < whole; t += 24) {
-        // vectorised (checked): three vectors of 8 a chunk with avx-512.
-        for (int l = 0; l < 24; ++l) {
-          const double move = x[t + l] - scanned[t + l];
-          least[l] = std::min(least[l], move);
-          most[l] = std::max(most[l], move);
-        }
-      }
-#pragma omp critical
-      for (int l = 0; l < 24; ++l) {
-        low[l % 3] = std::min(low[l % 3], least[l]);
-        high[l % 3] = std::max(high[l % 3], most[l]);
-      }
-    }
+  // every step, so written without branches (| not ||, selects): vectorised (checked). a
+  // sphere outside the domain at the build counts only when it comes back in.
+  // clang-format off
+#pragma omp parallel for simd schedule(static) reduction(| : back) \
+    reduction(max : largest2, spread2)
+  // clang-format on
+  for (long i = 0; i < m.n; ++i) {
+    const double* p = x + 3 * i;
+    const double* q = built + 3 * i;
+    const bool was_inside = inside_box(q, lo, hi), inside = inside_box(p, lo, hi);
+    const double d0 = p[0] - q[0], d1 = p[1] - q[1], d2 = p[2] - q[2];
+    const double e0 = d0 - c0, e1 = d1 - c1, e2 = d2 - c2;
+    back |= !was_inside & inside;
+    largest2 = std::max(largest2, was_inside ? d0 * d0 + d1 * d1 + d2 * d2 : 0.0);
+    spread2 = std::max(spread2, was_inside ? e0 * e0 + e1 * e1 + e2 * e2 : 0.0);
   }
-  double closing2 = 0;  // unit: m^2; with no member tracked the box is empty: nothing closes
-  if (scanned) {
-    for (long j = whole; j < flat; ++j) {
-      low[j % 3] = std::min(low[j % 3], x[j] - scanned[j]);
-      high[j % 3] = std::max(high[j % 3], x[j] - scanned[j]);
-    }
-    for (int k = 0; k < 3; ++k)
-      closing2 += std::max(0.0, high[k] - low[k]) * std::max(0.0, high[k] - low[k]);
-  }
-  return {back != 0, largest2, spread2, closing2};
+  return {back != 0, largest2, spread2};
 }
 
 // unit: m; the middle of the box of the tracked members' displacements (0 for none).
@@ -135,17 +92,11 @@ Vec3 middle_displacement(const Moves& m) {
 }  // namespace
 
 bool neighbours_need_refresh(State& state, const Model& model) {
-  SpherePairs& p = state.pairs;
-  p.near_checked = false;
   if (state.neighbours_stale) return true;
   const double skin2 = model.skin * model.skin;
   // about the middle found last: a drift changes little from one step to the next.
   const Moves moves(state, model);
-  const bool scanned = p.scanned_at.size() == state.spheres.size();
-  const Displacements d =
-      displacements(moves, state.drift_centre, scanned ? p.scanned_at.data()->data() : nullptr);
-  // the near list holds while no gap closed by its margin since the full pass.
-  p.near_checked = scanned && d.closing2 < p.near_margin * p.near_margin;
+  const Displacements d = displacements(moves, state.drift_centre);
   if (d.back) return true;
   // the walls stand still: a sphere-wall pair left out was more than r + skin apart, so a
   // sphere that moved less than the skin cannot reach it.
@@ -528,10 +479,6 @@ void refresh_neighbours(State& state, const Model& model) {
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) built[i] = x[i];
   state.drift_centre = Vec3::Zero();
-  // the candidates are new: the next pair scan is a full pass (contact_kernels.h).
-  state.pairs.scanned_at.clear();
-  state.pairs.near_checked = false;
-  state.pairs.near_margin = near_margin_of_skin * model.skin;
   state.neighbours_stale = false;
   ++state.neighbour_builds;
 }

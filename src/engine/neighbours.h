@@ -13,12 +13,7 @@ namespace talus {
 // reached) or two may have closed a gap of the skin: some moved more than skin/2 about the
 // middle of all the displacements (a drift shared by all closes no gap).
 // measures the displacements about state.drift_centre and sets it (speed only).
-// and whether the pair scan's near list holds (state.h: SpherePairs::near_checked).
 bool neighbours_need_refresh(State& state, const Model& model);
-
-// the near list's margin, a fraction of the skin: wider lists more candidates, narrower ones
-// call for a full pass more often (measured: docs/performance.md).
-constexpr double near_margin_of_skin = 0.25;
 
 void refresh_neighbours(State& state, const Model& model);
 

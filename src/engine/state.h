@@ -81,17 +81,6 @@ struct SpherePairs {
   // per sphere s: pairs with a == s are [outgoing_begin[s], outgoing_begin[s+1]);
   // pairs with b == s are incoming[incoming_begin[s] .. incoming_begin[s+1]), by storage a.
   std::vector<Index> outgoing_begin, incoming_begin, incoming;
-  // speed only, the near list: the candidates within reach + near_margin at the scan's last
-  // full pass (ascending), and where every sphere was then. while no two spheres have closed a
-  // gap by the margin since (the rebuild check measures it, neighbours.cpp, and sets
-  // near_checked for the scan that follows), the other candidates are still apart and hold
-  // zeros from that pass, and the scan passes them by. a pair goes through the law or is
-  // forgotten as it would be, so no result depends on it.
-  std::vector<Index> near;
-  std::vector<Vec3> scanned_at;  // unit: m, per sphere; empty when no full pass since the build
-  double near_margin = 0;        // unit: m
-  bool near_checked = false;     // the near list holds for the next scan (used once)
-  std::vector<std::vector<Index>> near_parts;  // a full pass's room, a thread each
   size_t size() const { return a.size(); }
 };
 
@@ -155,7 +144,7 @@ struct State {
   // towards equal times (thread_split.h). a body's or pair's arithmetic is its own, so no
   // result depends on them.
   struct Splits {
-    ThreadSplit pairs, near_pairs, first_half, second_half, gather;
+    ThreadSplit pairs, first_half, second_half, gather;
     std::array<ThreadSplit, wall_type_count> walls;  // by wall type
   } splits;
 };

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include "engine/contact_kernels.h"
 #include "engine/contact_law.h"
@@ -215,63 +214,6 @@ TEST(LawSeam, LawStepIsTheWorldsStep) {
   const Impact seam = sphere_pair_impact(0.3, 0.1, law_step<ViscoElasticLaw>);
   EXPECT_EQ(world.restitution, seam.restitution);
   EXPECT_EQ(world.duration, seam.duration);
-}
-
-// the near list (state.h): after a full pass, moves whose box is within the margin let the
-// scan pass by the candidates left out, and it gives the full pass's bits (springs, slots, the
-// touching bytes) though pairs came into contact and left it; moves that could close the
-// margin call for a full pass.
-TEST(NearList, PassesByOnlyPairsStillApartWithTheFullPassesBits) {
-  Model model = test_model();
-  model.skin = 0.002;
-  World world(model);
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int i = 0; i < 2000; ++i) {
-    BodyPose pose;
-    pose.position = 0.25 * Vec3(u(rng), u(rng), u(rng));
-    pose.orientation = Quat(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
-    pose.velocity = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
-    world.add_body(i % 3 == 0 ? sphere_shape : dyad_shape, 0.01 + 0.02 * u(rng), pose);
-  }
-  State& state = world.state();
-  refresh_neighbours(state, model);
-  set_pair_constants<ViscoElasticLaw>(state, world.law());
-  const double dt = 1e-6;
-  sphere_sphere_forces<ViscoElasticLaw>(state, world.law(), dt);  // the full pass
-  const std::vector<std::uint8_t> touching_before = state.pairs.touching;
-  const double margin = state.pairs.near_margin;
-  ASSERT_GT(margin, 0);
-  ASSERT_LT(state.pairs.near.size(), state.pairs.size());  // some left out
-  const std::vector<Vec3> start = state.spheres.position;
-  // each component by up to a quarter margin: the box's diagonal is below 0.87 margins.
-  std::uniform_real_distribution<double> move(-0.25 * margin, 0.25 * margin);
-  for (Vec3& x : state.spheres.position) x += Vec3(move(rng), move(rng), move(rng));
-  ASSERT_FALSE(neighbours_need_refresh(state, model));
-  ASSERT_TRUE(state.pairs.near_checked);
-  State full = state;
-  full.pairs.near_checked = false;
-  sphere_sphere_forces<ViscoElasticLaw>(state, world.law(), dt);
-  sphere_sphere_forces<ViscoElasticLaw>(full, world.law(), dt);
-  const SpherePairs &p = state.pairs, &q = full.pairs;
-  int changed = 0;
-  for (size_t k = 0; k < p.size(); ++k) {
-    changed += p.touching[k] != touching_before[k];
-    EXPECT_EQ(p.touching[k], q.touching[k]) << "pair " << k;
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(p.spring[k][c], q.spring[k][c]) << "pair " << k;
-  }
-  EXPECT_GT(changed, 10);  // pairs came into contact or left it: the test means something
-  for (size_t k = 0; k < state.loads.slot.size(); ++k)
-    for (int c = 0; c < 3; ++c) {
-      EXPECT_EQ(state.loads.slot[k].force[c], full.loads.slot[k].force[c]) << "slot " << k;
-      EXPECT_EQ(state.loads.slot[k].torque[c], full.loads.slot[k].torque[c]) << "slot " << k;
-    }
-  // two spheres closing by the margin: a full pass (the candidates are still good).
-  state.spheres.position = start;
-  state.spheres.position[p.a[0]].x() += 0.6 * margin;
-  state.spheres.position[p.b[0]].x() -= 0.6 * margin;
-  EXPECT_FALSE(neighbours_need_refresh(state, model));
-  EXPECT_FALSE(state.pairs.near_checked);
 }
 
 TEST(ContactLaw, CoulombLimitCapsTheSpringAndKeepsItsDirection) {
