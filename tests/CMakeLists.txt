@@ -1,16 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# the tests' openmp threads sleep when they wait: under `ctest -j N` two tests of two threads
-# each on a 2-core machine otherwise spin each other out in libgomp's barriers (1.5 s alone,
-# minutes together). no result depends on how a thread waits.
-set(TALUS_TEST_ENVIRONMENT "OMP_WAIT_POLICY=passive")
-
 function(talus_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${TALUS_TEST_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${TALUS_TEST_ENVIRONMENT})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # suites that share one expensive run (a reduced flume) stay in one process.
@@ -19,7 +14,6 @@ function(talus_suite name)
   target_link_libraries(${name} PRIVATE ${TALUS_TEST_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT ${TALUS_TEST_ENVIRONMENT})
 endfunction()
 
 set(TALUS_TEST_LIBS talus_engine)
