@@ -50,7 +50,7 @@ State random_loads(std::mt19937& random, int bodies) {
 
 // the gather against the sums written out one sphere and one slot at a time, in the order the
 // gather promises (state.h): bit for bit, for teams of 1, 2 and 3 and counts of bodies that
-// fill the lanes unevenly.
+// the threads' ranges split unevenly (three passes, so that the split moves between them).
 TEST(Gather, SumsEachSpheresSlotsInOrderForAnyTeam) {
   std::mt19937 random(11);
   const Vec3 gravity(1.5, -0.25, -9.81);
@@ -85,7 +85,7 @@ TEST(Gather, SumsEachSpheresSlotsInOrderForAnyTeam) {
     for (const int team : {1, 2, 3}) {
       omp_set_num_threads(team);
       State got = start;
-      for (int pass = 0; pass < 3; ++pass) gather_forces(got, gravity);  // the split moves
+      for (int pass = 0; pass < 3; ++pass) gather_forces(got, gravity);
       for (size_t k = 0; k < s.force.size(); ++k)
         for (int c = 0; c < 3; ++c) {
           // bits: a reordered sum would differ in the last place somewhere among these.
