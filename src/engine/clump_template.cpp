@@ -73,8 +73,18 @@ RevolutionIntegrals integrate_union(const std::vector<double>& radius,
 
 }  // namespace
 
+// in closed form, not by the union's quadrature: the offset is then exactly zero and the three
+// moments exactly equal, which is what lets the integrator take a sphere as a ball (integrate.cpp).
 ClumpTemplate sphere_template() {
-  return collinear_template("sphere", {0.5}, {0.0});
+  ClumpTemplate t;
+  t.name = "sphere";
+  t.member_radius = {0.5};
+  t.member_offset = {Vec3(0, 0, 0)};
+  t.volume = std::numbers::pi / 6;
+  const double moment = std::numbers::pi / 60;  // 2/5 m r^2 with m = pi/6, r = 1/2
+  t.inertia_per_density = Vec3(moment, moment, moment);
+  t.bounding_radius = 0.5;
+  return t;
 }
 
 ClumpTemplate dyad_template() {

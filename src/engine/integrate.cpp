@@ -155,66 +155,169 @@ inline void lane_angular_velocity(BodyBlock& k, int j) {
   for (int c = 0; c < 3; ++c) k.w[c][j] = r[c][0] * body[0] + r[c][1] * body[1] + r[c][2] * body[2];
 }
 
+// a ball: one member at the centre of mass, three equal moments (sphere_template). its angular
+// velocity is L / I whatever its orientation and its member is the body itself: no matrix, no
+// arm. the orientation is still integrated (outputs and checkpoints carry it). which path a
+// body takes depends on its own shape only, so blocks and threads change no result.
+inline bool is_ball(const BodyArrays& b, const SphereArrays& s, long i) {
+  if (b.sphere_count[i] != 1) return false;
+  const double* inertia = b.inertia[i].data();
+  const double* o = s.offset[b.first_sphere[i]].data();
+  return inertia[0] == inertia[1] && inertia[1] == inertia[2] && o[0] == 0 && o[1] == 0 &&
+         o[2] == 0;
+}
+
+inline void ball_angular_velocity(BodyBlock& k, int j) {
+  for (int c = 0; c < 3; ++c) k.w[c][j] = k.l[c][j] * k.inverse_inertia[0][j];
+}
+
+// (c, a) q, normalised: the turn by the half-angle quaternion (c, a) of the pose q.
+inline void turn_by(double c, double ax, double ay, double az, double qw, double qx, double qy,
+                    double qz, double out[4]) {
+  const double pw = c * qw - ax * qx - ay * qy - az * qz;
+  const double px = c * qx + ax * qw + ay * qz - az * qy;
+  const double py = c * qy - ax * qz + ay * qw + az * qx;
+  const double pz = c * qz + ax * qy - ay * qx + az * qw;
+  const double n2 = pw * pw + px * px + py * py + pz * pz;
+  // as the general lane: one newton step near 1, a select rather than a branch.
+  const double newton = 1.5 - 0.5 * n2, exact = 1 / std::sqrt(n2);
+  const double inverse = std::abs(n2 - 1) < 1e-8 ? newton : exact;
+  out[0] = pw * inverse;
+  out[1] = px * inverse;
+  out[2] = py * inverse;
+  out[3] = pz * inverse;
+}
+
+// a ball's exact turn about L by |L| dt / I, by libm: the lane's arithmetic beyond the series.
+inline void ball_rotor(double q[4], const double l[3], double inverse_inertia, double dt) {
+  const double scale = 0.5 * dt * inverse_inertia;
+  const HalfTurn a = half_turn((l[0] * l[0] + l[1] * l[1] + l[2] * l[2]) * (scale * scale));
+  const double s = a.sinc * scale;
+  const double from[4] = {q[0], q[1], q[2], q[3]};
+  turn_by(a.cos, s * l[0], s * l[1], s * l[2], from[0], from[1], from[2], from[3], q);
+}
+
+// a ball's member takes the body's position and velocity as they are.
+inline void place_ball(State& state, long i) {
+  const Index k = state.bodies.first_sphere[i];
+  state.spheres.position[k] = state.bodies.position[i];
+  state.spheres.velocity[k] = state.bodies.velocity[i];
+}
+
+// what a lane leaves for the copy back and the members: the new orientation, its matrix (not
+// for balls) and whether the turn was beyond the series.
+struct LaneOut {
+  alignas(64) double q[4][block], r[3][3][block];
+  alignas(64) long beyond[block];
+};
+
 // Owed: the last step's second half comes first, in the same lanes: its kick (and, for the
 // damped kick that follows, the angular velocity it leaves) are the arithmetic of
 // second_half_block in the same order, so the bytes are those of the two passes; one load
 // and store of each body a step is saved. undamped, the angular velocity it would leave is
 // overwritten below unread, and is not computed.
 template <bool Damped, bool Owed>
+inline void general_lane(BodyBlock& k, int j, double dt, double damping, LaneOut& out) {
+  auto &x = k.x, &v = k.v, &l = k.l, &w = k.w, &inverse_inertia = k.inverse_inertia;
+  auto& q = k.q;
+  auto& r = out.r;
+  const double h = 0.5 * dt;
+  if constexpr (Owed) {
+    kick<Damped>(k, j, h, damping);
+    if constexpr (Damped) lane_angular_velocity(k, j);
+  }
+  kick<Damped>(k, j, h, damping);
+  for (int c = 0; c < 3; ++c) x[c][j] += dt * v[c][j];
+  const double l0 = l[0][j], l1 = l[1][j], l2 = l[2][j];
+  const double qw = q[0][j], qx = q[1][j], qy = q[2][j], qz = q[3][j];
+  const double scale = 0.5 * dt * inverse_inertia[0][j];  // phi / |L|
+  const double phi2 = (l0 * l0 + l1 * l1 + l2 * l2) * (scale * scale);
+  const double ex = 2 * (qx * qz + qw * qy), ey = 2 * (qy * qz - qw * qx),
+               ez = 1 - 2 * (qx * qx + qy * qy);
+  const double psi =
+      0.5 * (l0 * ex + l1 * ey + l2 * ez) * (inverse_inertia[2][j] - inverse_inertia[0][j]) * dt;
+  // | not ||: no branch in the vector loop.
+  out.beyond[j] = (phi2 >= half_turn_series_limit) | (psi * psi >= half_turn_series_limit);
+  const HalfTurn a = half_turn_series(phi2), e = half_turn_series(psi * psi);
+  const double as = a.sinc * scale;
+  const double ax = as * l0, ay = as * l1, az = as * l2;
+  const double bw = e.cos, bz = e.sinc * psi;
+  const double pw = a.cos * qw - ax * qx - ay * qy - az * qz;
+  const double px = a.cos * qx + ax * qw + ay * qz - az * qy;
+  const double py = a.cos * qy - ax * qz + ay * qw + az * qx;
+  const double pz = a.cos * qz + ax * qy - ay * qx + az * qw;
+  const double sw = pw * bw - pz * bz, sx = px * bw + py * bz;
+  const double sy = py * bw - px * bz, sz = pz * bw + pw * bz;
+  const double n2 = sw * sw + sx * sx + sy * sy + sz * sz;
+  // both computed: a select, not a branch, in the vector loop.
+  const double newton = 1.5 - 0.5 * n2, exact = 1 / std::sqrt(n2);
+  const double inverse = std::abs(n2 - 1) < 1e-8 ? newton : exact;
+  const double W = sw * inverse, X = sx * inverse, Y = sy * inverse, Z = sz * inverse;
+  out.q[0][j] = W;
+  out.q[1][j] = X;
+  out.q[2][j] = Y;
+  out.q[3][j] = Z;
+  const Rotation rotation = rotation_of(W, X, Y, Z);
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) r[a][c][j] = rotation.m[a][c];
+  double body[3];
+  for (int c = 0; c < 3; ++c)
+    body[c] = (r[0][c][j] * l0 + r[1][c][j] * l1 + r[2][c][j] * l2) * inverse_inertia[c][j];
+  for (int c = 0; c < 3; ++c)
+    w[c][j] = r[c][0][j] * body[0] + r[c][1][j] * body[1] + r[c][2][j] * body[2];
+}
+
+// a ball's lane (is_ball): the kicks and the drift as above; the turn about L alone (the
+// body-axis turn of a top is zero for equal moments), and omega = L / I.
+template <bool Damped, bool Owed>
+inline void ball_lane(BodyBlock& k, int j, double dt, double damping, LaneOut& out) {
+  auto &x = k.x, &v = k.v, &l = k.l;
+  auto& q = k.q;
+  const double h = 0.5 * dt;
+  if constexpr (Owed) {
+    kick<Damped>(k, j, h, damping);
+    if constexpr (Damped) ball_angular_velocity(k, j);
+  }
+  kick<Damped>(k, j, h, damping);
+  for (int c = 0; c < 3; ++c) x[c][j] += dt * v[c][j];
+  const double scale = 0.5 * dt * k.inverse_inertia[0][j];  // phi / |L|
+  const double phi2 = (l[0][j] * l[0][j] + l[1][j] * l[1][j] + l[2][j] * l[2][j]) * (scale * scale);
+  out.beyond[j] = phi2 >= half_turn_series_limit;
+  const HalfTurn a = half_turn_series(phi2);
+  const double s = a.sinc * scale;
+  double turned[4];
+  turn_by(a.cos, s * l[0][j], s * l[1][j], s * l[2][j], q[0][j], q[1][j], q[2][j], q[3][j], turned);
+  for (int c = 0; c < 4; ++c) out.q[c][j] = turned[c];
+  ball_angular_velocity(k, j);
+}
+
+template <bool Damped, bool Owed>
 void first_half_block(State& state, long i0, int count, double dt, double damping) {
   BodyArrays& b = state.bodies;
   BodyBlock k;
   auto &x = k.x, &v = k.v, &l = k.l, &w = k.w, &inverse_inertia = k.inverse_inertia;
   auto& q = k.q;
-  alignas(64) double q_out[4][block], r[3][3][block];
-  alignas(64) long beyond[block];
+  LaneOut out;
+  auto& q_out = out.q;
+  auto& r = out.r;
+  auto& beyond = out.beyond;
   load_block(b, i0, count, dt, k);
-  const double h = 0.5 * dt;
+  alignas(64) bool ball[block];
+  int balls = 0;
+  for (int j = 0; j < count; ++j) balls += ball[j] = is_ball(b, state.spheres, i0 + j);
+  if (balls == 0) {
 #pragma omp simd
-  for (int j = 0; j < count; ++j) {
-    if constexpr (Owed) {
-      kick<Damped>(k, j, h, damping);
-      if constexpr (Damped) lane_angular_velocity(k, j);
+    for (int j = 0; j < count; ++j) general_lane<Damped, Owed>(k, j, dt, damping, out);
+  } else if (balls == count) {
+#pragma omp simd
+    for (int j = 0; j < count; ++j) ball_lane<Damped, Owed>(k, j, dt, damping, out);
+  } else {  // a block of both kinds (a mixed sample): one lane at a time, each its own kind
+    for (int j = 0; j < count; ++j) {
+      if (ball[j])
+        ball_lane<Damped, Owed>(k, j, dt, damping, out);
+      else
+        general_lane<Damped, Owed>(k, j, dt, damping, out);
     }
-    kick<Damped>(k, j, h, damping);
-    for (int c = 0; c < 3; ++c) x[c][j] += dt * v[c][j];
-    const double l0 = l[0][j], l1 = l[1][j], l2 = l[2][j];
-    const double qw = q[0][j], qx = q[1][j], qy = q[2][j], qz = q[3][j];
-    const double scale = 0.5 * dt * inverse_inertia[0][j];  // phi / |L|
-    const double phi2 = (l0 * l0 + l1 * l1 + l2 * l2) * (scale * scale);
-    const double ex = 2 * (qx * qz + qw * qy), ey = 2 * (qy * qz - qw * qx),
-                 ez = 1 - 2 * (qx * qx + qy * qy);
-    const double psi =
-        0.5 * (l0 * ex + l1 * ey + l2 * ez) * (inverse_inertia[2][j] - inverse_inertia[0][j]) * dt;
-    // | not ||: no branch in the vector loop.
-    beyond[j] = (phi2 >= half_turn_series_limit) | (psi * psi >= half_turn_series_limit);
-    const HalfTurn a = half_turn_series(phi2), e = half_turn_series(psi * psi);
-    const double as = a.sinc * scale;
-    const double ax = as * l0, ay = as * l1, az = as * l2;
-    const double bw = e.cos, bz = e.sinc * psi;
-    const double pw = a.cos * qw - ax * qx - ay * qy - az * qz;
-    const double px = a.cos * qx + ax * qw + ay * qz - az * qy;
-    const double py = a.cos * qy - ax * qz + ay * qw + az * qx;
-    const double pz = a.cos * qz + ax * qy - ay * qx + az * qw;
-    const double sw = pw * bw - pz * bz, sx = px * bw + py * bz;
-    const double sy = py * bw - px * bz, sz = pz * bw + pw * bz;
-    const double n2 = sw * sw + sx * sx + sy * sy + sz * sz;
-    // both computed: a select, not a branch, in the vector loop.
-    const double newton = 1.5 - 0.5 * n2, exact = 1 / std::sqrt(n2);
-    const double inverse = std::abs(n2 - 1) < 1e-8 ? newton : exact;
-    const double W = sw * inverse, X = sx * inverse, Y = sy * inverse, Z = sz * inverse;
-    q_out[0][j] = W;
-    q_out[1][j] = X;
-    q_out[2][j] = Y;
-    q_out[3][j] = Z;
-    const Rotation rotation = rotation_of(W, X, Y, Z);
-    for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < 3; ++c) r[a][c][j] = rotation.m[a][c];
-    double body[3];
-    for (int c = 0; c < 3; ++c)
-      body[c] = (r[0][c][j] * l0 + r[1][c][j] * l1 + r[2][c][j] * l2) * inverse_inertia[c][j];
-    for (int c = 0; c < 3; ++c)
-      w[c][j] = r[c][0][j] * body[0] + r[c][1][j] * body[1] + r[c][2][j] * body[2];
   }
   for (int j = 0; j < count; ++j) {
     const long i = i0 + j;
@@ -222,14 +325,18 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
     if (beyond[j]) {  // the exact turn, by libm, from the pose before the drift
       const double lj[3] = {l[0][j], l[1][j], l[2][j]};
       const double ij[3] = {inverse_inertia[0][j], inverse_inertia[1][j], inverse_inertia[2][j]};
-      double wj[3];
       for (int c = 0; c < 4; ++c) qj[c] = q[c][j];
-      free_rotor(qj, lj, ij, dt);
-      const Rotation rotation = rotation_of(qj[0], qj[1], qj[2], qj[3]);
-      angular_velocity_from(rotation, ij, lj, wj);
-      for (int c = 0; c < 3; ++c) w[c][j] = wj[c];
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 3; ++c) r[a][c][j] = rotation.m[a][c];
+      if (ball[j]) {
+        ball_rotor(qj, lj, ij[0], dt);
+      } else {
+        double wj[3];
+        free_rotor(qj, lj, ij, dt);
+        const Rotation rotation = rotation_of(qj[0], qj[1], qj[2], qj[3]);
+        angular_velocity_from(rotation, ij, lj, wj);
+        for (int c = 0; c < 3; ++c) w[c][j] = wj[c];
+        for (int a = 0; a < 3; ++a)
+          for (int c = 0; c < 3; ++c) r[a][c][j] = rotation.m[a][c];
+      }
     }
     for (int c = 0; c < 3; ++c) {
       b.position[i][c] = x[c][j];
@@ -247,8 +354,16 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
   for (int j = 0; j < count; ++j)
     uniform = uniform && b.sphere_count[i0 + j] == members &&
               b.first_sphere[i0 + j] == first + static_cast<Index>(j) * members;
-  if (!uniform) {
+  if (balls == count) {
+    for (int j = 0; j < count; ++j) place_ball(state, i0 + j);
+    return;
+  }
+  if (!uniform || balls > 0) {
     for (int j = 0; j < count; ++j) {
+      if (ball[j]) {
+        place_ball(state, i0 + j);
+        continue;
+      }
       Rotation rotation;
       for (int a = 0; a < 3; ++a)
         for (int c = 0; c < 3; ++c) rotation.m[a][c] = r[a][c][j];
@@ -282,15 +397,35 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
 
 // the second half in blocks, as the first.
 template <bool Damped>
-void second_half_block(BodyArrays& b, long i0, int count, double dt, double damping) {
+void second_half_block(State& state, long i0, int count, double dt, double damping) {
+  BodyArrays& b = state.bodies;
   BodyBlock k;
   auto &v = k.v, &l = k.l, &w = k.w;
   load_block(b, i0, count, dt, k);
   const double h = 0.5 * dt;
+  alignas(64) bool ball[block];
+  int balls = 0;
+  for (int j = 0; j < count; ++j) balls += ball[j] = is_ball(b, state.spheres, i0 + j);
+  if (balls == 0) {
 #pragma omp simd
-  for (int j = 0; j < count; ++j) {
-    kick<Damped>(k, j, h, damping);
-    lane_angular_velocity(k, j);
+    for (int j = 0; j < count; ++j) {
+      kick<Damped>(k, j, h, damping);
+      lane_angular_velocity(k, j);
+    }
+  } else if (balls == count) {
+#pragma omp simd
+    for (int j = 0; j < count; ++j) {
+      kick<Damped>(k, j, h, damping);
+      ball_angular_velocity(k, j);
+    }
+  } else {
+    for (int j = 0; j < count; ++j) {
+      kick<Damped>(k, j, h, damping);
+      if (ball[j])
+        ball_angular_velocity(k, j);
+      else
+        lane_angular_velocity(k, j);
+    }
   }
   for (int j = 0; j < count; ++j) {
     const long i = i0 + j;
@@ -327,7 +462,7 @@ template <bool Damped>
 void second_half(State& state, double dt, double damping) {
   over_blocks(
       state.splits.second_half, static_cast<long>(state.bodies.size()),
-      [&](long i0, int count) { second_half_block<Damped>(state.bodies, i0, count, dt, damping); });
+      [&](long i0, int count) { second_half_block<Damped>(state, i0, count, dt, damping); });
 }
 
 }  // namespace
@@ -356,6 +491,10 @@ void integrate_second_half(State& state, double dt, double numerical_damping) {
 void place_members(State& state) {
   const long n = static_cast<long>(state.bodies.size());
   for (long i = 0; i < n; ++i) {
+    if (is_ball(state.bodies, state.spheres, i)) {
+      place_ball(state, i);
+      continue;
+    }
     double q[4];
     load(state.bodies.orientation[i], q);
     place_body_members(state, i, rotation_of(q[0], q[1], q[2], q[3]));

@@ -1,6 +1,6 @@
 // analytic trajectories: free fall, a dyad sliding down a rough slope, a dyad at rest below
-// its friction angle, and a free symmetric top precessing; and the owed second half (world.h)
-// changes no byte.
+// its friction angle, a free symmetric top precessing and a spinning ball; the owed second half
+// (world.h) changes no byte, nor does a sample that mixes balls and dyads.
 #include "engine/integrate.h"
 
 #include <gtest/gtest.h>
@@ -19,6 +19,7 @@ namespace {
 using testing::dyad_shape;
 using testing::floor_wall;
 using testing::radians;
+using testing::sphere_shape;
 using testing::test_model;
 
 TEST(Integrate, FreeFallIsExact) {
@@ -113,6 +114,94 @@ TEST(Integrate, FreeSymmetricTopPrecessesAtTheAnalyticRateAndKeepsItsEnergy) {
   }
   EXPECT_NEAR(unwrapped / (steps * dt), rate, 1e-4 * rate);
   EXPECT_NEAR(kinetic_energy(world.state()).rotational, energy0, 1e-9 * energy0);
+}
+
+// a free ball turns about its fixed momentum at |L| / I: after t its orientation is the turn by
+// omega t of the start. slow (the series) and fast (phi = 0.15 a half step: libm).
+TEST(Integrate, FreeBallTurnsAtOmegaAndItsMemberIsItsCentre) {
+  for (const double spin : {20.0, 300.0}) {
+    World world(test_model());
+    BodyPose pose;
+    pose.position = Vec3(0.1, -0.2, 0.3);
+    pose.velocity = Vec3(0.5, 0.25, -1.0);
+    pose.orientation = Quat(Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()));
+    const Vec3 omega = spin * Vec3(0.3, -0.2, 0.9).normalized();
+    pose.angular_velocity = omega;
+    world.add_body(sphere_shape, 0.015, pose);
+    const double dt = 1e-3;
+    world.set_time_step(dt);
+    const int steps = 500;
+    for (int i = 0; i < steps; ++i) world.step();
+    const auto& b = world.state().bodies;
+    const auto& s = world.state().spheres;
+    const double t = steps * dt;
+    const Quat expected =
+        Quat(Eigen::AngleAxisd(omega.norm() * t, omega.normalized())) * pose.orientation;
+    EXPECT_LT(b.orientation[0].angularDistance(expected), 1e-11) << "spin " << spin;
+    EXPECT_LT((b.angular_velocity[0] - omega).norm(), 1e-12 * spin) << "spin " << spin;
+    EXPECT_LT((b.position[0] - (pose.position + t * pose.velocity)).norm(), 1e-12);
+    EXPECT_EQ(s.position[0], b.position[0]);  // the member is the body, bit for bit
+    EXPECT_EQ(s.velocity[0], b.velocity[0]);
+  }
+}
+
+// 40 bodies far apart, spinning onto a rough floor (each touches the floor alone, and the spin
+// enters its friction): balls and dyads in turn in one world, and each kind in a world of its
+// own. every body's arithmetic is its own, whichever bodies share its block of the integrator,
+// so each ends with the same bits in both, damped or not.
+World spinning_onto_a_floor(bool balls, bool dyads, double damping) {
+  Model model = test_model();
+  model.gravity = Vec3(2.0, 0, -9.81);
+  World world(model);
+  world.set_walls({floor_wall(5.0, 25)});
+  for (int i = 0; i < 40; ++i) {
+    const bool ball = i % 2 == 0;
+    if ((ball && !balls) || (!ball && !dyads)) continue;
+    BodyPose pose;
+    pose.position = Vec3(0.2 * (i % 8), 0.2 * (i / 8), 0.02);
+    pose.orientation = Quat(Eigen::AngleAxisd(0.3 * i, Vec3(1, 0.2 * i, 0.5).normalized()));
+    pose.velocity = Vec3(0.01 * i, -0.02, -0.5);
+    pose.angular_velocity = Vec3(40.0 - 3 * i, 15.0 * i, 60.0);
+    world.add_body(ball ? sphere_shape : dyad_shape, 0.012 + 0.0002 * i, pose);
+  }
+  world.set_time_step(2e-6);
+  world.set_numerical_damping(damping);
+  return world;
+}
+
+TEST(Integrate, BallsAndDyadsSideBySideEndWithTheBitsEachHasAlone) {
+  for (const double damping : {0.0, 0.3}) {
+    World mixed = spinning_onto_a_floor(true, true, damping);
+    World balls = spinning_onto_a_floor(true, false, damping),
+          dyads = spinning_onto_a_floor(false, true, damping);
+    long touching = 0;  // floor contacts summed over the steps of the mixed world
+    for (int i = 0; i < 30000; ++i) {
+      mixed.step(), balls.step(), dyads.step();
+      for (const std::uint8_t c : mixed.state().wall_pairs.touching) touching += c;
+    }
+    const BodyArrays& m = mixed.state().bodies;
+    int compared = 0;
+    for (const World* alone : {&balls, &dyads}) {
+      const BodyArrays& a = alone->state().bodies;
+      for (size_t k = 0; k < a.size(); ++k) {
+        // the body added k-th to its own world was added 2k-th (balls) or 2k+1-th to the mixed
+        const Index id = 2 * a.id[k] + (alone == &dyads ? 1 : 0);
+        size_t j = 0;
+        while (j < m.size() && m.id[j] != id) ++j;
+        ASSERT_LT(j, m.size());
+        EXPECT_EQ(m.position[j], a.position[k]) << "body " << id << " damping " << damping;
+        EXPECT_EQ(m.velocity[j], a.velocity[k]) << "body " << id;
+        EXPECT_EQ(m.angular_momentum[j], a.angular_momentum[k]) << "body " << id;
+        EXPECT_EQ(m.angular_velocity[j], a.angular_velocity[k]) << "body " << id;
+        EXPECT_EQ(m.orientation[j].coeffs(), a.orientation[k].coeffs()) << "body " << id;
+        ++compared;
+      }
+    }
+    EXPECT_EQ(compared, 40);
+    // on average each body some 100 steps on the floor (an impact lasts ~25): the spins went
+    // through friction and so into the trajectories
+    EXPECT_GT(touching, 40 * 100) << "the bodies came down onto the floor";
+  }
 }
 
 // eight tumbling dyads dropped in a pile on a floor, stepped with or without a look at the
