@@ -216,8 +216,12 @@ struct LaneOut {
 // second_half_block in the same order, so the bytes are those of the two passes; one load
 // and store of each body a step is saved. undamped, the angular velocity it would leave is
 // overwritten below unread, and is not computed.
+// lane functions are forced inline: a call left in an `omp simd` loop keeps it scalar (gcc
+// declined to inline general_lane at its two call sites, and the first half ran 2.3x slower).
+#define TALUS_LANE [[gnu::always_inline]] inline
+
 template <bool Damped, bool Owed>
-inline void general_lane(BodyBlock& k, int j, double dt, double damping, LaneOut& out) {
+TALUS_LANE void general_lane(BodyBlock& k, int j, double dt, double damping, LaneOut& out) {
   auto &x = k.x, &v = k.v, &l = k.l, &w = k.w, &inverse_inertia = k.inverse_inertia;
   auto& q = k.q;
   auto& r = out.r;
@@ -270,7 +274,7 @@ inline void general_lane(BodyBlock& k, int j, double dt, double damping, LaneOut
 // a ball's lane (is_ball): the kicks and the drift as above; the turn about L alone (the
 // body-axis turn of a top is zero for equal moments), and omega = L / I.
 template <bool Damped, bool Owed>
-inline void ball_lane(BodyBlock& k, int j, double dt, double damping, LaneOut& out) {
+TALUS_LANE void ball_lane(BodyBlock& k, int j, double dt, double damping, LaneOut& out) {
   auto &x = k.x, &v = k.v, &l = k.l;
   auto& q = k.q;
   const double h = 0.5 * dt;
