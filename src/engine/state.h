@@ -51,8 +51,6 @@ struct SphereArrays {     // shape: (n_spheres)
   std::vector<double> damping_mass;     // unit: kg, body or ball mass by the damping convention
   std::vector<Vec3> position;           // unit: m
   std::vector<Vec3> velocity;           // unit: m/s, of the sphere centre
-  std::vector<Vec3> force;              // unit: N, sum of its contact forces
-  std::vector<Vec3> torque;             // unit: N m, of its contacts about the sphere centre
   std::vector<Vec3> position_at_build;  // unit: m, where it was at the last neighbour build
   size_t size() const { return radius.size(); }
 };
@@ -61,7 +59,7 @@ struct SphereArrays {     // shape: (n_spheres)
 template <class Spheres, class F>
 void for_each_sphere_array(Spheres& s, F&& f) {
   f(s.id), f(s.body), f(s.offset), f(s.radius), f(s.stiffness), f(s.damping_mass);
-  f(s.position), f(s.velocity), f(s.force), f(s.torque), f(s.position_at_build);
+  f(s.position), f(s.velocity), f(s.position_at_build);
 }
 
 // candidate sphere pairs within r_a + r_b + skin at the last build, sorted by storage (a, b);

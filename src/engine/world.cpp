@@ -82,8 +82,6 @@ Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) 
     const Vec3 arm = q * offset;
     append(s.position, Vec3(pose.position + arm));
     append(s.velocity, Vec3(pose.velocity + pose.angular_velocity.cross(arm)));
-    append(s.force, Vec3(Vec3::Zero()));
-    append(s.torque, Vec3(Vec3::Zero()));
     append(s.position_at_build, Vec3(pose.position + arm));
   }
   state_.neighbours_stale = true;

@@ -12,8 +12,9 @@ namespace talus::runner {
 namespace {
 
 constexpr char magic[8] = {'T', 'A', 'L', 'U', 'S', 'C', 'K', 'P'};
-// 2: stable ids of bodies and spheres; 3: the sensors' sums (a stop between two steps).
-constexpr std::uint32_t version = 3;
+// 2: stable ids of bodies and spheres; 3: the sensors' sums (a stop between two steps); 4: no
+// per-sphere force and torque (the step keeps none).
+constexpr std::uint32_t version = 4;
 
 // fnv-1a, 64 bit: enough to catch truncation and flipped bytes.
 std::uint64_t checksum(const std::string& bytes) {

@@ -76,7 +76,7 @@ Impact run_impact(World& world, double omega0, double dt_factor, bool against_wa
   for (long i = 0; i < 200000; ++i) {
     step(world);
     const auto& s = world.state();
-    if (s.spheres.force[0].norm() > 0) {
+    if (sphere_load(s, 0).force.norm() > 0) {
       touched = true;
       last_force_time = s.time;
     } else if (touched) {

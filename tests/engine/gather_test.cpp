@@ -30,8 +30,6 @@ State random_loads(std::mt19937& random, int bodies) {
     for (int k = 0; k < count; ++k) {
       s.spheres.position.push_back(b.position.back() +
                                    0.01 * Vec3(value(random), value(random), value(random)));
-      s.spheres.force.emplace_back(Vec3::Zero());
-      s.spheres.torque.emplace_back(Vec3::Zero());
       const int n = slots(random);
       for (int q = 0; q < n; ++q) {
         Load load;
@@ -60,6 +58,7 @@ TEST(Gather, SumsEachSpheresSlotsInOrderForAnyTeam) {
     State expected = start;
     BodyArrays& b = expected.bodies;
     SphereArrays& s = expected.spheres;
+    std::vector<Load> sphere_sums(s.position.size());
     for (int i = 0; i < bodies; ++i) {
       Vec3 body_force = b.mass[i] * gravity, body_torque = Vec3::Zero();
       for (Index k = b.first_sphere[i]; k < b.first_sphere[i] + b.sphere_count[i]; ++k) {
@@ -72,8 +71,7 @@ TEST(Gather, SumsEachSpheresSlotsInOrderForAnyTeam) {
         const Vec3 moment(arm[1] * force[2] - arm[2] * force[1],
                           arm[2] * force[0] - arm[0] * force[2],
                           arm[0] * force[1] - arm[1] * force[0]);
-        s.force[k] = force;
-        s.torque[k] = torque;
+        sphere_sums[k] = {force, torque};
         for (int c = 0; c < 3; ++c) {
           body_force[c] += force[c];
           body_torque[c] += torque[c] + moment[c];
@@ -86,12 +84,14 @@ TEST(Gather, SumsEachSpheresSlotsInOrderForAnyTeam) {
       omp_set_num_threads(team);
       State got = start;
       for (int pass = 0; pass < 3; ++pass) gather_forces(got, gravity);
-      for (size_t k = 0; k < s.force.size(); ++k)
+      for (size_t k = 0; k < sphere_sums.size(); ++k) {
+        const Load load = sphere_load(got, static_cast<Index>(k));
         for (int c = 0; c < 3; ++c) {
           // bits: a reordered sum would differ in the last place somewhere among these.
-          EXPECT_EQ(got.spheres.force[k][c], s.force[k][c]) << "sphere " << k << ", team " << team;
-          EXPECT_EQ(got.spheres.torque[k][c], s.torque[k][c]) << "sphere " << k;
+          EXPECT_EQ(load.force[c], sphere_sums[k].force[c]) << "sphere " << k << ", team " << team;
+          EXPECT_EQ(load.torque[c], sphere_sums[k].torque[c]) << "sphere " << k;
         }
+      }
       for (int i = 0; i < bodies; ++i)
         for (int c = 0; c < 3; ++c) {
           EXPECT_EQ(got.bodies.force[i][c], b.force[i][c]) << "body " << i << ", team " << team;
