@@ -171,21 +171,25 @@ inline void ball_angular_velocity(BodyBlock& k, int j) {
   for (int c = 0; c < 3; ++c) k.w[c][j] = k.l[c][j] * k.inverse_inertia[0][j];
 }
 
-// (c, a) q, normalised: the turn by the half-angle quaternion (c, a) of the pose q.
-inline void turn_by(double c, double ax, double ay, double az, double qw, double qx, double qy,
+// (c, a) q, normalised: the turn by the half-angle quaternion (c, a) of the pose q. returns
+// whether |q|^2 was 1e-8 or more off 1: NewtonOnly (a lane) then normalised by the newton step
+// all the same, and the lane is redone in scalars (normalisation).
+template <bool NewtonOnly = false>
+inline bool turn_by(double c, double ax, double ay, double az, double qw, double qx, double qy,
                     double qz, double out[4]) {
   const double pw = c * qw - ax * qx - ay * qy - az * qz;
   const double px = c * qx + ax * qw + ay * qz - az * qy;
   const double py = c * qy - ax * qz + ay * qw + az * qx;
   const double pz = c * qz + ax * qy - ay * qx + az * qw;
   const double n2 = pw * pw + px * px + py * py + pz * pz;
-  // as the general lane: one newton step near 1, a select rather than a branch.
-  const double newton = 1.5 - 0.5 * n2, exact = 1 / std::sqrt(n2);
-  const double inverse = std::abs(n2 - 1) < 1e-8 ? newton : exact;
+  const bool far = std::abs(n2 - 1) >= 1e-8;
+  const double newton = 1.5 - 0.5 * n2;
+  const double inverse = NewtonOnly || !far ? newton : 1 / std::sqrt(n2);
   out[0] = pw * inverse;
   out[1] = px * inverse;
   out[2] = py * inverse;
   out[3] = pz * inverse;
+  return far;
 }
 
 // a ball's exact turn about L by |L| dt / I, by libm: the lane's arithmetic beyond the series.
@@ -240,8 +244,6 @@ TALUS_LANE void general_lane(BodyBlock& k, int j, double dt, double damping, Lan
                ez = 1 - 2 * (qx * qx + qy * qy);
   const double psi =
       0.5 * (l0 * ex + l1 * ey + l2 * ez) * (inverse_inertia[2][j] - inverse_inertia[0][j]) * dt;
-  // | not ||: no branch in the vector loop.
-  out.beyond[j] = (phi2 >= half_turn_series_limit) | (psi * psi >= half_turn_series_limit);
   const HalfTurn a = half_turn_series(phi2), e = half_turn_series(psi * psi);
   const double as = a.sinc * scale;
   const double ax = as * l0, ay = as * l1, az = as * l2;
@@ -253,9 +255,13 @@ TALUS_LANE void general_lane(BodyBlock& k, int j, double dt, double damping, Lan
   const double sw = pw * bw - pz * bz, sx = px * bw + py * bz;
   const double sy = py * bw - px * bz, sz = pz * bw + pw * bz;
   const double n2 = sw * sw + sx * sx + sy * sy + sz * sz;
-  // both computed: a select, not a branch, in the vector loop.
-  const double newton = 1.5 - 0.5 * n2, exact = 1 / std::sqrt(n2);
-  const double inverse = std::abs(n2 - 1) < 1e-8 ? newton : exact;
+  // normalisation: the newton step alone, exact to rounding near 1 (where a product of unit
+  // quaternions always is). a lane beyond the series or off 1 is redone in scalars from the
+  // pose before the drift (free_rotor: the same arithmetic, libm's and the exact inverse where
+  // needed), so the vector loop has no square root or division. | not ||: no branch.
+  out.beyond[j] = (phi2 >= half_turn_series_limit) | (psi * psi >= half_turn_series_limit) |
+                  (std::abs(n2 - 1) >= 1e-8);
+  const double inverse = 1.5 - 0.5 * n2;
   const double W = sw * inverse, X = sx * inverse, Y = sy * inverse, Z = sz * inverse;
   out.q[0][j] = W;
   out.q[1][j] = X;
@@ -286,11 +292,12 @@ TALUS_LANE void ball_lane(BodyBlock& k, int j, double dt, double damping, LaneOu
   for (int c = 0; c < 3; ++c) x[c][j] += dt * v[c][j];
   const double scale = 0.5 * dt * k.inverse_inertia[0][j];  // phi / |L|
   const double phi2 = (l[0][j] * l[0][j] + l[1][j] * l[1][j] + l[2][j] * l[2][j]) * (scale * scale);
-  out.beyond[j] = phi2 >= half_turn_series_limit;
   const HalfTurn a = half_turn_series(phi2);
   const double s = a.sinc * scale;
   double turned[4];
-  turn_by(a.cos, s * l[0][j], s * l[1][j], s * l[2][j], q[0][j], q[1][j], q[2][j], q[3][j], turned);
+  const bool far = turn_by<true>(a.cos, s * l[0][j], s * l[1][j], s * l[2][j], q[0][j], q[1][j],
+                                 q[2][j], q[3][j], turned);
+  out.beyond[j] = (phi2 >= half_turn_series_limit) | far;  // redone as the general lane's
   for (int c = 0; c < 4; ++c) out.q[c][j] = turned[c];
   ball_angular_velocity(k, j);
 }
@@ -326,7 +333,7 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
   for (int j = 0; j < count; ++j) {
     const long i = i0 + j;
     double qj[4] = {q_out[0][j], q_out[1][j], q_out[2][j], q_out[3][j]};
-    if (beyond[j]) {  // the exact turn, by libm, from the pose before the drift
+    if (beyond[j]) {  // beyond the series or off 1: the scalar turn from the pose before the drift
       const double lj[3] = {l[0][j], l[1][j], l[2][j]};
       const double ij[3] = {inverse_inertia[0][j], inverse_inertia[1][j], inverse_inertia[2][j]};
       for (int c = 0; c < 4; ++c) qj[c] = q[c][j];
