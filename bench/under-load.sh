@@ -66,7 +66,8 @@ echo "every run wrote the bytes of the run alone"
 if [ "$append" = 1 ]; then
   commit=$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- src app || echo -dirty)
   now=$(date -u +%Y-%m-%dT%H:%M:%SZ)
-  machine="vm $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | awk '{print $1, $2}')"
+  machine="vm $(awk -F': ' '/^model name/{n=$2} /^cpu family/{f=$2} /^model\t/{m=$2}
+    END{print n " fam " f " model " m}' /proc/cpuinfo)"
   for name in alone-1 alone-2 twin-a twin-b busy-1 busy-2; do
     case "$name" in *-1) threads=1 ;; *) threads=2 ;; esac
     spheres=$(grep -o '"spheres": [0-9]*' "$work/$name/run.json" | head -1 | awk '{print $2}')

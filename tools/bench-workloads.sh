@@ -450,7 +450,10 @@ if [ "$append" = 1 ]; then
   else
     commit=unknown
   fi
-  cpu="$(awk -F': ' '/^model name/{print $2; exit}' /proc/cpuinfo)"
+  # the family and model tell the vm's cpu generations apart (zen 3: 25/1, zen 4: 25/17,
+  # zen 5: 26/2), which the model name alone ("AMD EPYC") does not.
+  cpu="$(awk -F': ' '/^model name/{n=$2} /^cpu family/{f=$2} /^model\t/{m=$2}
+    END{print n " fam " f " model " m}' /proc/cpuinfo)"
   machine="$(uname -n) $cpu"
   machine="${machine//,/ }"
   for r in "${rows[@]}"; do
