@@ -420,8 +420,13 @@ if [ -f "$full/timing.json" ]; then
 t = json.load(open(sys.argv[1] + '/timing.json')); r = json.load(open(sys.argv[1] + '/run.json'))
 print(t['threads'], round(t['wall_seconds']['total']), r['scenario']['run']['dt_factor'],
       r.get('talus_version', '?'))" "$full")
-  target "full paper test, wall s on $full_threads threads (<= 180; stretch 120)" "$full_s" \
-    "x <= 180"
+  if [ "$full_threads" = 2 ]; then
+    target "full paper test, wall s on 2 threads (<= 180; stretch 120)" "$full_s" "x <= 180"
+  else
+    # tools/paper-tables.sh makes this folder on 1 thread too: the target is for 2.
+    printf "  %-56s %10s  (the target is for 2 threads: tools/run-paper-test.sh --threads 2)\n" \
+      "full paper test, wall s on $full_threads threads" "$full_s"
+  fi
   echo "    (that run: C_dt $full_dt, talus $full_version, written $(date -r "$full/timing.json" +%F))"
 fi
 target "box, LAMMPS / talus per sphere-step at one dt, 1 thread (>= 2)" "$(ratio "$l1" "$b1")" \
