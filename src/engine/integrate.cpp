@@ -215,15 +215,15 @@ struct LaneOut {
   alignas(64) long beyond[block];
 };
 
+// lane functions are forced inline: a call left in an `omp simd` loop keeps it scalar (gcc
+// declined to inline general_lane at its two call sites, and the first half ran 2.3x slower).
+#define TALUS_LANE [[gnu::always_inline]] inline
+
 // Owed: the last step's second half comes first, in the same lanes: its kick (and, for the
 // damped kick that follows, the angular velocity it leaves) are the arithmetic of
 // second_half_block in the same order, so the bytes are those of the two passes; one load
 // and store of each body a step is saved. undamped, the angular velocity it would leave is
 // overwritten below unread, and is not computed.
-// lane functions are forced inline: a call left in an `omp simd` loop keeps it scalar (gcc
-// declined to inline general_lane at its two call sites, and the first half ran 2.3x slower).
-#define TALUS_LANE [[gnu::always_inline]] inline
-
 template <bool Damped, bool Owed>
 TALUS_LANE void general_lane(BodyBlock& k, int j, double dt, double damping, LaneOut& out) {
   auto &x = k.x, &v = k.v, &l = k.l, &w = k.w, &inverse_inertia = k.inverse_inertia;

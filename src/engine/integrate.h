@@ -2,9 +2,10 @@
 // stages "integrate (first half)" and "integrate (second half)": velocity verlet for the
 // centre of mass; for the rotation, angular momentum kicks and a free-rotor drift of the
 // quaternion, exact for the symmetric tops that all templates are (members on one axis; a
-// general template would need a splitting such as NO_SQUISH). the contact law
-// thus sees half-step velocities: an error first order in dt in the rebound, which the stepped
-// dashpot (restitution.h, contact.dashpot) solves its damping ratio against.
+// general template would need a splitting such as NO_SQUISH). the contact law thus sees
+// half-step velocities: an error first order in dt in the rebound, which the stepped dashpot
+// (restitution.h, contact.dashpot) solves its damping ratio against. a ball (one member at its
+// centre, three equal moments) turns about L alone, omega = L / I, its member the body itself.
 // numerical damping (settling only) scales each force component by 1 - d sign(f v), as yade's
 // NewtonIntegrator does.
 #include "engine/state.h"
