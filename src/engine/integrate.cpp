@@ -224,18 +224,24 @@ struct LaneOut {
 // second_half_block in the same order, so the bytes are those of the two passes; one load
 // and store of each body a step is saved. undamped, the angular velocity it would leave is
 // overwritten below unread, and is not computed.
-template <bool Damped, bool Owed>
-TALUS_LANE void general_lane(BodyBlock& k, int j, double dt, double damping, LaneOut& out) {
-  auto &x = k.x, &v = k.v, &l = k.l, &w = k.w, &inverse_inertia = k.inverse_inertia;
-  auto& q = k.q;
-  auto& r = out.r;
+template <bool Damped, bool Owed, bool Ball>
+TALUS_LANE void kicks_and_drift(BodyBlock& k, int j, double dt, double damping) {
   const double h = 0.5 * dt;
   if constexpr (Owed) {
     kick<Damped>(k, j, h, damping);
-    if constexpr (Damped) lane_angular_velocity(k, j);
+    if constexpr (Damped && Ball) ball_angular_velocity(k, j);
+    if constexpr (Damped && !Ball) lane_angular_velocity(k, j);
   }
   kick<Damped>(k, j, h, damping);
-  for (int c = 0; c < 3; ++c) x[c][j] += dt * v[c][j];
+  for (int c = 0; c < 3; ++c) k.x[c][j] += dt * k.v[c][j];
+}
+
+template <bool Damped, bool Owed>
+TALUS_LANE void general_lane(BodyBlock& k, int j, double dt, double damping, LaneOut& out) {
+  auto &l = k.l, &w = k.w, &inverse_inertia = k.inverse_inertia;
+  auto& q = k.q;
+  auto& r = out.r;
+  kicks_and_drift<Damped, Owed, false>(k, j, dt, damping);
   const double l0 = l[0][j], l1 = l[1][j], l2 = l[2][j];
   const double qw = q[0][j], qx = q[1][j], qy = q[2][j], qz = q[3][j];
   const double scale = 0.5 * dt * inverse_inertia[0][j];  // phi / |L|
@@ -281,15 +287,9 @@ TALUS_LANE void general_lane(BodyBlock& k, int j, double dt, double damping, Lan
 // body-axis turn of a top is zero for equal moments), and omega = L / I.
 template <bool Damped, bool Owed>
 TALUS_LANE void ball_lane(BodyBlock& k, int j, double dt, double damping, LaneOut& out) {
-  auto &x = k.x, &v = k.v, &l = k.l;
+  auto& l = k.l;
   auto& q = k.q;
-  const double h = 0.5 * dt;
-  if constexpr (Owed) {
-    kick<Damped>(k, j, h, damping);
-    if constexpr (Damped) ball_angular_velocity(k, j);
-  }
-  kick<Damped>(k, j, h, damping);
-  for (int c = 0; c < 3; ++c) x[c][j] += dt * v[c][j];
+  kicks_and_drift<Damped, Owed, true>(k, j, dt, damping);
   const double scale = 0.5 * dt * k.inverse_inertia[0][j];  // phi / |L|
   const double phi2 = (l[0][j] * l[0][j] + l[1][j] * l[1][j] + l[2][j] * l[2][j]) * (scale * scale);
   const HalfTurn a = half_turn_series(phi2);
