@@ -1,11 +1,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# every test may run openmp on all the cores (its default team), whose threads spin while they
+# wait: two such tests side by side under `ctest -j` starve each other for minutes. each test
+# therefore claims all the cores, and ctest runs the next one when it is done.
+cmake_host_system_information(RESULT TALUS_TEST_CORES QUERY NUMBER_OF_LOGICAL_CORES)
+
 function(talus_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${TALUS_TEST_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES PROCESSORS ${TALUS_TEST_CORES})
 endfunction()
 
 # suites that share one expensive run (a reduced flume) stay in one process.
@@ -14,6 +19,7 @@ function(talus_suite name)
   target_link_libraries(${name} PRIVATE ${TALUS_TEST_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES PROCESSORS ${TALUS_TEST_CORES})
 endfunction()
 
 set(TALUS_TEST_LIBS talus_engine)
