@@ -167,13 +167,21 @@ inline bool is_ball(const BodyArrays& b, const SphereArrays& s, long i) {
          o[2] == 0;
 }
 
+// which of the block's bodies are balls; returns how many.
+inline int ball_lanes(const State& state, long i0, int count, bool ball[block]) {
+  int balls = 0;
+  for (int j = 0; j < count; ++j) balls += ball[j] = is_ball(state.bodies, state.spheres, i0 + j);
+  return balls;
+}
+
 inline void ball_angular_velocity(BodyBlock& k, int j) {
   for (int c = 0; c < 3; ++c) k.w[c][j] = k.l[c][j] * k.inverse_inertia[0][j];
 }
 
-// (c, a) q, normalised: the turn by the half-angle quaternion (c, a) of the pose q. returns
-// whether |q|^2 was 1e-8 or more off 1: NewtonOnly (a lane) then normalised by the newton step
-// all the same, and the lane is redone in scalars (normalisation).
+// p = (c, a) q normalised: the pose q turned by the half-angle quaternion (c, a). returns
+// whether |p|^2 is 1e-8 or more off 1, where the newton step is not exact: there the exact
+// inverse, or, NewtonOnly (in a lane), the newton step all the same, the caller redoing that
+// lane in scalars.
 template <bool NewtonOnly = false>
 inline bool turn_by(double c, double ax, double ay, double az, double qw, double qx, double qy,
                     double qz, double out[4]) {
@@ -314,8 +322,7 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
   auto& beyond = out.beyond;
   load_block(b, i0, count, dt, k);
   alignas(64) bool ball[block];
-  int balls = 0;
-  for (int j = 0; j < count; ++j) balls += ball[j] = is_ball(b, state.spheres, i0 + j);
+  const int balls = ball_lanes(state, i0, count, ball);
   if (balls == 0) {
 #pragma omp simd
     for (int j = 0; j < count; ++j) general_lane<Damped, Owed>(k, j, dt, damping, out);
@@ -359,16 +366,16 @@ void first_half_block(State& state, long i0, int count, double dt, double dampin
   }
   // the members. in the usual block every body has as many members as the first, stored one
   // body after the other: then each member slot is one vector loop over the block's bodies.
+  if (balls == count) {
+    for (int j = 0; j < count; ++j) place_ball(state, i0 + j);
+    return;
+  }
   SphereArrays& s = state.spheres;
   const Index members = b.sphere_count[i0], first = b.first_sphere[i0];
   bool uniform = true;
   for (int j = 0; j < count; ++j)
     uniform = uniform && b.sphere_count[i0 + j] == members &&
               b.first_sphere[i0 + j] == first + static_cast<Index>(j) * members;
-  if (balls == count) {
-    for (int j = 0; j < count; ++j) place_ball(state, i0 + j);
-    return;
-  }
   if (!uniform || balls > 0) {
     for (int j = 0; j < count; ++j) {
       if (ball[j]) {
@@ -415,8 +422,7 @@ void second_half_block(State& state, long i0, int count, double dt, double dampi
   load_block(b, i0, count, dt, k);
   const double h = 0.5 * dt;
   alignas(64) bool ball[block];
-  int balls = 0;
-  for (int j = 0; j < count; ++j) balls += ball[j] = is_ball(b, state.spheres, i0 + j);
+  const int balls = ball_lanes(state, i0, count, ball);
   if (balls == 0) {
 #pragma omp simd
     for (int j = 0; j < count; ++j) {
