@@ -349,9 +349,10 @@ int time_steps(const std::string& in, long steps, int threads, int tiles, long l
               tiles, tiles, steps, f.dt, omp_get_max_threads());
   const Speeds v = speeds(w);
   std::printf(
-      "  at the end: %ld touching sphere pairs + %ld sphere-wall, rms speed %.4f m/s, "
-      "fastest %.4f m/s, neighbour builds %lld\n",
-      touching_pairs(w), touching_walls(w), v.rms, v.fastest, w.state().neighbour_builds);
+      "  at the end: %ld touching sphere pairs of %zu candidates + %ld sphere-wall of %zu, rms "
+      "speed %.4f m/s, fastest %.4f m/s, neighbour builds %lld\n",
+      touching_pairs(w), w.state().pairs.size(), touching_walls(w), w.state().wall_pairs.size(),
+      v.rms, v.fastest, w.state().neighbour_builds);
   std::printf("  stage seconds:");
   for (size_t s = 0; s < stage_names.size(); ++s)
     std::printf(" %s %.3f", std::string(stage_names[s]).c_str(), w.stage_seconds()[s]);
