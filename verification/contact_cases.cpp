@@ -76,8 +76,12 @@ std::string fmt_angle(double degrees) {
   return fmt::format("{:g} deg", degrees);
 }
 
-Quat axis_along(const Vec3& direction) {  // body z onto `direction`
-  return Quat::FromTwoVectors(Vec3::UnitZ(), direction.normalized());
+// body z onto flume x: a quarter turn about y, (w, y) = (s / 2, 1 / s) with s = sqrt 2, the
+// bits the half-way quaternion of z and x has. written out: eigen's FromTwoVectors brings in
+// an svd for opposite vectors, which gcc 12 warns about inside eigen (maybe-uninitialized).
+Quat axis_along_x() {
+  const double s = std::sqrt(2.0);
+  return Quat(s * 0.5, 0, 1 / s, 0);
 }
 
 double radians(double degrees) {
@@ -192,10 +196,9 @@ std::vector<CaseSpec> all_cases() {
         Quat q;
         double member, body;  // damped over stopped mass: a member ball is 16/27 of a dyad
       };
-      for (const Fall& f :
-           {Fall{"sphere-wall head-on", "sphere", Quat::Identity(), 1, 1},
-            Fall{"dyad-wall axis-first", "dyad", Quat::Identity(), 16.0 / 27, 1},
-            Fall{"dyad-wall side-first", "dyad", axis_along(Vec3::UnitX()), 32.0 / 27, 2}}) {
+      for (const Fall& f : {Fall{"sphere-wall head-on", "sphere", Quat::Identity(), 1, 1},
+                            Fall{"dyad-wall axis-first", "dyad", Quat::Identity(), 16.0 / 27, 1},
+                            Fall{"dyad-wall side-first", "dyad", axis_along_x(), 32.0 / 27, 2}}) {
         CaseSpec c = make_case(f.name + " " + tag, "head-on", "onto a box wall at 1 m/s");
         c.restitution = eps;
         c.dt_factor = factor;
@@ -238,7 +241,7 @@ std::vector<CaseSpec> all_cases() {
                            "on the base, mu = tan 25 deg, from rest");
     c.gravity = 9.81 * Vec3(std::sin(radians(slope)), 0, -std::cos(radians(slope)));
     c.walls = {floor_box(25)};
-    const Quat q = axis_along(Vec3::UnitX());
+    const Quat q = axis_along_x();
     c.bodies = {
         {"dyad", diameter, {-0.4, 0, reach_along_z("dyad", q, diameter)}, q, {0, 0, 0}, {0, 0, 0}}};
     c.duration = 0.3;
@@ -253,7 +256,7 @@ std::vector<CaseSpec> all_cases() {
     const double slope = 40;
     c.gravity = 9.81 * Vec3(std::sin(radians(slope)), 0, -std::cos(radians(slope)));
     c.walls = {floor_box(base_friction), {"end", {0, -floor_half, 0}, {0.05, floor_half, 0.3}, 21}};
-    const Quat q = axis_along(Vec3::UnitX());
+    const Quat q = axis_along_x();
     const double r = diameter * std::cbrt(2.0 / 27.0), length = 3 * r;
     for (int k = 0; k < 3; ++k)
       c.bodies.push_back(

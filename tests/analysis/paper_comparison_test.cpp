@@ -34,9 +34,13 @@ bool has_row(const PaperComparison& c, const std::string& key) {
 // base_time + 0.05 (i - 1) s with 400 - 50 (i - 1) N/m.
 TalusHeadline made_up_run(double base_time_s) {
   TalusHeadline h;
-  for (int i = 1; i <= 6; ++i)
-    h.curves.push_back({"F" + std::to_string(i), 400.0 - 50 * (i - 1), base_time_s + 0.05 * (i - 1),
-                        200.0 - 30 * (i - 1)});
+  for (int i = 1; i <= 6; ++i) {
+    // appended, not "F" + to_string: gcc 12 warns falsely (restrict) on that operator +.
+    std::string name = "F";
+    name += std::to_string(i);
+    h.curves.push_back(
+        {name, 400.0 - 50 * (i - 1), base_time_s + 0.05 * (i - 1), 200.0 - 30 * (i - 1)});
+  }
   h.curves.push_back({"F_total", 800, base_time_s + 0.1, 600});
   h.curves.push_back({"M", 90, base_time_s + 0.1, 50});
   h.flow_thickness_m = 0.042;
