@@ -19,6 +19,17 @@ inline double damped(double f, double v, double damping) {
   return f * (1 - damping * sign);
 }
 
+// p = (c, a) q: the pose q turned by the half-angle quaternion (c, a), not normalised. the one
+// product of the free rotor, the lanes and the balls' turn. forced inline: it runs inside the
+// integrator's `omp simd` loops, where a call would keep them scalar.
+[[gnu::always_inline]] inline void turned(double c, double ax, double ay, double az, double qw,
+                                          double qx, double qy, double qz, double p[4]) {
+  p[0] = c * qw - ax * qx - ay * qy - az * qz;
+  p[1] = c * qx + ax * qw + ay * qz - az * qy;
+  p[2] = c * qy - ax * qz + ay * qw + az * qx;
+  p[3] = c * qz + ax * qy - ay * qx + az * qw;
+}
+
 // every template is a symmetric top about body z (members on one axis): the exact flow is a
 // turn about L at |L| / I1 composed with a turn about the body axis at pi_3 (1/I3 - 1/I1).
 // each turn as a quaternion (cos phi, sin phi axis) with phi half its angle.
@@ -35,10 +46,9 @@ inline void free_rotor(double q[4], const double l[3], const double inverse_iner
   const HalfTurn b = half_turn(psi * psi);
   const double bw = b.cos, bz = b.sinc * psi;
   // p = about_momentum * q
-  const double pw = a.cos * w - ax * x - ay * y - az * z;
-  const double px = a.cos * x + ax * w + ay * z - az * y;
-  const double py = a.cos * y - ax * z + ay * w + az * x;
-  const double pz = a.cos * z + ax * y - ay * x + az * w;
+  double p[4];
+  turned(a.cos, ax, ay, az, w, x, y, z, p);
+  const double pw = p[0], px = p[1], py = p[2], pz = p[3];
   // r = p * (bw, 0, 0, bz)
   const double rw = pw * bw - pz * bz;
   const double rx = px * bw + py * bz;
@@ -185,10 +195,9 @@ inline void ball_angular_velocity(BodyBlock& k, int j) {
 template <bool NewtonOnly = false>
 inline bool turn_by(double c, double ax, double ay, double az, double qw, double qx, double qy,
                     double qz, double out[4]) {
-  const double pw = c * qw - ax * qx - ay * qy - az * qz;
-  const double px = c * qx + ax * qw + ay * qz - az * qy;
-  const double py = c * qy - ax * qz + ay * qw + az * qx;
-  const double pz = c * qz + ax * qy - ay * qx + az * qw;
+  double p[4];
+  turned(c, ax, ay, az, qw, qx, qy, qz, p);
+  const double pw = p[0], px = p[1], py = p[2], pz = p[3];
   const double n2 = pw * pw + px * px + py * py + pz * pz;
   const bool far = std::abs(n2 - 1) >= 1e-8;
   const double newton = 1.5 - 0.5 * n2;
@@ -262,10 +271,9 @@ TALUS_LANE void general_lane(BodyBlock& k, int j, double dt, double damping, Lan
   const double as = a.sinc * scale;
   const double ax = as * l0, ay = as * l1, az = as * l2;
   const double bw = e.cos, bz = e.sinc * psi;
-  const double pw = a.cos * qw - ax * qx - ay * qy - az * qz;
-  const double px = a.cos * qx + ax * qw + ay * qz - az * qy;
-  const double py = a.cos * qy - ax * qz + ay * qw + az * qx;
-  const double pz = a.cos * qz + ax * qy - ay * qx + az * qw;
+  double p[4];
+  turned(a.cos, ax, ay, az, qw, qx, qy, qz, p);
+  const double pw = p[0], px = p[1], py = p[2], pz = p[3];
   const double sw = pw * bw - pz * bz, sx = px * bw + py * bz;
   const double sy = py * bw - px * bz, sz = pz * bw + pw * bz;
   const double n2 = sw * sw + sx * sx + sy * sy + sz * sz;
