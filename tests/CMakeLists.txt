@@ -41,7 +41,8 @@ talus_test(scenario_tests
   scenario/scenario_file_test.cpp
   scenario/key_rules_test.cpp
   scenario/sample_test.cpp
-  scenario/stl_test.cpp)
+  scenario/stl_test.cpp
+  scenario/flume_test.cpp)
 target_compile_definitions(scenario_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # the wall types read their mesh from an stl file: the scenario layer's reader.

@@ -24,6 +24,17 @@ struct WallMaterial {
   double friction_deg = 21;    // unit: degree; grain-wall coulomb angle
 };
 
+// how a grain-wall contact's coulomb angle follows from the two materials' angles.
+enum class FrictionRule {
+  own,  // the wall's own angle, whatever the grain's
+  min,  // the smaller of the two, as yade combines two materials (its Ip2 functors)
+};
+
+// unit: degree. a pure function of the two angles: the scenario applies it to each wall.
+inline double contact_friction_deg(FrictionRule rule, double grain_deg, double wall_deg) {
+  return rule == FrictionRule::min ? std::min(grain_deg, wall_deg) : wall_deg;
+}
+
 enum class WallType : std::uint8_t { rectangle, box, triangle };
 constexpr int wall_type_count = 3;
 

@@ -11,7 +11,9 @@ namespace {
 
 WallMaterial material(const ScenarioSpec& s, const SurfaceSpec& surface) {
   const double walls = s.walls.young_modulus.value_or(10 * s.grain.young_modulus);
-  return {surface.young_modulus.value_or(walls), surface.friction_deg};
+  const FrictionRule rule = s.contact.friction_rule == "min" ? FrictionRule::min : FrictionRule::own;
+  return {surface.young_modulus.value_or(walls),
+          contact_friction_deg(rule, s.grain.friction_deg, surface.friction_deg)};
 }
 
 Wall make_wall(const char* name, Vec3 origin, Vec3 u, Vec3 v, WallMaterial m) {

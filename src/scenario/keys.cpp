@@ -162,6 +162,10 @@ std::vector<Key> build_keys() {
            "run.dt_factor up to 0.3; \"continuous\": the continuous law's, short of epsilon by "
            "o(dt), as yade (docs/convergence.md)",
            {"stepped", "continuous"}, [](S& s) -> std::string& { return s.contact.dashpot; }),
+      text("contact.friction_rule",
+           "grain-wall friction angle: \"own\", the wall's; \"min\", the smaller of the grain's "
+           "and the wall's, as yade combines two materials",
+           {"own", "min"}, [](S& s) -> std::string& { return s.contact.friction_rule; }),
       number("settling.damping", "numerical damping while settling (yade's NewtonIntegrator)", 0, 1,
              false, true, [](S& s) -> double& { return s.settling.damping; }),
       positive("settling.speed_threshold", "m/s, settling ends when the fastest grain is slower",

@@ -81,6 +81,7 @@ struct ContactSpec {
   double kt_over_kn = 2.0 / 7.0;      // contact.kt_over_kn
   std::string damping_mass = "body";  // contact.damping_mass: "body" or "member"
   std::string dashpot = "stepped";    // contact.dashpot: "stepped" or "continuous"
+  std::string friction_rule = "own";  // contact.friction_rule: "own" or "min" (grain-wall angle)
 };
 
 struct SettlingSpec {
