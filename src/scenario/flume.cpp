@@ -11,7 +11,8 @@ namespace {
 
 WallMaterial material(const ScenarioSpec& s, const SurfaceSpec& surface) {
   const double walls = s.walls.young_modulus.value_or(10 * s.grain.young_modulus);
-  const FrictionRule rule = s.contact.friction_rule == "min" ? FrictionRule::min : FrictionRule::own;
+  const FrictionRule rule =
+      s.contact.friction_rule == "min" ? FrictionRule::min : FrictionRule::own;
   return {surface.young_modulus.value_or(walls),
           contact_friction_deg(rule, s.grain.friction_deg, surface.friction_deg)};
 }

@@ -52,9 +52,9 @@ TEST(Flume, MinRuleTakesTheSmallerAngleOfEachWall) {
   spec.grain.friction_deg = 18;
   spec.contact.friction_rule = "min";
   const std::vector<Wall> walls = flow_walls(spec);
-  EXPECT_EQ(walls[base_wall].material.friction_deg, 18);      // 25 in the flume
+  EXPECT_EQ(walls[base_wall].material.friction_deg, 18);       // 25 in the flume
   EXPECT_EQ(walls[near_side_wall].material.friction_deg, 15);  // below the grain's
-  EXPECT_EQ(walls[end_wall].material.friction_deg, 18);       // 21 in the flume
+  EXPECT_EQ(walls[end_wall].material.friction_deg, 18);        // 21 in the flume
   spec.contact.friction_rule = "own";
   EXPECT_EQ(flow_walls(spec)[base_wall].material.friction_deg, 25);
 }
