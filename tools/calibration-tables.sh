@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# the readme's seeded calibration of epsilon: tools/calibration-tables.sh [--run] [RESULTS]
+# the seeded calibration of epsilon in docs/paper-comparison.md:
+#   tools/calibration-tables.sh [--run] [RESULTS]
 #   --run   first make (or continue) the sweeps in RESULTS/calibration-seeds (body damping mass,
 #           epsilon 0.1 ... 0.9) and RESULTS/calibration-seeds-member (0.3), 3 seeds a value,
 #           1.8 s of flow: two cases at a time, one thread each, about 3 min a pair on this
@@ -33,6 +34,6 @@ if [ -f "$results/calibration-seeds/calibration.png" ]; then
   cp "$results/calibration-seeds/calibration.png" docs/images/L44-H15-a40-calibration-seeds.png
 fi
 "$TALUS_PYTHON" tools/calibration_tables.py "$results/calibration-seeds" \
-  --member "$results/calibration-seeds-member" --readme README.md \
+  --member "$results/calibration-seeds-member" --readme docs/paper-comparison.md \
   --out "$results/calibration-seeds/tables.md"
-echo "calibration-tables: README.md written"
+echo "calibration-tables: docs/paper-comparison.md written"

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""the readme's seeded calibration of epsilon, from talus calibrate folders.
+"""the seeded calibration of epsilon in docs/paper-comparison.md, from talus calibrate folders.
 
-usage: calibration_tables.py BODY_DIR [--member MEMBER_DIR] [--readme README.md] [--out FILE.md]
+usage: calibration_tables.py BODY_DIR [--member MEMBER_DIR] [--readme docs/paper-comparison.md]
+                            [--out FILE.md]
 
 reads each folder's calibration.json (the target, each value's mean and 95 % interval, its
 difference from the best, the values the seeds cannot tell from it) and ensemble.json (the other
-metrics of each value) and writes one markdown table, between the readme's
+metrics of each value) and writes one markdown table, between the page's
 <!-- calibration-tables:begin --> and <!-- calibration-tables:end --> lines with --readme. every
 number is read from a file talus wrote; a missing folder is named in the table's place.
 """

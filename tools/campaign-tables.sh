@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# the readme's campaign table and figure: tools/campaign-tables.sh [--run] [--full] [RESULTS]
+# the campaign table and figure of docs/paper-comparison.md:
+#   tools/campaign-tables.sh [--run] [--full] [RESULTS]
 #   --run    first make (or continue) the sweep: two cases at a time, one thread each.
 #   --full   the whole campaign (scenarios/campaign.toml, 112 points: days on this 2-core
 #            machine, hours on a cluster under mpirun); default the reduced corner
@@ -23,6 +24,6 @@ folder="$results/$sweep"
 if [ "$run" = 1 ]; then
   "$talus" sweep "scenarios/$sweep.toml" --out "$folder" --jobs 2 --threads 1
 fi
-"$TALUS_PYTHON" tools/campaign_tables.py "$folder" --readme README.md --out "$folder/tables.md" \
-  --figure docs/images/campaign-design-coefficients.png
-echo "campaign-tables: README.md and $folder/tables.md written"
+"$TALUS_PYTHON" tools/campaign_tables.py "$folder" --readme docs/paper-comparison.md \
+  --out "$folder/tables.md" --figure docs/images/campaign-design-coefficients.png
+echo "campaign-tables: docs/paper-comparison.md and $folder/tables.md written"

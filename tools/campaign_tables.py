@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""the readme's campaign table and figure, from a talus sweep folder over the campaign grid.
+"""the campaign table and figure of docs/paper-comparison.md, from a talus sweep folder over the
+campaign grid.
 
-usage: campaign_tables.py SWEEP_DIR [--readme README.md] [--out FILE.md] [--figure FILE.png]
+usage: campaign_tables.py SWEEP_DIR [--readme docs/paper-comparison.md] [--out FILE.md]
+                          [--figure FILE.png]
 
 reads SWEEP_DIR/ensemble.json (talus sweep scenarios/campaign*.toml) and writes, per point, the
 F_total peak and residual beside the wall design formulas per unit width: hydrodynamic

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# the readme's ensemble of L44-H15-a40, end to end: tools/ensemble-tables.sh [--run] [RESULTS]
+# the ensemble of L44-H15-a40 in docs/paper-comparison.md, end to end:
+#   tools/ensemble-tables.sh [--run] [RESULTS]
 #   --run   first make (or continue) the 8-seed ensemble in RESULTS/L44-H15-a40-ensemble (default
 #           results/): two cases at a time, one thread each, about 12 min a pair on this 2-core
 #           machine. without --run the tables are written from what the folder holds.
-# then copies its figure to docs/images and writes the tables into README.md.
+# then copies its figure to docs/images and writes the tables into docs/paper-comparison.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 run=0
@@ -27,5 +28,6 @@ fi
 if [ -f "$folder/figures/ensemble.png" ]; then
   cp "$folder/figures/ensemble.png" docs/images/L44-H15-a40-ensemble.png
 fi
-"$TALUS_PYTHON" tools/ensemble_tables.py "$folder" --readme README.md --out "$folder/tables.md"
-echo "ensemble-tables: README.md and $folder/tables.md written"
+"$TALUS_PYTHON" tools/ensemble_tables.py "$folder" --readme docs/paper-comparison.md \
+  --out "$folder/tables.md"
+echo "ensemble-tables: docs/paper-comparison.md and $folder/tables.md written"

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""the readme's ensemble of the paper's calibration test, from a talus ensemble folder.
+"""the ensemble of the paper's calibration test in docs/paper-comparison.md, from a talus ensemble
+folder.
 
-usage: ensemble_tables.py ENSEMBLE_DIR [--readme README.md] [--out FILE.md]
+usage: ensemble_tables.py ENSEMBLE_DIR [--readme docs/paper-comparison.md] [--out FILE.md]
 
 reads ENSEMBLE_DIR/ensemble.json (talus ensemble) and writes two markdown tables: every metric's
 mean with the 95 % interval of the mean against the paper's model and the experiment, and the
 variability of each segment's peak and residual beside the total's; with --readme, between the
-readme's <!-- ensemble-tables:begin --> and <!-- ensemble-tables:end --> lines. every number is
+page's <!-- ensemble-tables:begin --> and <!-- ensemble-tables:end --> lines. every number is
 read from a file talus wrote; a missing folder is named in the tables' place.
 """
 import argparse

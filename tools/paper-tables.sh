@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# the readme's comparison with the paper, end to end: tools/paper-tables.sh [--run] [RESULTS]
+# the comparison with the paper in docs/paper-comparison.md, end to end:
+#   tools/paper-tables.sh [--run] [RESULTS]
 #   --run   first make every run that RESULTS (default results/) lacks; one core each, two at
 #           a time (TALUS_LANES), about 10 min per full test on the 2-core machine (the commands
 #           below are the record of how each folder was made; each run's log is FOLDER.log).
 # then reports every run with its scenario's smoothing, overlays spheres on clumps (the
-# paper's figure 2) and writes the tables into README.md and RESULTS/paper-tables.md.
+# paper's figure 2) and writes the tables into docs/paper-comparison.md and RESULTS/paper-tables.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 run=0
@@ -65,7 +66,8 @@ report() {  # folder [talus report flags]
   fi
 }
 for test in L34-H15-a45 L44-H20-a40 L44-H15-a40-spheres; do report "$results/$test"; done
-# the readme's pictures: the calibration test alone, then spheres against clumps.
+# the pictures of the readme and docs/paper-comparison.md: the calibration test alone, then
+# spheres against clumps.
 main="$results/L44-H15-a40"
 report "$main"
 if [ -f "$main/figures/segment_forces.png" ]; then
@@ -76,5 +78,6 @@ if [ -f "$results/L44-H15-a40-spheres/run.json" ]; then
   report "$main" --compare "$results/L44-H15-a40-spheres"
   cp "$main/figures/energy_ratio.png" docs/images/L44-H15-a40-spheres-vs-clumps-energy.png
 fi
-"$TALUS_PYTHON" tools/paper_tables.py "$results" --readme README.md --out "$results/paper-tables.md"
-echo "paper-tables: README.md and $results/paper-tables.md written"
+"$TALUS_PYTHON" tools/paper_tables.py "$results" --readme docs/paper-comparison.md \
+  --out "$results/paper-tables.md"
+echo "paper-tables: docs/paper-comparison.md and $results/paper-tables.md written"

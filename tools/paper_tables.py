@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""the readme's comparison with the paper, from the runs' summary.json files.
+"""the comparison with the paper in docs/paper-comparison.md, from the runs' summary.json files.
 
-usage: paper_tables.py RESULTS_DIR [--readme README.md] [--out FILE.md]
+usage: paper_tables.py RESULTS_DIR [--readme docs/paper-comparison.md] [--out FILE.md]
 
 reads RESULTS_DIR/<test>/summary.json for the three paper tests and
 RESULTS_DIR/L44-H15-a40-spheres;
-writes the markdown tables to --out and, with --readme, between the readme's
+writes the markdown tables to --out and, with --readme, between the page's
 <!-- paper-tables:begin --> and <!-- paper-tables:end --> lines. a missing run is named in
 its table's place, never filled in. every number is read from a file talus wrote.
 """

@@ -1,6 +1,7 @@
-"""the generated blocks of the readme: a markdown text between its begin and end lines, written
-to a file of its own, into the readme, or to standard output; and the number format of their
-tables. shared by paper_tables.py, ensemble_tables.py and campaign_tables.py."""
+"""the generated blocks of a markdown page (docs/paper-comparison.md, docs/convergence.md): a
+markdown text between its begin and end lines, written to a file of its own, into the page, or to
+standard output; and the number format of their tables. shared by the tools/*_tables.py
+scripts."""
 import json
 import math
 import os

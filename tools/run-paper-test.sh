@@ -7,6 +7,6 @@ cd "$(dirname "$0")/.."
 tools/build.sh
 # plotting needs matplotlib: debian's interpreter has it (the default python3 here may not).
 export TALUS_PYTHON="${TALUS_PYTHON:-/usr/bin/python3}"
-# the sample weighed as the paper states it (eq. 6), as the readme's paper tables are.
+# the sample weighed as the paper states it (eq. 6), as the paper tables are (docs/paper-comparison.md).
 exec build/talus run scenarios/L44-H15-a40.toml --out results/L44-H15-a40 --force \
   --set sample.mass_basis=eq6 "$@"
