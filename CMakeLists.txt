@@ -115,6 +115,7 @@ add_library(talus_campaign
   src/campaign/mpi_pool.cpp
   src/campaign/ensemble_tables.cpp
   src/campaign/sweep.cpp
+  src/campaign/misfit.cpp
   src/campaign/calibration.cpp)
 target_link_libraries(talus_campaign PUBLIC talus_runner Boost::headers MPI::MPI_CXX)
 

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "analysis/csv_table.h"
+#include "analysis/paper_comparison.h"
 #include "analysis/python.h"
 #include "analysis/report.h"
 #include "campaign/calibration.h"
@@ -21,6 +22,7 @@
 #include "scenario/key_rules.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
+#include "scenario/test_name.h"
 
 namespace {
 
@@ -227,32 +229,50 @@ int main(int argc, char** argv) {
       ->check(talus::app::number_above(0, true, "s of flow"));
 
   talus::campaign::CalibrationOptions calibration;
-  std::string calibration_values, calibration_target;
+  std::string calibration_source, calibration_targets_file;
+  std::vector<std::string> calibration_params, calibration_values, calibration_target_texts;
+  std::vector<std::string> calibration_overrides;
+  int calibration_seeds = 0;
+  bool calibration_dry_run = false;
   auto* calibrate = app.add_subcommand(
       "calibrate",
-      "run a scenario for several values of one key and find the value that meets a target");
-  calibrate->add_option("scenario", calibration.scenario, "scenario file (toml)")->required();
-  calibrate->add_option("--param", calibration.key, "the key to sweep, e.g. contact.restitution")
-      ->required();
-  calibrate->add_option("--values", calibration_values, "comma-separated values: 0.1,0.3,0.5")
-      ->required();
+      "run a grid of key values, seeds a point, and rank the points against targets for any "
+      "metrics");
   calibrate
-      ->add_option("--target", calibration_target,
-                   "METRIC=VALUE, METRIC a dotted path in summary.json: "
-                   "flow_state.thickness_m=0.039")
+      ->add_option("source", calibration_source,
+                   "scenario file (toml) with --param, or a sweep file whose [grid] is the grid")
       ->required();
-  calibrate->add_option("--out", calibration.out, "folder of the sweep")->required();
-  calibrate->add_option("--seeds", calibration.seeds, "seeds per value")
+  calibrate->add_option("--param", calibration_params,
+                        "KEY=V1,V2,...: a key of the grid and its values (toml), once a key; "
+                        "with a single KEY, its values by --values");
+  calibrate
+      ->add_option("--values", calibration_values,
+                   "comma-separated values of a single --param KEY: 0.1,0.3,0.5")
+      ->delimiter(',');
+  calibrate->add_option("--target", calibration_target_texts,
+                        "METRIC=VALUE, METRIC a dotted path in summary.json: "
+                        "flow_state.pooled.thickness_m=0.039; once a metric");
+  calibrate->add_option("--targets", calibration_targets_file,
+                        "a paper-values.json: the paper's model values for the runs' test as "
+                        "targets (peaks, residuals, flow thickness and velocity)");
+  calibrate->add_option("--out", calibration.sweep.out, "folder of the sweep")->required();
+  calibrate->add_option("--seeds", calibration_seeds, "seeds per point (a scenario source)")
       ->check(talus::app::whole_number(1, 1000, "seeds"));
   calibrate
-      ->add_option("--jobs", calibration.jobs,
+      ->add_option("--jobs", calibration.sweep.pool.jobs,
                    "cases at once on this machine (default: "
                    "cores / threads; one per rank under mpirun)")
       ->check(jobs_check);
-  calibrate->add_option("--threads", calibration.threads, "threads of each case (default 1)")
+  calibrate
+      ->add_option("--threads", calibration.sweep.pool.threads, "threads of each case (default 1)")
       ->check(threads_check);
-  calibrate->add_option("--set", calibration.overrides, "override a scenario key")->take_all();
-  calibrate->add_flag("--force", calibration.force, "replace a sweep of another plan in --out");
+  calibrate->add_option("--set", calibration_overrides, "override a scenario key")->take_all();
+  calibrate->add_flag("--force", calibration.sweep.force,
+                      "replace a sweep of another plan in --out");
+  calibrate->add_flag("--tables-only", calibration.sweep.tables_only,
+                      "run nothing: the tables of the cases finished so far");
+  calibrate->add_flag("--dry-run", calibration_dry_run,
+                      "list the cases and the targets (each one checked) and run nothing");
 
   talus::campaign::SweepOptions sweep;
   std::string sweep_source;
@@ -274,6 +294,8 @@ int main(int argc, char** argv) {
         ->check(simulated_seconds);
     command->add_flag("--force", sweep.force, "replace a sweep of another plan in --out");
     command->add_flag("--dry-run", dry_run, "list the cases (each one checked) and run nothing");
+    command->add_flag("--tables-only", sweep.tables_only,
+                      "run nothing: the tables of the cases finished so far");
   };
   auto* ensemble = app.add_subcommand(
       "ensemble", "run a scenario for N seeds and write the statistics of every metric");
@@ -309,33 +331,59 @@ int main(int argc, char** argv) {
       });
     }
     if (app.got_subcommand("calibrate")) {
-      const size_t eq = calibration_target.find('=');
-      if (eq == std::string::npos) {
-        std::cerr << "talus: --target " << calibration_target << ": expected METRIC=VALUE\n";
-        return bad_input;
-      }
-      calibration.metric = calibration_target.substr(0, eq);
-      try {
-        calibration.target = std::stod(calibration_target.substr(eq + 1));
-      } catch (const std::exception&) {
-        std::cerr << "talus: --target " << calibration_target << ": VALUE is not a number\n";
-        return bad_input;
-      }
-      for (size_t start = 0; start <= calibration_values.size();) {
-        const size_t comma =
-            std::min(calibration_values.find(',', start), calibration_values.size());
-        calibration.values.push_back(calibration_values.substr(start, comma - start));
-        start = comma + 1;
-      }
-      calibration.log = &std::cout;
-      const CasesSetup setup = cases_setup(calibration.jobs, calibration.threads,
-                                           calibrate->count("--jobs") > 0, calibration.log);
-      int code = 0;
+      std::ostream* log = &std::cout;
+      const CasesSetup setup =
+          cases_setup(calibration.sweep.pool.jobs, calibration.sweep.pool.threads,
+                      calibrate->count("--jobs") > 0, log);
+      calibration.sweep.pool.log = log;
       std::ostream silent(nullptr);  // every rank reads the plan; only rank 0 says what is wrong
+      std::ostream& errors = setup.root ? std::cerr : silent;
+      try {
+        calibration.plan = talus::campaign::calibration_plan(
+            calibration_source, calibration_params, calibration_values, calibration_overrides,
+            calibration_seeds);
+        for (const std::string& t : calibration_target_texts)
+          calibration.targets.push_back(talus::campaign::parse_target(t));
+        if (!calibration_targets_file.empty()) {
+          const std::string test = talus::scenario::test_name(calibration.plan.cases.front().spec);
+          const auto paper = talus::campaign::paper_targets(
+              talus::analysis::load_paper_values(calibration_targets_file), test);
+          if (paper.empty())
+            throw talus::scenario::ScenarioError(
+                fmt::format("--targets {}: no values for test {}", calibration_targets_file, test),
+                "--targets");
+          calibration.targets.insert(calibration.targets.end(), paper.begin(), paper.end());
+        }
+        talus::campaign::check_targets(
+            calibration.targets, talus::campaign::run_metrics(calibration.plan.cases.front().spec));
+      } catch (const talus::scenario::ScenarioError& e) {
+        const std::string message = e.what();
+        errors << "talus: "
+               << (message.rfind(calibration_source, 0) == 0 ? "" : calibration_source + ": ")
+               << message << "\n";
+        return bad_input;
+      } catch (const talus::analysis::InputError& e) {
+        errors << "talus: " << e.what() << "\n";
+        return bad_input;
+      }
+      if (calibration_dry_run) {
+        if (setup.root) {
+          for (const talus::campaign::Case& c : calibration.plan.cases)
+            std::cout << c.name() << "\n";
+          for (const talus::campaign::Target& t : calibration.targets)
+            std::cout << fmt::format("target {} = {:g} ({})\n", t.metric, t.value, t.source);
+          std::cout << fmt::format(
+              "{} points x {} seeds = {} cases and {} targets, every one checked; nothing run\n",
+              calibration.plan.points.size(), calibration.plan.seeds, calibration.plan.cases.size(),
+              calibration.targets.size());
+        }
+        return 0;
+      }
+      int code = 0;
       const int guard = guarded(
-          calibration.scenario.string(),
+          calibration_source,
           [&] { code = talus::campaign::calibrate(calibration, setup.world.get()).exit_code; },
-          setup.root ? std::cerr : silent);
+          errors);
       return guard != 0 ? guard : code;
     }
     if (app.got_subcommand("ensemble") || app.got_subcommand("sweep")) {

@@ -86,8 +86,9 @@ add_dependencies(vtk_output_tests talus)
 
 set(TALUS_TEST_LIBS talus_campaign)
 talus_test(campaign_tests campaign/statistics_test.cpp campaign/case_plan_test.cpp
-  campaign/ensemble_tables_test.cpp campaign/case_pool_test.cpp)
+  campaign/ensemble_tables_test.cpp campaign/case_pool_test.cpp campaign/misfit_test.cpp)
 talus_suite(calibration_tests campaign/calibration_test.cpp)
+target_compile_definitions(calibration_tests PRIVATE TALUS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # the fuzz targets' inputs, replayed by the ordinary build (tools/fuzz.sh runs the fuzzers).
 talus_suite(fuzz_regression_tests fuzz/regressions_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/inputs.cpp)

@@ -2,145 +2,330 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
+#include <limits>
+#include <numeric>
 
+#include "analysis/paper_comparison.h"
 #include "analysis/python.h"
-#include "campaign/case_plan.h"
-#include "campaign/sweep.h"
+#include "campaign/misfit.h"
 #include "runner/output_files.h"
+#include "runner/scenario_kind.h"
 #include "scenario/keys.h"
 
 namespace talus::campaign {
+namespace {
 
-Difference difference(const Statistics& a, const Statistics& b) {
-  Difference d;
-  d.mean = a.mean - b.mean;
-  if (a.n < 2 || b.n < 2) {
-    d.low = d.high = NAN;
-    return d;
-  }
-  const double va = a.sd * a.sd / static_cast<double>(a.n);
-  const double vb = b.sd * b.sd / static_cast<double>(b.n);
-  const double se = std::sqrt(va + vb);
-  if (se == 0) {
-    d.low = d.high = d.mean;
-    return d;
-  }
-  const double dof =
-      (va + vb) * (va + vb) /
-      (va * va / static_cast<double>(a.n - 1) + vb * vb / static_cast<double>(b.n - 1));
-  const double t = t95(dof);
-  d.low = d.mean - t * se;
-  d.high = d.mean + t * se;
-  return d;
+using nlohmann::ordered_json;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+ordered_json number(double x) {
+  return std::isnan(x) ? ordered_json() : ordered_json(x);
 }
 
-CalibrationResult calibrate(const CalibrationOptions& o, const MpiWorld* world) {
-  if (!scenario::find_key(o.key))
-    throw scenario::ScenarioError(fmt::format("--param {}: unknown key (did you mean '{}'?)", o.key,
-                                              scenario::nearest_key(o.key)),
-                                  o.key);
-  // every case's scenario is checked before anything runs or is written.
-  const Plan plan = grid_plan(o.scenario, o.overrides, {{o.key, o.values}}, o.seeds);
-  SweepOptions sweep;
-  sweep.out = o.out;
-  sweep.force = o.force;
-  sweep.pool.jobs = o.jobs;
-  sweep.pool.threads = o.threads;
-  sweep.pool.log = o.log;
-  SweepResult run = run_sweep(plan, sweep, world);
-  CalibrationResult result;
-  result.exit_code = run.exit_code;
-  if (run.tables.empty()) return result;  // a rank other than 0, or the folder was refused
+// a csv cell: empty for NaN, else nine significant digits.
+std::string cell(double x) {
+  return std::isnan(x) ? "" : fmt::format("{:.9g}", x);
+}
 
-  for (std::size_t p = 0; p < plan.points.size(); ++p) {
-    const PointTable& t = run.tables[p];
-    CalibrationValue v;
-    v.value = o.values[p];
-    for (std::size_t k = 0; k < t.metrics.size(); ++k)
-      if (t.metrics[k].name == o.metric) v.metric = t.values[k];
-    if (!t.cases.empty() && v.metric.empty())
-      throw scenario::ScenarioError(
-          fmt::format("--target {}: the runs' summary.json has no number under that name (e.g. "
-                      "flow_state.thickness_m, curves.F_total.peak)",
-                      o.metric),
-          "--target");
-    v.stats = describe(v.metric);
-    result.values.push_back(std::move(v));
+// the summary's names for the paper's rows (analysis/paper_comparison.h): "peak.F1" ->
+// "curves.F1.peak"; the flow as the pooled reading.
+std::optional<std::string> metric_of_row(const std::string& key) {
+  if (key == "flow.thickness") return "flow_state.pooled.thickness_m";
+  if (key == "flow.velocity") return "flow_state.pooled.velocity_mps";
+  for (const char* quantity : {"peak", "residual"}) {
+    const std::string prefix = std::string(quantity) + ".";
+    if (key.rfind(prefix, 0) == 0) return "curves." + key.substr(prefix.size()) + "." + quantity;
   }
-  double best_gap = INFINITY;
-  std::size_t best = 0;
-  for (std::size_t p = 0; p < result.values.size(); ++p) {
-    const double gap = std::abs(result.values[p].stats.mean - o.target);
-    if (gap < best_gap) best_gap = gap, best = p;
-  }
-  result.best = result.values.empty() ? "" : result.values[best].value;
-  for (std::size_t p = 0; p < result.values.size(); ++p) {
-    CalibrationValue& v = result.values[p];
-    v.against_best = difference(v.stats, result.values[best].stats);
-    v.target_inside = v.stats.n > 1 && std::abs(v.stats.mean - o.target) <= v.stats.ci95_half;
-    if (p != best && !v.against_best.distinguishable() && !std::isnan(v.against_best.low))
-      result.not_distinguishable.push_back(v.value);
-  }
+  return std::nullopt;  // lags
+}
 
-  std::string table = fmt::format("{},seed,{}\n", o.key, o.metric);
-  nlohmann::json values = nlohmann::json::array();
-  auto number = [](double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); };
-  for (std::size_t p = 0; p < result.values.size(); ++p) {
-    const CalibrationValue& v = result.values[p];
-    for (std::size_t s = 0; s < v.metric.size(); ++s)
-      table += fmt::format("{},{},{:.9g}\n", v.value, plan.first_seed + static_cast<long long>(s),
-                           v.metric[s]);
-    values.push_back(
-        {{"value", v.value},
-         {"n", v.stats.n},
-         {"mean", number(v.stats.mean)},
-         {"ci95",
-          {number(v.stats.mean - v.stats.ci95_half), number(v.stats.mean + v.stats.ci95_half)}},
-         {"sd", number(v.stats.sd)},
-         {"minus_best", {number(v.against_best.low), number(v.against_best.high)}},
-         {"target_inside", v.target_inside}});
+}  // namespace
+
+Plan calibration_plan(const std::filesystem::path& source, const std::vector<std::string>& params,
+                      const std::vector<std::string>& values,
+                      const std::vector<std::string>& overrides, int seeds) {
+  using scenario::ScenarioError;
+  if (is_sweep_file(source)) {
+    if (!params.empty() || !values.empty())
+      throw ScenarioError(
+          "a sweep file's [grid] is the grid: --param and --values are for a "
+          "scenario file",
+          "--param");
+    if (seeds > 0)
+      throw ScenarioError("a sweep file sets its own seeds: --seeds is for a scenario file",
+                          "--seeds");
+    return read_sweep(source, overrides);
   }
-  std::vector<double> means;
-  for (const CalibrationValue& v : result.values) means.push_back(v.stats.mean);
-  const nlohmann::json summary = {{"key", o.key},
-                                  {"values", o.values},
-                                  {"metric", o.metric},
-                                  {"target", o.target},
-                                  {"seeds", o.seeds},
-                                  {"mean", means},
-                                  {"per_value", values},
-                                  {"best", result.best},
-                                  {"not_distinguishable_from_best", result.not_distinguishable},
-                                  {"interval", "95 % of the mean (student t); differences: welch"}};
-  runner::write_file(o.out / "calibration.csv", table);
-  runner::write_file(o.out / "calibration.json", summary.dump(2) + "\n");
-  try {
-    analysis::run_python(
-        analysis::find_python(), analysis::share_dir() / "tools" / "plot_calibration.py",
-        {(o.out / "calibration.json").string(), (o.out / "calibration.csv").string(),
-         (o.out / "calibration.png").string()});
-  } catch (const analysis::PythonError& e) {
-    if (o.log) *o.log << "talus: calibration plot not drawn: " << e.what() << "\n";
-  }
-  if (o.log) {
-    for (const CalibrationValue& v : result.values)
-      *o.log << fmt::format("  {} = {}: {} = {:.4g} ± {:.2g} ({} seeds){}\n", o.key, v.value,
-                            o.metric, v.stats.mean, v.stats.n > 1 ? v.stats.ci95_half : NAN,
-                            v.stats.n, v.target_inside ? ", the target inside" : "");
-    *o.log << fmt::format("  closest to {} = {:g}: {} = {}", o.metric, o.target, o.key,
-                          result.best);
-    if (!result.not_distinguishable.empty()) {
-      std::string others;
-      for (const std::string& v : result.not_distinguishable)
-        others += (others.empty() ? "" : ", ") + v;
-      *o.log << fmt::format("; not distinguishable from it at {} seeds: {}", o.seeds, others);
-    } else if (o.seeds < 2) {
-      *o.log << " (one seed: no interval; give --seeds N to compare on means)";
+  if (params.empty())
+    throw ScenarioError("no --param: give --param KEY=V1,V2,... (once a key)", "--param");
+  std::vector<Axis> axes;
+  if (!values.empty()) {
+    if (params.size() != 1 || params.front().find('=') != std::string::npos)
+      throw ScenarioError("--values goes with a single --param KEY; else --param KEY=V1,V2,...",
+                          "--values");
+    axes.push_back({params.front(), values});
+  } else {
+    for (const std::string& text : params) {
+      const std::size_t eq = text.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+        throw ScenarioError(fmt::format("--param {}: expected KEY=V1,V2,...", text), "--param");
+      Axis axis{text.substr(0, eq), {}};
+      for (std::size_t start = eq + 1; start <= text.size();) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        axis.values.push_back(text.substr(start, comma - start));
+        start = comma + 1;
+      }
+      for (const Axis& other : axes)
+        if (other.key == axis.key)
+          throw ScenarioError(fmt::format("--param {}: the key is in the grid already", text),
+                              axis.key);
+      axes.push_back(std::move(axis));
     }
-    *o.log << "\n";
   }
+  for (const Axis& axis : axes)
+    if (!scenario::find_key(axis.key))
+      throw ScenarioError(fmt::format("--param {}: unknown key (did you mean '{}'?)", axis.key,
+                                      scenario::nearest_key(axis.key)),
+                          axis.key);
+  return grid_plan(source, overrides, axes, seeds > 0 ? seeds : 1);
+}
+
+Target parse_target(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  const auto bad = [&](const char* why) {
+    return scenario::ScenarioError(fmt::format("--target {}: {}", text, why), "--target");
+  };
+  if (eq == std::string::npos || eq == 0) throw bad("expected METRIC=VALUE");
+  Target t{text.substr(0, eq), 0, "--target"};
+  std::size_t used = 0;
+  try {
+    t.value = std::stod(text.substr(eq + 1), &used);
+  } catch (const std::exception&) {
+    throw bad("VALUE is not a number");
+  }
+  if (used != text.size() - eq - 1 || !std::isfinite(t.value)) throw bad("VALUE is not a number");
+  return t;
+}
+
+std::vector<Target> paper_targets(const nlohmann::json& paper, const std::string& test) {
+  const analysis::PaperComparison c = analysis::compare_with_paper(paper, test, {});
+  std::vector<Target> out;
+  if (!c.in_paper) return out;
+  for (const analysis::ComparisonRow& row : c.rows)
+    if (row.model)
+      if (const auto metric = metric_of_row(row.key))
+        out.push_back({*metric, *row.model, "paper model: " + row.label});
+  return out;
+}
+
+std::vector<std::string> run_metrics(const scenario::ScenarioSpec& spec) {
+  // the curves are the columns of the kind's wall_forces.csv, as the report reads them.
+  ordered_json summary = {{"curves", ordered_json::object()}};
+  for (const auto& [name, header] : runner::make_kind(spec)->part_files()) {
+    if (name != "wall_forces.csv") continue;
+    for (std::size_t start = 0; start <= header.size();) {
+      const std::size_t comma = std::min(header.find(',', start), header.size());
+      const std::string column = header.substr(start, comma - start);
+      if (column != "t") summary["curves"][column] = ordered_json::object();
+      start = comma + 1;
+    }
+  }
+  std::vector<std::string> names;
+  for (const Metric& m : metrics_of(summary)) names.push_back(m.name);
+  return names;
+}
+
+void check_targets(const std::vector<Target>& targets, const std::vector<std::string>& metrics) {
+  if (targets.empty())
+    throw scenario::ScenarioError("no target: give --target METRIC=VALUE or --targets FILE",
+                                  "--target");
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const Target& t = targets[i];
+    if (std::find(metrics.begin(), metrics.end(), t.metric) == metrics.end())
+      throw scenario::ScenarioError(
+          fmt::format("{} {}: no run writes that metric into summary.json (did you mean '{}'?)",
+                      t.source, t.metric, scenario::nearest_name(t.metric, metrics)),
+          t.metric);
+    for (std::size_t j = 0; j < i; ++j)
+      if (targets[j].metric == t.metric)
+        throw scenario::ScenarioError(fmt::format("{} {}: that metric has a target already ({})",
+                                                  t.source, t.metric, targets[j].source),
+                                      t.metric);
+  }
+}
+
+CalibrationResult fit_points(const Plan& plan, const std::vector<PointTable>& tables,
+                             const std::vector<Target>& targets, int draws) {
+  CalibrationResult result;
+  std::vector<std::vector<double>> drawn;
+  for (std::size_t p = 0; p < plan.points.size(); ++p) {
+    const PointTable& table = tables[p];
+    CalibrationPoint point;
+    point.label = plan.points[p].label;
+    point.params = plan.points[p].overrides;
+    point.seeds = table.cases.size();
+    std::vector<Statistics> stats;
+    std::vector<double> values, z;
+    for (const Target& t : targets) {
+      MetricFit fit{t.metric, t.value, describe({}), nan};
+      for (std::size_t k = 0; k < table.metrics.size(); ++k)
+        if (table.metrics[k].name == t.metric) fit.stats = table.stats[k];
+      fit.z = z_score(fit.stats, t.value);
+      stats.push_back(fit.stats);
+      values.push_back(t.value);
+      z.push_back(fit.z);
+      point.fits.push_back(fit);
+    }
+    point.misfit = misfit(z);
+    // each point its own stream: its draws do not depend on the other points.
+    drawn.push_back(misfit_draws(stats, values, draws, 0x7a1u + p));
+    result.points.push_back(std::move(point));
+  }
+  for (std::size_t p = 0; p < result.points.size(); ++p)
+    if (!std::isnan(result.points[p].misfit)) result.ranking.push_back(p);
+  // ties keep the plan's order.
+  std::stable_sort(result.ranking.begin(), result.ranking.end(), [&](std::size_t a, std::size_t b) {
+    return result.points[a].misfit < result.points[b].misfit;
+  });
+  for (std::size_t r = 0; r < result.ranking.size(); ++r)
+    result.points[result.ranking[r]].rank = r + 1;
+  if (result.ranking.empty()) return result;
+  const std::size_t best = result.ranking.front();
+  result.best = best;
+  for (std::size_t p = 0; p < result.points.size(); ++p) {
+    CalibrationPoint& point = result.points[p];
+    point.share_not_worse = share_not_worse(drawn[p], drawn[best]);
+    point.in_best_set = p == best || point.share_not_worse >= best_set_share;
+  }
+  return result;
+}
+
+namespace {
+
+std::string calibration_csv(const CalibrationResult& r, const std::vector<Target>& targets) {
+  std::string csv;
+  if (r.points.empty()) return csv;
+  for (const Assignment& a : r.points.front().params) csv += a.key + ",";
+  csv += "seeds,misfit,rank,in_best_set,share_not_worse";
+  for (const Target& t : targets)
+    csv += fmt::format(",{0}.mean,{0}.sd,{0}.ci95_half,{0}.z", t.metric);
+  csv += "\n";
+  for (const CalibrationPoint& p : r.points) {
+    for (const Assignment& a : p.params) csv += a.value + ",";
+    csv += fmt::format("{},{},{},{},{}", p.seeds, cell(p.misfit), p.rank, p.in_best_set ? 1 : 0,
+                       cell(p.share_not_worse));
+    for (const MetricFit& f : p.fits)
+      csv += fmt::format(",{},{},{},{}", cell(f.stats.mean), cell(f.stats.sd),
+                         cell(f.stats.ci95_half), cell(f.z));
+    csv += "\n";
+  }
+  return csv;
+}
+
+ordered_json point_json(const CalibrationPoint& p) {
+  ordered_json params = ordered_json::object(), metrics = ordered_json::object();
+  for (const Assignment& a : p.params) params[a.key] = a.value;
+  for (const MetricFit& f : p.fits)
+    metrics[f.metric] = {
+        {"target", f.target},
+        {"n", f.stats.n},
+        {"mean", number(f.stats.mean)},
+        {"sd", number(f.stats.sd)},
+        {"ci95",
+         {number(f.stats.mean - f.stats.ci95_half), number(f.stats.mean + f.stats.ci95_half)}},
+        {"z", number(f.z)}};
+  return {{"label", p.label},
+          {"params", params},
+          {"seeds", p.seeds},
+          {"misfit", number(p.misfit)},
+          {"rank", p.rank},
+          {"in_best_set", p.in_best_set},
+          {"share_not_worse", number(p.share_not_worse)},
+          {"metrics", metrics}};
+}
+
+ordered_json calibration_json(const CalibrationOptions& o, const CalibrationResult& r) {
+  ordered_json keys = ordered_json::array(), targets = ordered_json::array();
+  if (!r.points.empty())
+    for (const Assignment& a : r.points.front().params) keys.push_back(a.key);
+  for (const Target& t : o.targets)
+    targets.push_back({{"metric", t.metric}, {"value", t.value}, {"source", t.source}});
+  ordered_json points = ordered_json::array(), best_set = ordered_json::array();
+  for (const CalibrationPoint& p : r.points) {
+    points.push_back(point_json(p));
+    if (p.in_best_set) best_set.push_back(p.label);
+  }
+  return {{"params", keys},
+          {"targets", targets},
+          {"seeds", o.plan.seeds},
+          {"misfit",
+           "the mean over the targets of z^2, z = (mean - target) / sd, sd the spread of the "
+           "point's own seeds (n - 1): each target is one run of the paper's"},
+          {"best_set",
+           fmt::format("the best point and those at or below its misfit in at least {:g} % of {} "
+                       "paired draws, each metric's mean drawn as mean + sd / sqrt(n) t(n - 1), "
+                       "the metrics independently",
+                       100 * best_set_share, o.draws)},
+          {"best", r.best ? ordered_json(r.points[*r.best].label) : ordered_json()},
+          {"best_set_points", best_set},
+          {"ranking",
+           [&] {
+             ordered_json a = ordered_json::array();
+             for (std::size_t p : r.ranking) a.push_back(r.points[p].label);
+             return a;
+           }()},
+          {"points", points}};
+}
+
+void log_result(std::ostream& log, const CalibrationResult& r) {
+  if (!r.best) {
+    log << "  no point ranked: each needs two seeds or more with a spread in every target\n";
+    return;
+  }
+  log << "  rank  misfit  point\n";
+  for (std::size_t k = 0; k < r.ranking.size() && k < 10; ++k) {
+    const CalibrationPoint& p = r.points[r.ranking[k]];
+    log << fmt::format("  {:4}  {:6.3g}  {}{}\n", p.rank, p.misfit, p.label,
+                       p.in_best_set ? "  (best set)" : "");
+  }
+  std::size_t in_set = 0;
+  for (const CalibrationPoint& p : r.points) in_set += p.in_best_set;
+  const CalibrationPoint& best = r.points[*r.best];
+  log << fmt::format("  best: {} (misfit {:.3g}); {} point(s) the seeds cannot tell from it\n",
+                     best.label, best.misfit, in_set - 1);
+  for (const MetricFit& f : best.fits)
+    log << fmt::format("    {}: {:.4g} ± {:.2g} against {:.4g} (z {:+.2f})\n", f.metric,
+                       f.stats.mean, f.stats.ci95_half, f.target, f.z);
+}
+
+}  // namespace
+
+CalibrationResult calibrate(const CalibrationOptions& o, const MpiWorld* world) {
+  // the targets are checked before anything runs or is written.
+  if (!o.plan.cases.empty()) check_targets(o.targets, run_metrics(o.plan.cases.front().spec));
+  SweepResult run = run_sweep(o.plan, o.sweep, world);
+  CalibrationResult result;
+  if (run.tables.empty()) {  // a rank other than 0, or the folder was refused
+    result.exit_code = run.exit_code;
+    return result;
+  }
+  result = fit_points(o.plan, run.tables, o.targets, o.draws);
+  result.exit_code = run.exit_code;
+  const std::filesystem::path& out = o.sweep.out;
+  runner::write_file(out / "calibration.csv", calibration_csv(result, o.targets));
+  runner::write_file(out / "calibration.json", calibration_json(o, result).dump(2) + "\n");
+  std::ostream* log = o.sweep.pool.log;
+  try {
+    std::filesystem::create_directories(out / "figures");
+    analysis::run_python(analysis::find_python(),
+                         analysis::share_dir() / "tools" / "plot_calibration.py",
+                         {(out / "calibration.json").string(), (out / "figures").string()});
+  } catch (const std::exception& e) {
+    if (log) *log << "talus: calibration figures not drawn: " << e.what() << "\n";
+  }
+  if (log) log_result(*log, result);
   return result;
 }
 

@@ -226,6 +226,14 @@ Plan ensemble_plan(const fs::path& scenario, const std::vector<std::string>& ove
   return grid_plan(scenario, overrides, {}, seeds);
 }
 
+bool is_sweep_file(const fs::path& file) {
+  try {
+    return toml::parse_file(file.string())["scenario"].is_string();
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
 Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides) {
   toml::table table;
   try {

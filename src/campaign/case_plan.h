@@ -69,6 +69,10 @@ Plan ensemble_plan(const std::filesystem::path& scenario, const std::vector<std:
 // errors name the file, line and key.
 Plan read_sweep(const std::filesystem::path& sweep_file, const std::vector<std::string>& overrides);
 
+// whether `file` reads as a sweep file (a top-level scenario = "..."), not a scenario; false
+// for a file toml cannot read, which the scenario reader then reports.
+bool is_sweep_file(const std::filesystem::path& file);
+
 // the values of a range, `to` included when a whole number of steps away (within 1e-9 of a
 // step); rounded to 12 significant digits so that 0.14 + 2 * 0.05 prints as 0.24.
 std::vector<double> range_values(double from, double to, double step);

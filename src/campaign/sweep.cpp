@@ -82,12 +82,34 @@ void prepare_sweep_folder(const fs::path& out, const Plan& plan, bool force) {
   }
 }
 
+namespace {
+
+// the outcomes of a sweep that runs nothing: finished cases count, the others do not.
+std::vector<CaseOutcome> finished_outcomes(const fs::path& out, const std::vector<Case>& cases) {
+  std::vector<CaseOutcome> outcomes;
+  for (const Case& c : cases) {
+    CaseOutcome o;
+    if (case_state(out / c.dir, c) == CaseState::finished)
+      o.status = CaseStatus::finished_before;
+    else
+      o.error = "not finished (tables only)";
+    outcomes.push_back(o);
+  }
+  return outcomes;
+}
+
+}  // namespace
+
 SweepResult run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* world) {
   const bool root_rank = !world || world->rank() == 0;
   int ready = 0;
   if (root_rank) {
     try {
-      prepare_sweep_folder(o.out, plan, o.force);
+      std::error_code ec;
+      if (o.tables_only && !fs::exists(o.out / "sweep.json", ec))
+        throw runner::OutputError(
+            fmt::format("--out {}: holds no sweep to tabulate (--tables-only)", o.out.string()));
+      prepare_sweep_folder(o.out, plan, o.force && !o.tables_only);
     } catch (const runner::OutputError& e) {
       std::cerr << "talus: " << e.what() << "\n";
       ready = 2;
@@ -96,12 +118,22 @@ SweepResult run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* w
   if (world) ready = world->broadcast(ready);
   if (ready != 0) return {ready, {}};
 
-  const std::vector<CaseOutcome> outcomes = world ? run_cases_mpi(o.out, plan.cases, o.pool, *world)
-                                                  : run_cases(o.out, plan.cases, o.pool);
+  std::vector<CaseOutcome> outcomes;
+  if (o.tables_only) {
+    if (root_rank) outcomes = finished_outcomes(o.out, plan.cases);
+  } else {
+    outcomes = world ? run_cases_mpi(o.out, plan.cases, o.pool, *world)
+                     : run_cases(o.out, plan.cases, o.pool);
+  }
   int code = 0;
   std::vector<PointTable> tables;
   if (root_rank) {
+    std::size_t finished = 0;
     for (const CaseOutcome& c : outcomes) {
+      if (o.tables_only) {
+        finished += c.status == CaseStatus::finished_before;
+        continue;
+      }
       if (c.status == CaseStatus::interrupted) code = 128 + c.signal;
       if (c.status == CaseStatus::failed && code < 128) code = std::max(code, c.exit_code);
     }
@@ -124,6 +156,9 @@ SweepResult run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* w
         }
       }
       *o.pool.log << fmt::format("  tables: {}\n", (o.out / "ensemble.csv").string());
+      if (o.tables_only)
+        *o.pool.log << fmt::format("  tables only: {} of {} cases finished so far\n", finished,
+                                   outcomes.size());
       if (code >= 128)
         *o.pool.log << "talus: stopped by a signal; run the same command again to continue\n";
     }

@@ -17,6 +17,9 @@ class MpiWorld;
 struct SweepOptions {
   std::filesystem::path out;
   bool force = false;  // replace a sweep of another plan in `out`
+  // run nothing: the tables of the cases finished so far (a sweep still running elsewhere,
+  // or stopped), the others listed as not finished.
+  bool tables_only = false;
   PoolOptions pool;
 };
 

@@ -277,16 +277,22 @@ const Key* find_key(std::string_view name) {
   return nullptr;
 }
 
-std::string nearest_key(std::string_view name) {
-  const Key* best = nullptr;
+std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates) {
+  const std::string* best = nullptr;
   size_t best_distance = ~size_t{0};
-  for (const Key& k : scenario_keys()) {
+  for (const std::string& c : candidates) {
     // compare against the whole name and its last part, so "slope" finds flume.slope_deg.
-    const std::string_view leaf = std::string_view(k.name).substr(k.name.rfind('.') + 1);
-    const size_t d = std::min(edit_distance(name, k.name), edit_distance(name, leaf) + 1);
-    if (d < best_distance) best_distance = d, best = &k;
+    const std::string_view leaf = std::string_view(c).substr(c.rfind('.') + 1);
+    const size_t d = std::min(edit_distance(name, c), edit_distance(name, leaf) + 1);
+    if (d < best_distance) best_distance = d, best = &c;
   }
-  return best ? best->name : std::string();
+  return best ? *best : std::string();
+}
+
+std::string nearest_key(std::string_view name) {
+  std::vector<std::string> names;
+  for (const Key& k : scenario_keys()) names.push_back(k.name);
+  return nearest_name(name, names);
 }
 
 void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value,

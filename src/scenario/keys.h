@@ -39,6 +39,8 @@ struct Key {
 const std::vector<Key>& scenario_keys();
 const Key* find_key(std::string_view name);
 std::string nearest_key(std::string_view name);
+// the candidate nearest to `name` by edit distance, on the whole or its last dotted part.
+std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates);
 
 // sets one key from a toml value; `where` names the source ("file.toml:12:5", "--set").
 void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where);

@@ -195,6 +195,32 @@ TEST(BadFlags, AreRefusedInWordsOnEveryCommand) {
   }
 }
 
+TEST(BadFlags, CalibrationGridAndTargetsAreCheckedBeforeAnythingRuns) {
+  const fs::path work = work_folder();
+  std::ofstream(work / "good.toml") << "[sample]\nlength = 0.1\n";
+  const std::string good = (work / "good.toml").string(), out = (work / "out").string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--param contact.restitution=0.3,0.5 --target curves.F_totl.peak=1",
+       "curves.F_totl.peak: no run writes that metric into summary.json (did you mean "
+       "'curves.F_total.peak'?)"},
+      {"--param contact.restitution=0.3 --target curves.F1.peak=1 --target curves.F1.peak=2",
+       "that metric has a target already"},
+      {"--param contact.restitution=0.3 --target curves.F1.peak=high",
+       "--target curves.F1.peak=high: VALUE is not a number"},
+      {"--param contact.restitutio=0.3 --target curves.F1.peak=1",
+       "unknown key (did you mean 'contact.restitution'?)"},
+      {"--param contact.restitution --target curves.F1.peak=1", "expected KEY=V1,V2,..."},
+      {"--param contact.restitution=0.3", "no target"},
+      {"--param contact.restitution=0.3 --targets " + (work / "none.json").string(), "none.json"},
+  };
+  for (const auto& [arguments, named] : cases) {
+    const Outcome r = talus("calibrate " + good + " --out " + out + " " + arguments);
+    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(named), std::string::npos) << arguments << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << arguments;
+  }
+}
+
 TEST(BadOutputFolder, ForeignFolderIsRefusedEvenWithForce) {
   const fs::path work = work_folder();
   const fs::path out = work / "foreign";

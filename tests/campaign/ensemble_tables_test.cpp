@@ -26,7 +26,8 @@ nlohmann::ordered_json summary() {
 TEST(EnsembleMetrics, LagsAndDesignCoefficientsFollowFromTheSummary) {
   const auto s = summary();
   EXPECT_NEAR(metric_value(s, "curves.F3.peak_lag_ms"), 80.0, 1e-9);  // 1.40 - 1.32 s
-  // the incoming flow's: hydrodynamic 750 / (600 * 2.5^2 * 0.04) = 5; hydrostatic: 2 * 750 / (600 * 9.81 * 0.04^2).
+  // the incoming flow's: hydrodynamic 750 / (600 * 2.5^2 * 0.04) = 5; hydrostatic: 2 * 750 / (600
+  // * 9.81 * 0.04^2).
   EXPECT_NEAR(metric_value(s, "design.alpha_d"), 5.0, 1e-12);
   EXPECT_NEAR(metric_value(s, "design.k_hydrostatic"), 1500 / (600 * 9.81 * 0.0016), 1e-9);
   EXPECT_EQ(metric_value(s, "curves.F_total.residual"), 640);
