@@ -100,6 +100,7 @@ add_library(talus_runner
   src/runner/kinds.cpp
   src/runner/run_driver.cpp
   src/runner/output_files.cpp
+  src/runner/folder_lock.cpp
   src/runner/progress.cpp
   src/runner/thread_governor.cpp
   src/runner/vtk_output.cpp)

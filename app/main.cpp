@@ -17,6 +17,7 @@
 #include "campaign/sweep.h"
 #include "flag_checks.h"
 #include "runner/checkpoint.h"
+#include "runner/folder_lock.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
 #include "scenario/key_rules.h"
@@ -70,10 +71,19 @@ int guarded(const std::string& source, Work work, std::ostream& err = std::cerr)
   return 0;
 }
 
+// a report writes into a run's folder: under its lock, so never beside a live run (a folder
+// that is not there is left for the report to name).
+std::unique_ptr<talus::runner::FolderLock> report_lock(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return nullptr;
+  return std::make_unique<talus::runner::FolderLock>(dir);
+}
+
 // the analysis of a finished run: a missing plotting interpreter leaves the numbers and says
 // how to draw the figures later.
 void report_after_run(const std::filesystem::path& dir) {
   try {
+    const auto lock = report_lock(dir);
     talus::analysis::write_report(dir);
     std::cout << "  report: " << (dir / "report.html").string() << "\n";
   } catch (const talus::analysis::PythonError& e) {
@@ -84,12 +94,16 @@ void report_after_run(const std::filesystem::path& dir) {
 
 int report_command(const std::string& dir, const talus::analysis::ReportOptions& options) {
   try {
+    const auto lock = report_lock(dir);
     talus::analysis::write_report(dir, options);
     std::cout << "report: " << (std::filesystem::path(dir) / "report.html").string() << "\n";
   } catch (const talus::analysis::InputError& e) {
     std::cerr << "talus: " << e.what() << "\n";
     return bad_input;
   } catch (const std::invalid_argument& e) {
+    std::cerr << "talus: " << e.what() << "\n";
+    return bad_input;
+  } catch (const talus::runner::OutputError& e) {
     std::cerr << "talus: " << e.what() << "\n";
     return bad_input;
   }

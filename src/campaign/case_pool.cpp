@@ -9,6 +9,7 @@
 #include "analysis/python.h"
 #include "analysis/report.h"
 #include "runner/checkpoint.h"
+#include "runner/folder_lock.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
 #include "scenario/keys.h"
@@ -90,16 +91,16 @@ CaseOutcome run_case(const fs::path& root, const Case& c, const PoolOptions& o) 
       outcome.status = CaseStatus::finished_before;
       return outcome;
     }
+    // the case's run and its report under one lock: no other process writes it meanwhile.
+    const runner::FolderLock lock(dir);
     runner::RunOptions run;
     run.out = dir;
     run.threads = o.threads;
     run.checkpoint_every = o.checkpoint_every;
     run.force = true;  // a case started and killed before its first checkpoint starts again
     if (state == CaseState::resumable) runner::resume_run(run);
-    if (state == CaseState::absent || state == CaseState::started) {
-      fs::create_directories(dir.parent_path());
+    if (state == CaseState::absent || state == CaseState::started)
       runner::run_scenario(c.spec, run);
-    }
     try {
       analysis::write_report(dir);
     } catch (const analysis::PythonError&) {

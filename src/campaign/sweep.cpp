@@ -5,9 +5,11 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "analysis/atomic_write.h"
 #include "campaign/mpi_pool.h"
+#include "runner/folder_lock.h"
 #include "runner/output_files.h"
 
 namespace talus::campaign {
@@ -25,7 +27,7 @@ json identity(const json& plan) {
 
 void remove_folder(const fs::path& out) {
   std::error_code ec;
-  fs::remove_all(out, ec);
+  runner::remove_all_but_lock(out, ec);
   if (ec)
     throw runner::OutputError(
         fmt::format("--out {}: cannot remove the previous sweep: {}", out.string(), ec.message()));
@@ -60,7 +62,7 @@ void prepare_sweep_folder(const fs::path& out, const Plan& plan, bool force) {
       }
     } else {
       for (const auto& entry : fs::directory_iterator(out, ec))
-        if (entry.path().filename() != "cases")
+        if (entry.path().filename() != "cases" && entry.path().filename() != runner::lock_file)
           throw runner::OutputError(fmt::format(
               "--out {}: the folder holds files that are not a talus sweep ({}); choose another "
               "folder",
@@ -103,8 +105,13 @@ std::vector<CaseOutcome> finished_outcomes(const fs::path& out, const std::vecto
 SweepResult run_sweep(const Plan& plan, const SweepOptions& o, const MpiWorld* world) {
   const bool root_rank = !world || world->rank() == 0;
   int ready = 0;
+  // rank 0 holds the sweep's folder from its preparation to its tables (each case its own);
+  // tables only take no lock: they read finished cases and write whole files, which a sweep
+  // still running rewrites when it ends.
+  std::optional<runner::FolderLock> lock;
   if (root_rank) {
     try {
+      if (!o.tables_only) lock.emplace(o.out);
       std::error_code ec;
       if (o.tables_only && !fs::exists(o.out / "sweep.json", ec))
         throw runner::OutputError(

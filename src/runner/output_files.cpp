@@ -11,13 +11,27 @@ namespace talus::runner {
 
 namespace fs = std::filesystem;
 
+bool holds_only_its_lock(const fs::path& folder) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    if (entry.path().filename() != lock_file) return false;
+  return true;
+}
+
+void remove_all_but_lock(const fs::path& folder, std::error_code& ec) {
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    if (entry.path().filename() == lock_file) continue;
+    fs::remove_all(entry.path(), ec);
+    if (ec) return;
+  }
+}
+
 void prepare_output_folder(const fs::path& folder, bool force) {
   std::error_code ec;
   if (fs::exists(folder, ec)) {
     if (!fs::is_directory(folder, ec))
       throw OutputError(fmt::format("--out {}: exists and is not a folder", folder.string()));
-    const bool empty = fs::is_empty(folder, ec);
-    if (!empty) {
+    if (!holds_only_its_lock(folder)) {
       if (!fs::exists(folder / run_marker, ec))
         throw OutputError(fmt::format(
             "--out {}: the folder holds files that are not a talus run; choose another folder",
@@ -25,7 +39,7 @@ void prepare_output_folder(const fs::path& folder, bool force) {
       if (!force)
         throw OutputError(fmt::format(
             "--out {}: holds a previous talus run; give --force to replace it", folder.string()));
-      fs::remove_all(folder, ec);
+      remove_all_but_lock(folder, ec);
       if (ec)
         throw OutputError(fmt::format("--out {}: cannot remove the previous run: {}",
                                       folder.string(), ec.message()));

@@ -23,9 +23,18 @@ struct WriteError : OutputError {
 // the file whose presence marks a folder as a talus run's.
 inline constexpr const char* run_marker = ".talus-run";
 
+// the file a folder's writer holds locked (folder_lock.h): never part of a run, never removed.
+inline constexpr const char* lock_file = ".talus-lock";
+
 // makes `folder` ready for a new run: creates it; refuses one that holds anything but a
-// talus run; replaces a talus run only with `force`.
+// talus run; replaces a talus run only with `force`. the caller holds the folder's lock.
 void prepare_output_folder(const std::filesystem::path& folder, bool force);
+
+// whether the folder holds nothing but its lock file.
+bool holds_only_its_lock(const std::filesystem::path& folder);
+
+// removes everything in the folder but its lock file.
+void remove_all_but_lock(const std::filesystem::path& folder, std::error_code& ec);
 
 class PartFile {
  public:

@@ -9,10 +9,12 @@
 #include <csignal>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "engine/divergence.h"
 #include "engine/world.h"
 #include "runner/checkpoint.h"
+#include "runner/folder_lock.h"
 #include "runner/output_files.h"
 #include "runner/progress.h"
 #include "runner/scenario_kind.h"
@@ -72,7 +74,9 @@ class RunDriver {
     p_.basics = kind_->build(world_, options_.log);
     // a signal while the bodies were built: nothing written yet, so nothing to resume.
     if (pending_signal != 0) throw Interrupted(pending_signal, false);
-    prepare_output_folder(options_.out, options_.force);  // bad input has left nothing behind
+    // bad input has left nothing behind; a folder another process writes is refused untouched.
+    lock_.emplace(options_.out);
+    prepare_output_folder(options_.out, options_.force);
     configure_phase();
     open_parts({});
     setup_seconds_ = seconds_since(began);
@@ -149,6 +153,7 @@ class RunDriver {
   long long steps_at_start_ = 0;
   double setup_seconds_ = 0;  // bodies and set-up, wall s
   std::unique_ptr<ThreadGovernor> governor_;
+  std::optional<FolderLock> lock_;  // a new run's, from its folder's preparation to its end
 
   long steps_per_interval() const { return p_.basics.at("steps_per_interval"); }
   long long interval() const {
@@ -388,6 +393,10 @@ RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const ScenarioSpec& spec,
 }
 
 RunResult resume_run(const RunOptions& options) {
+  // a folder another process writes is refused before its checkpoint is even read.
+  std::error_code ec;
+  std::optional<FolderLock> lock;
+  if (std::filesystem::is_directory(options.out, ec)) lock.emplace(options.out);
   Checkpoint checkpoint = read_checkpoint(options.out / "checkpoint.bin");
   const ScenarioSpec spec =
       scenario::spec_from_json(nlohmann::json::parse(checkpoint.scenario_json));
