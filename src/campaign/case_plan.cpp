@@ -43,6 +43,23 @@ std::string bare(const std::string& value) {
   return value;
 }
 
+// the same value in two spellings: the same text unquoted, or the same number (0.3, 0.30).
+bool same_value(const std::string& a, const std::string& b) {
+  const auto unquoted = [](const std::string& v) {
+    if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'') && v.back() == v.front())
+      return v.substr(1, v.size() - 2);
+    return v;
+  };
+  if (unquoted(a) == unquoted(b)) return true;
+  try {
+    std::size_t used_a = 0, used_b = 0;
+    const double x = std::stod(a, &used_a), y = std::stod(b, &used_b);
+    return used_a == a.size() && used_b == b.size() && x == y;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 struct Leaf {
   std::string key;
   const toml::node* node;
@@ -123,6 +140,13 @@ std::vector<std::string> grid_values(const Leaf& leaf, const fs::path& file) {
           fmt::format("{}: {} = {{ from = {}, to = {}, step = {} }}: needs step > 0 "
                       "and to >= from",
                       where, leaf.key, from, to, step),
+          leaf.key);
+    const double count = std::floor((to - from) / step + 1e-9) + 1;
+    if (count > max_plan_cases)
+      throw ScenarioError(
+          fmt::format("{}: {} = {{ from = {}, to = {}, step = {} }}: {:.3g} values, more than a "
+                      "plan may hold ({:.0f} cases); is the step a few zeros too small?",
+                      where, leaf.key, from, to, step, count, max_plan_cases),
           leaf.key);
     for (double v : range_values(from, to, step)) check(toml::value<double>(v), where);
   } else {
@@ -205,8 +229,28 @@ Plan grid_plan(const fs::path& scenario, const std::vector<std::string>& overrid
   plan.overrides = overrides;
   plan.points = {Point{}};
   plan.seeds = seeds;
+  double count = seeds;
+  std::string product;  // "5 values of KEY x ... x 2 seeds"
   for (const Axis& axis : axes) {
     known_key(axis.key, "grid");
+    for (std::size_t i = 0; i < axis.values.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (same_value(axis.values[i], axis.values[j]))
+          throw ScenarioError(
+              fmt::format("grid {}: the value {} is given twice ({} and {}): each "
+                          "point would be run twice into one folder",
+                          axis.key, bare(axis.values[i]), axis.values[j], axis.values[i]),
+              axis.key);
+    count *= static_cast<double>(axis.values.size());
+    product += fmt::format("{} values of {} x ", axis.values.size(), axis.key);
+  }
+  product += fmt::format("{} seeds", seeds);
+  if (count > max_plan_cases)
+    throw ScenarioError(fmt::format("the grid makes {:.3g} cases ({}), more than a plan may hold "
+                                    "({:.0f})",
+                                    count, product, max_plan_cases),
+                        "grid");
+  for (const Axis& axis : axes) {
     std::vector<Point> product;
     for (const Point& p : plan.points) {
       for (const std::string& v : axis.values) {

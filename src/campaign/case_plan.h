@@ -48,8 +48,14 @@ struct Axis {
   std::vector<std::string> values;
 };
 
+// the most cases a plan may hold: a step typed a few zeros too small is refused with its count
+// before anything is enumerated.
+constexpr double max_plan_cases = 1e6;
+
 // the product of the axes (in their order), `seeds` seeds a point from the scenario's run.seed
-// (after `overrides`); every case resolved and validated. no axes: one point, an ensemble.
+// (after `overrides`); every case resolved and validated. no axes: one point, an ensemble. a
+// value given twice on one axis (as text, or as the same number), or more than max_plan_cases
+// cases, throws ScenarioError naming the key and the value or the count.
 Plan grid_plan(const std::filesystem::path& scenario, const std::vector<std::string>& overrides,
                const std::vector<Axis>& axes, int seeds);
 

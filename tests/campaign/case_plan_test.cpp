@@ -105,5 +105,29 @@ TEST_F(CasePlan, BadSweepsAreRefusedNamingTheKeyAndLine) {
       << error_of("[grid]\nsample.length = [0.2]\n");
 }
 
+TEST_F(CasePlan, PlansAreCheckedWholeBeforeAnythingIsEnumerated) {
+  // one value twice, in one spelling or two: two cases would share a folder.
+  EXPECT_NE(error_of("[grid]\nflume.slope_deg = [30, 35, 30]\n")
+                .find("grid flume.slope_deg: the value 30 is given twice"),
+            std::string::npos)
+      << error_of("[grid]\nflume.slope_deg = [30, 35, 30]\n");
+  EXPECT_NE(error_of("[grid]\ncontact.restitution = [0.3, 0.30]\n").find("given twice"),
+            std::string::npos);
+  EXPECT_NE(error_of("[grid]\ncontact.damping_mass = [\"body\", \"body\"]\n").find("given twice"),
+            std::string::npos);
+  // a step a few zeros too small: refused with its count, at once.
+  const std::string tiny = "[grid]\nflume.slope_deg = { from = 30, to = 45, step = 1e-7 }\n";
+  EXPECT_NE(error_of(tiny).find("1.5e+08 values, more than a plan may hold (1000000 cases)"),
+            std::string::npos)
+      << error_of(tiny);
+  // a product over the bound, each axis within it.
+  const std::string wide =
+      "seeds = 1000\n[grid]\nflume.slope_deg = { from = 30, to = 45, step = 0.01 }\n";
+  EXPECT_NE(error_of(wide).find("the grid makes 1.5e+06 cases (1501 values of flume.slope_deg x "
+                                "1000 seeds)"),
+            std::string::npos)
+      << error_of(wide);
+}
+
 }  // namespace
 }  // namespace talus::campaign
