@@ -146,6 +146,22 @@ CasesSetup cases_setup(int& jobs, int threads, bool jobs_given, std::ostream*& l
   return setup;
 }
 
+// one run is one process, its threads sharing the cores: under mpirun with several ranks every
+// rank would run the same case into one folder, so each refuses before anything is written
+// (rank 0 says why). mpirun -n 1 is an ordinary run.
+bool single_run_refused() {
+  if (!talus::campaign::mpi_launched()) return false;
+  const talus::campaign::MpiWorld world(nullptr, nullptr);
+  if (world.size() < 2) return false;
+  if (world.rank() == 0)
+    std::cerr << fmt::format(
+        "talus: one run is one process ({} ranks would each run it into the same folder): run "
+        "it without mpirun, its threads on this machine's cores (--threads); `talus sweep`, "
+        "`ensemble` and `calibrate` spread their cases over mpi ranks\n",
+        world.size());
+  return true;
+}
+
 template <class MakePlan>
 int sweep_command(const std::string& source, MakePlan make_plan,
                   talus::campaign::SweepOptions options, bool jobs_given, bool dry_run) {
@@ -336,6 +352,8 @@ int main(int argc, char** argv) {
   }
   options.log = &std::cout;
   talus::runner::install_signal_handlers();
+  if ((app.got_subcommand("run") || app.got_subcommand("resume")) && single_run_refused())
+    return bad_input;
   try {
     if (app.got_subcommand("resume")) {
       options.out = resume_dir;

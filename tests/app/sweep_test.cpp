@@ -135,6 +135,29 @@ TEST_F(Sweep, MpiRanksGiveTheSerialTables) {
   expect_reference_tables("mpi");
 }
 
+// one run is one process: under mpirun with two ranks, run and resume refuse before writing
+// and point at the commands that spread cases over ranks.
+TEST_F(Sweep, ARunUnderTwoMpiRanksIsRefusedBeforeAnythingIsWritten) {
+  for (const std::string command : {"run", "resume"}) {
+    std::vector<std::string> args{"-n", "2", "--oversubscribe"};
+    if (getuid() == 0) args.push_back("--allow-run-as-root");
+    args.push_back(TALUS_BINARY);
+    args.push_back(command);
+    if (command == "run") {
+      args.insert(args.end(), {scenario().string(), "--out", (work / "mpi-run").string()});
+    } else {
+      args.push_back((work / "reference" / "cases" / "seed1").string());
+    }
+    const int code = finish(talus::testing::start("mpirun", args, work / "mpi-run.log"));
+    const std::string said = file_bytes(work / "mpi-run.log");
+    EXPECT_NE(code, 0) << said;
+    EXPECT_NE(said.find("one run is one process (2 ranks"), std::string::npos) << said;
+    EXPECT_NE(said.find("spread their cases over mpi ranks"), std::string::npos) << said;
+  }
+  EXPECT_FALSE(fs::exists(work / "mpi-run"));
+  EXPECT_TRUE(file_bytes(work / "reference" / "cases" / "seed1" / "wall_forces.csv") != "");
+}
+
 TEST_F(Sweep, FoldersOfAnotherPlanOrOtherFilesAreRefused) {
   // another plan into the reference's folder: nothing is run or removed.
   EXPECT_EQ(talus(ensemble("reference", {"--set", "contact.restitution=0.5"}), "other.log"), 2);
