@@ -4,7 +4,10 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -33,6 +36,16 @@ CaseOutcome outcome_of(const nlohmann::json& j) {
   return o;
 }
 
+// this rank and its node, for what it reports: "rank 2 on node7".
+std::string where_am_i() {
+  int rank = 0, length = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  char host[MPI_MAX_PROCESSOR_NAME] = {};
+  MPI_Get_processor_name(host, &length);
+  return "rank " + std::to_string(rank) + " on " +
+         std::string(host, static_cast<std::size_t>(length));
+}
+
 void coordinate(const std::filesystem::path& root, const std::vector<Case>& cases,
                 const PoolOptions& o, CaseQueue& queue, int ranks) {
   // the answers to the other ranks from a thread of their own; rank 0's own cases run on this
@@ -55,7 +68,14 @@ void coordinate(const std::filesystem::path& root, const std::vector<Case>& case
       const nlohmann::json report = nlohmann::json::parse(text);
       const long long done = report.at("index").get<long long>();
       if (done >= 0) queue.done(static_cast<std::size_t>(done), outcome_of(report));
-      const auto next = queue.next();
+      // a rank that cannot reach the sweep's folder gets no case: the others run them.
+      const bool unusable = report.contains("unusable");
+      if (unusable) {
+        const std::string why = "talus: " + report.at("unusable").get<std::string>() +
+                                "; its cases go to the other ranks\n";
+        std::cerr << why;
+      }
+      const auto next = unusable ? std::nullopt : queue.next();
       const long long reply = next ? static_cast<long long>(*next) : -1;
       MPI_Send(&reply, 1, MPI_LONG_LONG, status.MPI_SOURCE, answer_tag, MPI_COMM_WORLD);
       if (reply < 0) --working;
@@ -66,14 +86,23 @@ void coordinate(const std::filesystem::path& root, const std::vector<Case>& case
 }
 
 void work(const std::filesystem::path& root, const std::vector<Case>& cases, const PoolOptions& o) {
-  std::string report = outcome_json(-1, {}).dump();
+  nlohmann::json first = outcome_json(-1, {});
+  // rank 0 wrote sweep.json before any case went out: a rank that does not see it writes
+  // elsewhere (the folder not shared with its node) and is told to stop.
+  std::error_code ec;
+  if (!std::filesystem::exists(root / "sweep.json", ec))
+    first["unusable"] = where_am_i() + ": " + (root / "sweep.json").string() +
+                        " is not there (is the sweep's folder shared with this node?)";
+  std::string report = first.dump();
   for (;;) {
     MPI_Send(report.data(), static_cast<int>(report.size()), MPI_CHAR, 0, request_tag,
              MPI_COMM_WORLD);
     long long index = -1;
     MPI_Recv(&index, 1, MPI_LONG_LONG, 0, answer_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (index < 0) return;
-    report = outcome_json(index, run_case(root, cases[static_cast<std::size_t>(index)], o)).dump();
+    CaseOutcome outcome = run_case(root, cases[static_cast<std::size_t>(index)], o);
+    if (!outcome.error.empty()) outcome.error = where_am_i() + ": " + outcome.error;
+    report = outcome_json(index, outcome).dump();
   }
 }
 

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -135,12 +136,73 @@ TEST_F(Sweep, MpiRanksGiveTheSerialTables) {
   expect_reference_tables("mpi");
 }
 
+// mpirun's arguments for `ranks` ranks of talus.
+std::vector<std::string> mpirun_args(int ranks) {
+  std::vector<std::string> args{"-n", std::to_string(ranks), "--oversubscribe"};
+  if (getuid() == 0) args.push_back("--allow-run-as-root");
+  return args;
+}
+
+// a rank killed with -9 mid-case: mpirun ends the job, and the same command again finishes the
+// sweep to the uninterrupted tables.
+TEST_F(Sweep, ARankKilledMidCaseStopsTheSweepAndTheSameCommandFinishesIt) {
+  const fs::path out = work / "mpi-kill";
+  std::vector<std::string> args = mpirun_args(3);
+  args.push_back(TALUS_BINARY);
+  for (const std::string& a : ensemble("mpi-kill")) args.push_back(a);
+  const pid_t job = talus::testing::start("mpirun", args, work / "mpi-kill.log");
+  // rank 0 holds the sweep's folder; a case locked by another pid is a worker's.
+  const auto pid_in = [](const fs::path& lock) {
+    const std::string text = file_bytes(lock);
+    return text.rfind("pid ", 0) == 0 ? std::atoi(text.c_str() + 4) : 0;
+  };
+  pid_t worker = 0;
+  wait_for([&] {
+    const int root = pid_in(out / ".talus-lock");
+    for (const char* seed : {"seed1", "seed2", "seed3"}) {
+      const int pid = pid_in(out / "cases" / seed / ".talus-lock");
+      if (root > 0 && pid > 0 && pid != root) worker = pid;
+    }
+    return worker != 0;
+  });
+  ASSERT_NE(worker, 0) << file_bytes(work / "mpi-kill.log");
+  kill(worker, SIGKILL);
+  EXPECT_NE(finish(job), 0) << file_bytes(work / "mpi-kill.log");
+  ASSERT_EQ(finish(talus::testing::start("mpirun", args, work / "mpi-kill-again.log")), 0)
+      << file_bytes(work / "mpi-kill-again.log");
+  expect_reference_tables("mpi-kill");
+}
+
+// a rank that does not see the sweep's folder (here: started in another folder, the sweep's
+// path relative) is named with its host and given no case; the others run them all.
+TEST_F(Sweep, ARankThatCannotSeeTheFolderIsNamedAndTheOthersRunItsCases) {
+  const fs::path a = work / "rank-a", b = work / "rank-b";
+  fs::create_directories(a);
+  fs::create_directories(b);
+  std::vector<std::string> args = mpirun_args(1);
+  for (const fs::path& dir : {a, b}) {
+    if (dir == b) args.insert(args.end(), {":", "-n", "1"});
+    args.insert(args.end(), {"--wdir", dir.string(), TALUS_BINARY, "ensemble", scenario().string(),
+                             "--seeds", "3", "--out", "sweep"});
+  }
+  ASSERT_EQ(finish(talus::testing::start("mpirun", args, work / "mpi-unseen.log")), 0)
+      << file_bytes(work / "mpi-unseen.log");
+  const std::string said = file_bytes(work / "mpi-unseen.log");
+  EXPECT_NE(said.find("talus: rank 1 on "), std::string::npos) << said;
+  EXPECT_NE(said.find("sweep/sweep.json is not there (is the sweep's folder shared with this "
+                      "node?)"),
+            std::string::npos)
+      << said;
+  EXPECT_FALSE(fs::exists(b / "sweep" / "cases"));
+  fs::rename(a / "sweep", work / "mpi-unseen");
+  expect_reference_tables("mpi-unseen");
+}
+
 // one run is one process: under mpirun with two ranks, run and resume refuse before writing
 // and point at the commands that spread cases over ranks.
 TEST_F(Sweep, ARunUnderTwoMpiRanksIsRefusedBeforeAnythingIsWritten) {
   for (const std::string command : {"run", "resume"}) {
-    std::vector<std::string> args{"-n", "2", "--oversubscribe"};
-    if (getuid() == 0) args.push_back("--allow-run-as-root");
+    std::vector<std::string> args = mpirun_args(2);
     args.push_back(TALUS_BINARY);
     args.push_back(command);
     if (command == "run") {
