@@ -198,6 +198,39 @@ TEST_F(Sweep, ARankThatCannotSeeTheFolderIsNamedAndTheOthersRunItsCases) {
   expect_reference_tables("mpi-unseen");
 }
 
+// a calibration over two keys and two targets: the same calibration.csv and .json under
+// mpirun and after a kill -9 and the same command again, as from one uninterrupted run.
+TEST_F(Sweep, ACalibrationOfTwoKeysGivesItsTablesUnderMpiAndAfterAKill) {
+  const auto calibrate = [&](const std::string& out) {
+    return std::vector<std::string>{
+        "calibrate", scenario().string(),     "--param",  "contact.restitution=0.3,0.9",
+        "--param",   "grain.friction_deg=30", "--target", "curves.F_total.peak=100",
+        "--target",  "curves.F1.peak=50",     "--seeds",  "2",
+        "--out",     (work / out).string()};
+  };
+  ASSERT_EQ(talus(calibrate("cal-reference"), "cal-reference.log"), 0)
+      << file_bytes(work / "cal-reference.log");
+  std::vector<std::string> args = mpirun_args(2);
+  args.push_back(TALUS_BINARY);
+  for (const std::string& a : calibrate("cal-mpi")) args.push_back(a);
+  ASSERT_EQ(finish(talus::testing::start("mpirun", args, work / "cal-mpi.log")), 0)
+      << file_bytes(work / "cal-mpi.log");
+  std::vector<std::string> one = calibrate("cal-kill");
+  one.insert(one.end(), {"--jobs", "1"});
+  const pid_t pid = talus::testing::start(TALUS_BINARY, one, work / "cal-kill.log");
+  const fs::path first =
+      work / "cal-kill" / "cases" / "contact.restitution=0.3,grain.friction_deg=30";
+  wait_for([&] { return fs::exists(first / "seed1" / "summary.json"); });
+  kill(pid, SIGKILL);
+  finish(pid);
+  EXPECT_FALSE(fs::exists(work / "cal-kill" / "calibration.json"));
+  ASSERT_EQ(talus(one, "cal-kill-again.log"), 0) << file_bytes(work / "cal-kill-again.log");
+  for (const char* out : {"cal-mpi", "cal-kill"})
+    for (const char* table : {"calibration.csv", "calibration.json"})
+      EXPECT_TRUE(file_bytes(work / out / table) == file_bytes(work / "cal-reference" / table))
+          << out << "/" << table;
+}
+
 // one run is one process: under mpirun with two ranks, run and resume refuse before writing
 // and point at the commands that spread cases over ranks.
 TEST_F(Sweep, ARunUnderTwoMpiRanksIsRefusedBeforeAnythingIsWritten) {
