@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -299,6 +300,15 @@ int main(int argc, char** argv) {
   calibrate->add_option("--set", calibration_overrides, "override a scenario key")->take_all();
   calibrate->add_flag("--force", calibration.sweep.force,
                       "replace a sweep of another plan in --out");
+  calibrate
+      ->add_option("--spread", calibration.spread,
+                   "whose seeds give a metric's spread in z: own (the point's, the default) or "
+                   "pooled (every point's: steadier at few seeds)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, talus::campaign::SpreadKind>{
+              {"own", talus::campaign::SpreadKind::own},
+              {"pooled", talus::campaign::SpreadKind::pooled}},
+          CLI::ignore_case));
   calibrate->add_flag("--tables-only", calibration.sweep.tables_only,
                       "run nothing: the tables of the cases finished so far");
   calibrate->add_flag("--dry-run", calibration_dry_run,

@@ -5,6 +5,8 @@
 #           RESULTS/calibration-L44-H15-a40, two at a time, one thread each (about 3 min a case
 #           on one core of a 2-core machine; the sweep resumes where it was stopped).
 #           without --run the tables are written from the cases finished so far.
+# the spread in z is pooled over the grid's seeds: at 2 seeds a point, a point's own two runs
+# that agree by chance give a z of hundreds (docs/calibration.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 run=0
@@ -15,7 +17,7 @@ talus=build/talus
 [ -x "$talus" ] || tools/build.sh
 folder="$results/calibration-L44-H15-a40"
 calibrate=("$talus" calibrate scenarios/calibration-L44-H15-a40.toml --out "$folder"
-           --targets data/paper-values.json --threads 1)
+           --targets data/paper-values.json --spread pooled --threads 1)
 if [ "$run" = 1 ]; then
   "${calibrate[@]}" --jobs 2
 else

@@ -157,30 +157,45 @@ void check_targets(const std::vector<Target>& targets, const std::vector<std::st
 }
 
 CalibrationResult fit_points(const Plan& plan, const std::vector<PointTable>& tables,
-                             const std::vector<Target>& targets, int draws) {
+                             const std::vector<Target>& targets, SpreadKind spread, int draws) {
   CalibrationResult result;
+  // each point's statistics of each target, then the spreads they give.
+  std::vector<std::vector<Statistics>> stats(plan.points.size());
+  for (std::size_t p = 0; p < plan.points.size(); ++p)
+    for (const Target& t : targets) {
+      Statistics s = describe({});
+      for (std::size_t k = 0; k < tables[p].metrics.size(); ++k)
+        if (tables[p].metrics[k].name == t.metric) s = tables[p].stats[k];
+      stats[p].push_back(s);
+    }
+  std::vector<Spread> pooled;
+  for (std::size_t m = 0; m < targets.size(); ++m) {
+    std::vector<Statistics> column;
+    for (const auto& point : stats) column.push_back(point[m]);
+    pooled.push_back(pooled_spread(column));
+  }
+  std::vector<double> values;
+  for (const Target& t : targets) values.push_back(t.value);
   std::vector<std::vector<double>> drawn;
   for (std::size_t p = 0; p < plan.points.size(); ++p) {
-    const PointTable& table = tables[p];
     CalibrationPoint point;
     point.label = plan.points[p].label;
     point.params = plan.points[p].overrides;
-    point.seeds = table.cases.size();
-    std::vector<Statistics> stats;
-    std::vector<double> values, z;
-    for (const Target& t : targets) {
-      MetricFit fit{t.metric, t.value, describe({}), nan};
-      for (std::size_t k = 0; k < table.metrics.size(); ++k)
-        if (table.metrics[k].name == t.metric) fit.stats = table.stats[k];
-      fit.z = z_score(fit.stats, t.value);
-      stats.push_back(fit.stats);
-      values.push_back(t.value);
-      z.push_back(fit.z);
-      point.fits.push_back(fit);
+    point.seeds = tables[p].cases.size();
+    std::vector<Spread> spreads;
+    std::vector<double> z;
+    for (std::size_t m = 0; m < targets.size(); ++m) {
+      const Statistics& s = stats[p][m];
+      // a point of one seed has no spread of its own, nor a pooled one: an unranked point.
+      spreads.push_back(spread == SpreadKind::pooled && s.n >= 2 ? pooled[m]
+                        : spread == SpreadKind::pooled           ? Spread{nan, 0}
+                                                                 : own_spread(s));
+      z.push_back(z_score(s.mean, spreads.back(), targets[m].value));
+      point.fits.push_back({targets[m].metric, targets[m].value, s, spreads.back().sd, z.back()});
     }
     point.misfit = misfit(z);
     // each point its own stream: its draws do not depend on the other points.
-    drawn.push_back(misfit_draws(stats, values, draws, 0x7a1u + p));
+    drawn.push_back(misfit_draws(stats[p], spreads, values, draws, 0x7a1u + p));
     result.points.push_back(std::move(point));
   }
   for (std::size_t p = 0; p < result.points.size(); ++p)
@@ -210,15 +225,15 @@ std::string calibration_csv(const CalibrationResult& r, const std::vector<Target
   for (const Assignment& a : r.points.front().params) csv += a.key + ",";
   csv += "seeds,misfit,rank,in_best_set,share_not_worse";
   for (const Target& t : targets)
-    csv += fmt::format(",{0}.mean,{0}.sd,{0}.ci95_half,{0}.z", t.metric);
+    csv += fmt::format(",{0}.mean,{0}.sd,{0}.ci95_half,{0}.spread,{0}.z", t.metric);
   csv += "\n";
   for (const CalibrationPoint& p : r.points) {
     for (const Assignment& a : p.params) csv += a.value + ",";
     csv += fmt::format("{},{},{},{},{}", p.seeds, cell(p.misfit), p.rank, p.in_best_set ? 1 : 0,
                        cell(p.share_not_worse));
     for (const MetricFit& f : p.fits)
-      csv += fmt::format(",{},{},{},{}", cell(f.stats.mean), cell(f.stats.sd),
-                         cell(f.stats.ci95_half), cell(f.z));
+      csv += fmt::format(",{},{},{},{},{}", cell(f.stats.mean), cell(f.stats.sd),
+                         cell(f.stats.ci95_half), cell(f.spread), cell(f.z));
     csv += "\n";
   }
   return csv;
@@ -235,6 +250,7 @@ ordered_json point_json(const CalibrationPoint& p) {
         {"sd", number(f.stats.sd)},
         {"ci95",
          {number(f.stats.mean - f.stats.ci95_half), number(f.stats.mean + f.stats.ci95_half)}},
+        {"spread", number(f.spread)},
         {"z", number(f.z)}};
   return {{"label", p.label},
           {"params", params},
@@ -260,13 +276,18 @@ ordered_json calibration_json(const CalibrationOptions& o, const CalibrationResu
   return {{"params", keys},
           {"targets", targets},
           {"seeds", o.plan.seeds},
+          {"spread", o.spread == SpreadKind::pooled ? "pooled" : "own"},
           {"misfit",
-           "the mean over the targets of z^2, z = (mean - target) / sd, sd the spread of the "
-           "point's own seeds (n - 1): each target is one run of the paper's"},
+           o.spread == SpreadKind::pooled
+               ? "the mean over the targets of z^2, z = (mean - target) / sd, sd the spread of "
+                 "single runs pooled over every point's seeds: each target is one run of the "
+                 "paper's"
+               : "the mean over the targets of z^2, z = (mean - target) / sd, sd the spread of "
+                 "the point's own seeds (n - 1): each target is one run of the paper's"},
           {"best_set",
            fmt::format("the best point and those at or below its misfit in at least {:g} % of {} "
-                       "paired draws, each metric's mean drawn as mean + sd / sqrt(n) t(n - 1), "
-                       "the metrics independently",
+                       "paired draws, each metric's mean drawn as mean + sd / sqrt(n) t, t of "
+                       "the spread's degrees of freedom, the metrics independently",
                        100 * best_set_share, o.draws)},
           {"best", r.best ? ordered_json(r.points[*r.best].label) : ordered_json()},
           {"best_set_points", best_set},
@@ -311,7 +332,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const MpiWorld* world) 
     result.exit_code = run.exit_code;
     return result;
   }
-  result = fit_points(o.plan, run.tables, o.targets, o.draws);
+  result = fit_points(o.plan, run.tables, o.targets, o.spread, o.draws);
   result.exit_code = run.exit_code;
   const std::filesystem::path& out = o.sweep.out;
   runner::write_file(out / "calibration.csv", calibration_csv(result, o.targets));

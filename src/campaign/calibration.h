@@ -54,9 +54,15 @@ Plan calibration_plan(const std::filesystem::path& source, const std::vector<std
                       const std::vector<std::string>& values,
                       const std::vector<std::string>& overrides, int seeds);
 
+// whose seeds give a metric's spread in z: the point's own (n - 1 degrees of freedom; with two
+// seeds that agree by chance a z of hundreds), or every point's pooled (steadier at few seeds,
+// one spread for the whole grid).
+enum class SpreadKind { own, pooled };
+
 struct CalibrationOptions {
   Plan plan;  // grid_plan or read_sweep: its points are the candidates
   std::vector<Target> targets;
+  SpreadKind spread = SpreadKind::own;
   SweepOptions sweep;  // folder, --force, the pool
   int draws = 4000;    // misfit draws a point for the best set
 };
@@ -64,8 +70,9 @@ struct CalibrationOptions {
 struct MetricFit {
   std::string metric;
   double target = 0;
-  Statistics stats;  // over the point's seeds
-  double z = 0;      // (mean - target) / sd; NaN without a spread
+  Statistics stats;   // over the point's seeds
+  double spread = 0;  // the sd in z (the point's own or the pooled one)
+  double z = 0;       // (mean - target) / spread; NaN without a spread
 };
 
 struct CalibrationPoint {
@@ -88,7 +95,7 @@ struct CalibrationResult {
 
 // the comparison alone, on a sweep's tables: every point's fits, misfit and draws.
 CalibrationResult fit_points(const Plan& plan, const std::vector<PointTable>& tables,
-                             const std::vector<Target>& targets, int draws);
+                             const std::vector<Target>& targets, SpreadKind spread, int draws);
 
 // checks the targets, runs the cases (`world` null: a local pool; else over mpi ranks, rank 0
 // gets the result) and writes the tables and figures.

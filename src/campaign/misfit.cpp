@@ -1,5 +1,6 @@
 #include "campaign/misfit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -30,9 +31,26 @@ double student_t(std::mt19937_64& rng, std::size_t dof) {
 
 }  // namespace
 
-double z_score(const Statistics& s, double target) {
-  if (s.n < 2 || !(s.sd > 0)) return nan;
-  return (s.mean - target) / s.sd;
+Spread own_spread(const Statistics& s) {
+  if (s.n < 2 || !(s.sd > 0)) return {nan, 0};
+  return {s.sd, s.n - 1};
+}
+
+Spread pooled_spread(const std::vector<Statistics>& points) {
+  double sum = 0;
+  std::size_t dof = 0;
+  for (const Statistics& s : points) {
+    if (s.n < 2 || std::isnan(s.sd)) continue;
+    sum += static_cast<double>(s.n - 1) * s.sd * s.sd;
+    dof += s.n - 1;
+  }
+  if (dof == 0 || !(sum > 0)) return {nan, 0};
+  return {std::sqrt(sum / static_cast<double>(dof)), dof};
+}
+
+double z_score(double mean, const Spread& spread, double target) {
+  if (spread.dof == 0 || !(spread.sd > 0)) return nan;
+  return (mean - target) / spread.sd;
 }
 
 double misfit(const std::vector<double>& z) {
@@ -43,19 +61,21 @@ double misfit(const std::vector<double>& z) {
 }
 
 std::vector<double> misfit_draws(const std::vector<Statistics>& stats,
+                                 const std::vector<Spread>& spreads,
                                  const std::vector<double>& targets, int draws,
                                  std::uint64_t seed) {
   std::vector<double> z(stats.size());
-  for (std::size_t m = 0; m < stats.size(); ++m) z[m] = z_score(stats[m], targets[m]);
+  for (std::size_t m = 0; m < stats.size(); ++m)
+    z[m] = z_score(stats[m].mean, spreads[m], targets[m]);
   if (std::isnan(misfit(z))) return std::vector<double>(static_cast<std::size_t>(draws), nan);
   std::mt19937_64 rng(seed);
   std::vector<double> out;
   out.reserve(static_cast<std::size_t>(draws));
   for (int d = 0; d < draws; ++d) {
     for (std::size_t m = 0; m < stats.size(); ++m) {
-      const Statistics& s = stats[m];
-      const double mean =
-          s.mean + s.sd / std::sqrt(static_cast<double>(s.n)) * student_t(rng, s.n - 1);
+      const Spread& s = spreads[m];
+      const double t = student_t(rng, std::min<std::size_t>(s.dof, 100));
+      const double mean = stats[m].mean + s.sd / std::sqrt(static_cast<double>(stats[m].n)) * t;
       z[m] = (mean - targets[m]) / s.sd;
     }
     out.push_back(misfit(z));

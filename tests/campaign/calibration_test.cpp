@@ -60,6 +60,18 @@ TEST(Calibration, RanksTheGridOfTwoKeysByTheSeedsMisfitAndRunsCasesInParallelAli
     }
     EXPECT_NEAR(point.misfit, sum / 2, 1e-12 * sum);
   }
+  // pooled: one spread a metric for every point, from all their seeds (each 1 dof here).
+  const CalibrationResult pooled =
+      fit_points(o.plan, point_tables(o.sweep.out, o.plan, {}), o.targets, SpreadKind::pooled, 400);
+  for (std::size_t m = 0; m < 2; ++m) {
+    double sum = 0;
+    for (const CalibrationPoint& p : serial.points) sum += p.fits[m].stats.sd * p.fits[m].stats.sd;
+    for (const CalibrationPoint& p : pooled.points) {
+      EXPECT_NEAR(p.fits[m].spread, std::sqrt(sum / 4), 1e-9 * p.fits[m].spread);
+      EXPECT_NEAR(p.fits[m].z, (p.fits[m].stats.mean - p.fits[m].target) / p.fits[m].spread,
+                  1e-9 * std::abs(p.fits[m].z));
+    }
+  }
   // ranked by misfit; the best heads the best set, and a point is in the set by its share.
   ASSERT_TRUE(serial.best);
   ASSERT_EQ(serial.ranking.size(), 4u);
