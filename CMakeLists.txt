@@ -66,6 +66,16 @@ add_library(talus_engine
 target_include_directories(talus_engine PUBLIC src)
 target_link_libraries(talus_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
+# io: plain file work every layer shares: csv tables, atomic writes, the python launcher.
+add_library(talus_io
+  src/io/atomic_write.cpp
+  src/io/csv_table.cpp
+  src/io/python.cpp)
+target_include_directories(talus_io PUBLIC src)
+target_link_libraries(talus_io PUBLIC fmt::fmt)
+# where tools/ and data/ live for share_dir() (TALUS_SHARE_DIR overrides).
+target_compile_definitions(talus_io PUBLIC TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # scenario: toml file -> validated spec -> sample and flume geometry.
 add_library(talus_scenario
   src/scenario/keys.cpp
@@ -76,22 +86,17 @@ add_library(talus_scenario
   src/scenario/packing.cpp
   src/scenario/flume.cpp
   src/scenario/stl.cpp)
-target_link_libraries(talus_scenario PUBLIC talus_engine talus_analysis PkgConfig::TOMLPP fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(talus_scenario PUBLIC talus_engine talus_io PkgConfig::TOMLPP fmt::fmt nlohmann_json::nlohmann_json)
 
 # analysis: the paper's data treatment of the recorded curves.
 add_library(talus_analysis
-  src/analysis/atomic_write.cpp
   src/analysis/smoothing_spline.cpp
-  src/analysis/csv_table.cpp
   src/analysis/impact_metrics.cpp
   src/analysis/flow_state.cpp
   src/analysis/paper_comparison.cpp
-  src/analysis/python.cpp
   src/analysis/report.cpp)
 target_include_directories(talus_analysis PUBLIC src)
-target_link_libraries(talus_analysis PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
-# where tools/plot_report.py and data/paper-values.json live (TALUS_SHARE_DIR overrides).
-target_compile_definitions(talus_analysis PUBLIC TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(talus_analysis PUBLIC talus_io fmt::fmt nlohmann_json::nlohmann_json)
 
 # runner: the run driver, the scenario kinds it runs, and the files they write.
 add_library(talus_runner
@@ -104,7 +109,7 @@ add_library(talus_runner
   src/runner/thread_governor.cpp
   src/runner/vtk_output.cpp)
 target_compile_definitions(talus_runner PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(talus_runner PUBLIC talus_scenario talus_analysis nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(talus_runner PUBLIC talus_scenario nlohmann_json::nlohmann_json fmt::fmt)
 
 # campaign: ensembles and sweeps of runs, on this machine or over mpi ranks, and their
 # statistics.
@@ -116,7 +121,7 @@ add_library(talus_campaign
   src/campaign/ensemble_tables.cpp
   src/campaign/sweep.cpp
   src/campaign/calibration.cpp)
-target_link_libraries(talus_campaign PUBLIC talus_runner Boost::headers MPI::MPI_CXX)
+target_link_libraries(talus_campaign PUBLIC talus_runner talus_analysis Boost::headers MPI::MPI_CXX)
 
 add_executable(talus app/main.cpp)
 target_link_libraries(talus PRIVATE talus_campaign talus_runner talus_analysis CLI11::CLI11)

@@ -7,14 +7,14 @@
 #include <memory>
 #include <thread>
 
-#include "analysis/csv_table.h"
-#include "analysis/python.h"
 #include "analysis/report.h"
 #include "campaign/calibration.h"
 #include "campaign/case_plan.h"
 #include "campaign/mpi_pool.h"
 #include "campaign/sweep.h"
 #include "flag_checks.h"
+#include "io/csv_table.h"
+#include "io/python.h"
 #include "runner/checkpoint.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
@@ -74,7 +74,7 @@ void report_after_run(const std::filesystem::path& dir) {
   try {
     talus::analysis::write_report(dir);
     std::cout << "  report: " << (dir / "report.html").string() << "\n";
-  } catch (const talus::analysis::PythonError& e) {
+  } catch (const talus::io::PythonError& e) {
     std::cerr << "talus: figures not drawn: " << e.what() << "; then run `talus report "
               << dir.string() << "`\n";
   }
@@ -84,7 +84,7 @@ int report_command(const std::string& dir, const talus::analysis::ReportOptions&
   try {
     talus::analysis::write_report(dir, options);
     std::cout << "report: " << (std::filesystem::path(dir) / "report.html").string() << "\n";
-  } catch (const talus::analysis::InputError& e) {
+  } catch (const talus::io::InputError& e) {
     std::cerr << "talus: " << e.what() << "\n";
     return bad_input;
   } catch (const std::invalid_argument& e) {

@@ -22,7 +22,7 @@ add_library(talus_readers STATIC
   ${src}/scenario/test_name.cpp
   ${src}/runner/checkpoint.cpp
   ${src}/runner/output_files.cpp
-  ${src}/analysis/atomic_write.cpp)
+  ${src}/io/atomic_write.cpp)
 target_include_directories(talus_readers PUBLIC ${src})
 target_compile_definitions(talus_readers PUBLIC TALUS_VERSION="fuzz")
 target_compile_options(talus_readers PUBLIC -g -O1 ${sanitizers})

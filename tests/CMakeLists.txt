@@ -54,9 +54,11 @@ talus_test(thread_governor_tests runner/thread_governor_test.cpp)
 talus_test(run_driver_tests runner/run_driver_test.cpp)
 talus_suite(determinism_tests runner/determinism_test.cpp)
 
+set(TALUS_TEST_LIBS talus_io)
+talus_test(io_tests io/atomic_write_test.cpp io/csv_table_test.cpp io/python_test.cpp)
+
 set(TALUS_TEST_LIBS talus_analysis)
 talus_test(analysis_tests
-  analysis/atomic_write_test.cpp
   analysis/smoothing_spline_test.cpp
   analysis/impact_metrics_test.cpp
   analysis/flow_state_test.cpp

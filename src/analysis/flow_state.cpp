@@ -12,7 +12,7 @@
 
 namespace talus::analysis {
 
-std::vector<WindowRecord> window_records(const CsvTable& flow_window) {
+std::vector<WindowRecord> window_records(const io::CsvTable& flow_window) {
   const auto& t = flow_window.column("t");
   const auto& z = flow_window.column("z");
   const auto& v = flow_window.column("v_x");

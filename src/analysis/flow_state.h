@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "analysis/csv_table.h"
+#include "io/csv_table.h"
 
 namespace talus::analysis {
 
@@ -16,9 +16,9 @@ struct WindowRecord {
   std::vector<double> v_x_mps;  // downslope velocities, same order
 };
 
-// flow_window.csv (t, grain, z, v_x) grouped by time, in increasing time. throws InputError
+// flow_window.csv (t, grain, z, v_x) grouped by time, in increasing time. throws io::InputError
 // when a column is missing.
-std::vector<WindowRecord> window_records(const CsvTable& flow_window);
+std::vector<WindowRecord> window_records(const io::CsvTable& flow_window);
 
 // the record whose time is nearest time_s (the earlier one on a tie). throws std::invalid_argument
 // when there is none.

@@ -87,21 +87,21 @@ const CurveMetrics& ImpactMetrics::curve(std::string_view name) const {
   throw std::out_of_range(fmt::format("no curve '{}'", name));
 }
 
-ImpactMetrics impact_metrics(const CsvTable& wall_forces, const ImpactOptions& options) {
+ImpactMetrics impact_metrics(const io::CsvTable& wall_forces, const ImpactOptions& options) {
   validate(options);
   ImpactMetrics out;
   out.t_s = wall_forces.column("t");
   const std::vector<double>& total = wall_forces.column("F_total");  // before any smoothing
   if (out.t_s.size() < 3)
-    throw InputError(fmt::format("{}: {} rows, the analysis needs at least 3",
-                                 wall_forces.source().string(), out.t_s.size()));
+    throw io::InputError(fmt::format("{}: {} rows, the analysis needs at least 3",
+                                     wall_forces.source().string(), out.t_s.size()));
   for (const std::string& name : wall_forces.names()) {
     if (name == "t") continue;
     try {
       out.curves.push_back(curve_metrics(name, out.t_s, wall_forces.column(name), options));
     } catch (const std::invalid_argument& e) {
       // a bad record (times not increasing, ...) is the file's fault: say which file.
-      throw InputError(
+      throw io::InputError(
           fmt::format("{}: column {}: {}", wall_forces.source().string(), name, e.what()));
     }
   }

@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "analysis/csv_table.h"
 #include "analysis/smoothing_spline.h"
+#include "io/csv_table.h"
 
 namespace talus::analysis {
 
@@ -55,9 +55,9 @@ struct ImpactMetrics {
 
 // wall_forces.csv: t, F1..Fn, F_total, M (any segment count). F_total is smoothed on its own,
 // so with gcv its smoothed curve need not equal the sum of the smoothed segments. throws
-// InputError (naming the file) when t or F_total is missing, there are fewer than 3 rows or the
+// io::InputError (naming the file) when t or F_total is missing, there are fewer than 3 rows or the
 // times do not increase; std::invalid_argument for bad options.
-ImpactMetrics impact_metrics(const CsvTable& wall_forces, const ImpactOptions& options);
+ImpactMetrics impact_metrics(const io::CsvTable& wall_forces, const ImpactOptions& options);
 
 // the unit of a wall_forces.csv column: "N*m/m" for M, "N/m" for the forces.
 std::string curve_unit(std::string_view name);

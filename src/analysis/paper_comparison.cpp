@@ -6,7 +6,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "analysis/csv_table.h"
+#include "io/csv_table.h"
 
 namespace talus::analysis {
 namespace {
@@ -96,11 +96,11 @@ std::string unit_of(const std::string& curve) {
 nlohmann::json load_paper_values(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in)
-    throw InputError(fmt::format("{}: cannot be opened (the paper's values)", file.string()));
+    throw io::InputError(fmt::format("{}: cannot be opened (the paper's values)", file.string()));
   json paper = json::parse(in, nullptr, false);
-  if (paper.is_discarded()) throw InputError(fmt::format("{}: not valid json", file.string()));
+  if (paper.is_discarded()) throw io::InputError(fmt::format("{}: not valid json", file.string()));
   if (!paper.contains("tests") || !paper["tests"].is_object())
-    throw InputError(fmt::format("{}: no \"tests\" object", file.string()));
+    throw io::InputError(fmt::format("{}: no \"tests\" object", file.string()));
   return paper;
 }
 

@@ -9,7 +9,7 @@
 
 namespace talus::analysis {
 
-// throws InputError when the file is missing or is not json with a "tests" object.
+// throws io::InputError when the file is missing or is not json with a "tests" object.
 nlohmann::json load_paper_values(const std::filesystem::path& file);
 
 // what one talus run gives for one wall_forces.csv column.

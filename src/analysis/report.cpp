@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "analysis/atomic_write.h"
-#include "analysis/python.h"
+#include "io/atomic_write.h"
+#include "io/python.h"
 
 namespace talus::analysis {
 namespace {
@@ -28,18 +28,18 @@ json read_run_json(const fs::path& dir) {
   const fs::path file = dir / "run.json";
   std::ifstream in(file);
   if (!in)
-    throw InputError(fmt::format("{}: cannot be opened (is {} a talus results folder?)",
-                                 file.string(), dir.string()));
+    throw io::InputError(fmt::format("{}: cannot be opened (is {} a talus results folder?)",
+                                     file.string(), dir.string()));
   json run = json::parse(in, nullptr, false);
   if (run.is_discarded() || !run.is_object())
-    throw InputError(fmt::format("{}: not a json object", file.string()));
+    throw io::InputError(fmt::format("{}: not a json object", file.string()));
   return run;
 }
 
 const json& required(const json& run, const fs::path& dir, const std::string& pointer) {
   const json::json_pointer p(pointer);
   if (!run.contains(p) || run.at(p).is_null())
-    throw InputError(fmt::format("{}: no {}", (dir / "run.json").string(), pointer));
+    throw io::InputError(fmt::format("{}: no {}", (dir / "run.json").string(), pointer));
   return run.at(p);
 }
 
@@ -49,8 +49,8 @@ T required_as(const json& run, const fs::path& dir, const std::string& pointer) 
   try {
     return value.get<T>();
   } catch (const json::exception&) {
-    throw InputError(fmt::format("{}: {} has the wrong type ({})", (dir / "run.json").string(),
-                                 pointer, value.dump()));
+    throw io::InputError(fmt::format("{}: {} has the wrong type ({})", (dir / "run.json").string(),
+                                     pointer, value.dump()));
   }
 }
 
@@ -583,7 +583,7 @@ std::string report_html(const ordered_json& s) {
 
 }  // namespace
 
-EnergyRatio energy_ratio(const CsvTable& energy) {
+EnergyRatio energy_ratio(const io::CsvTable& energy) {
   EnergyRatio out;
   out.t_s = energy.column("t");
   const auto& translational = energy.column("E_translational");
@@ -625,18 +625,18 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   // the report of the flume kind; runs before scenario.kind existed are flume runs.
   const json::json_pointer kind("/scenario/scenario/kind");
   if (run.contains(kind) && run.at(kind) != "flume")
-    throw InputError(fmt::format("{}: a {} run; talus report reads flume runs",
-                                 (dir / "run.json").string(), run.at(kind).dump()));
+    throw io::InputError(fmt::format("{}: a {} run; talus report reads flume runs",
+                                     (dir / "run.json").string(), run.at(kind).dump()));
   const auto test = required_as<std::string>(run, dir, "/test");
   required_as<long long>(run, dir, "/grains");
   required_as<double>(run, dir, "/sample_mass_kg");
-  CsvTable wall_forces = read_csv(dir / "wall_forces.csv");
+  io::CsvTable wall_forces = io::read_csv(dir / "wall_forces.csv");
   ImpactMetrics impact = impact_metrics(wall_forces, impact_options(options));
 
   std::optional<FlowState> flow;
   std::optional<PooledFlowState> pooled_flow, incoming_flow;
   if (fs::exists(dir / "flow_window.csv")) {
-    const auto records = window_records(read_csv(dir / "flow_window.csv"));
+    const auto records = window_records(io::read_csv(dir / "flow_window.csv"));
     if (!records.empty()) {
       FlowStateOptions o;
       o.d50_m = required_as<double>(run, dir, "/d50_m");
@@ -656,11 +656,11 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
         incoming_flow = pooled_flow_state(records, fullest_record(records).t_s,
                                           options.flow_pool_half_window_s, o);
       } catch (const std::invalid_argument& e) {
-        throw InputError(fmt::format("{}: {}", (dir / "flow_window.csv").string(), e.what()));
+        throw io::InputError(fmt::format("{}: {}", (dir / "flow_window.csv").string(), e.what()));
       }
     }
   }
-  EnergyRatio energy = energy_ratio(read_csv(dir / "energy.csv"));
+  EnergyRatio energy = energy_ratio(io::read_csv(dir / "energy.csv"));
 
   // barriers upstream of the end wall: run.json lists every barrier, the end wall last.
   std::vector<BarrierAnalysis> barriers;
@@ -669,11 +669,11 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
     const json& list = run.at("barriers");
     for (std::size_t i = 0; i + 1 < list.size(); ++i) {
       const std::string name = list[i].at("name").get<std::string>();
-      CsvTable forces = read_csv(dir / ("wall_forces_" + name + ".csv"));
+      io::CsvTable forces = io::read_csv(dir / ("wall_forces_" + name + ".csv"));
       ImpactMetrics impact = impact_metrics(forces, impact_options(options));
       barriers.push_back({name, list[i], std::move(forces), std::move(impact)});
     }
-    const CsvTable table = read_csv(dir / "overflow.csv");
+    const io::CsvTable table = io::read_csv(dir / "overflow.csv");
     Overflow o;
     o.t_s = table.column("t");
     for (const json& entry : list) {
@@ -726,13 +726,13 @@ void check_time_flags(const ReportOptions& given, const RunAnalysis& a) {
   if (a.impact.t_s.empty()) return;
   const double flow_s = a.impact.t_s.back();
   if (given.flow_state_time_s && *given.flow_state_time_s > flow_s)
-    throw InputError(fmt::format("--flow-time {:g} s: past the end of the flow in {} ({:g} s)",
-                                 *given.flow_state_time_s, (a.dir / "wall_forces.csv").string(),
-                                 flow_s));
+    throw io::InputError(fmt::format("--flow-time {:g} s: past the end of the flow in {} ({:g} s)",
+                                     *given.flow_state_time_s, (a.dir / "wall_forces.csv").string(),
+                                     flow_s));
   if (given.residual_window_s && *given.residual_window_s > flow_s)
-    throw InputError(fmt::format("--residual-window {:g} s: longer than the flow in {} ({:g} s)",
-                                 *given.residual_window_s, (a.dir / "wall_forces.csv").string(),
-                                 flow_s));
+    throw io::InputError(
+        fmt::format("--residual-window {:g} s: longer than the flow in {} ({:g} s)",
+                    *given.residual_window_s, (a.dir / "wall_forces.csv").string(), flow_s));
 }
 
 void write_report(const fs::path& dir, const ReportOptions& given) {
@@ -743,7 +743,7 @@ void write_report(const fs::path& dir, const ReportOptions& given) {
   if (options.compare_dir) {
     const fs::path& other = *options.compare_dir;
     if (!fs::is_directory(other))
-      throw InputError(fmt::format("--compare {}: no such folder", other.string()));
+      throw io::InputError(fmt::format("--compare {}: no such folder", other.string()));
     if (fs::equivalent(other, dir))
       throw std::invalid_argument(
           fmt::format("--compare {}: the same folder as the report's", other.string()));
@@ -755,32 +755,32 @@ void write_report(const fs::path& dir, const ReportOptions& given) {
   }
 
   const fs::path paper_file =
-      options.paper_values.value_or(share_dir() / "data" / "paper-values.json");
+      options.paper_values.value_or(io::share_dir() / "data" / "paper-values.json");
   std::vector<TalusHeadline> headlines{a.headline()};
   if (b) headlines.push_back(b->headline());
   const PaperComparison paper =
       compare_with_paper(load_paper_values(paper_file), a.test, headlines);
   const ordered_json summary = summary_json(a, b ? &*b : nullptr, paper, options);
 
-  write_atomically(dir / "smoothed.csv", smoothed_csv(a));
-  write_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  io::write_atomically(dir / "smoothed.csv", smoothed_csv(a));
+  io::write_atomically(dir / "summary.json", summary.dump(2) + "\n");
 
   const fs::path figures = dir / "figures";
   fs::create_directories(figures);
   ordered_json plot = {{"test", a.test}, {"runs", ordered_json::array({plot_run_json(a)})}};
   if (b) plot["runs"].push_back(plot_run_json(*b));
-  write_atomically(figures / "plot_data.json", plot.dump() + "\n");
+  io::write_atomically(figures / "plot_data.json", plot.dump() + "\n");
 
-  const fs::path script = share_dir() / "tools" / "plot_report.py";
+  const fs::path script = io::share_dir() / "tools" / "plot_report.py";
   if (!fs::exists(script))
-    throw PythonError(
+    throw io::PythonError(
         fmt::format("{}: the plotting script is missing; set TALUS_SHARE_DIR to the "
                     "talus source folder",
                     script.string()));
-  const std::string python = find_python();
-  run_python(python, script, {(figures / "plot_data.json").string(), figures.string()});
+  const std::string python = io::find_python();
+  io::run_python(python, script, {(figures / "plot_data.json").string(), figures.string()});
 
-  write_atomically(dir / "report.html", report_html(summary));
+  io::write_atomically(dir / "report.html", report_html(summary));
 }
 
 }  // namespace talus::analysis

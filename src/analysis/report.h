@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/csv_table.h"
 #include "analysis/flow_state.h"
 #include "analysis/impact_metrics.h"
 #include "analysis/paper_comparison.h"
+#include "io/csv_table.h"
 
 namespace talus::analysis {
 
@@ -23,8 +23,9 @@ struct ReportOptions {
   std::optional<double> residual_window_s;
   std::optional<double> flow_state_time_s;  // unset: the smoothed F_total peak
   double flow_pool_half_window_s = 0.05;    // records pooled around that time: +-50 ms, 21 of them
-  std::optional<std::filesystem::path> compare_dir;   // a second run overlaid (e.g. spheres)
-  std::optional<std::filesystem::path> paper_values;  // unset: share_dir()/data/paper-values.json
+  std::optional<std::filesystem::path> compare_dir;  // a second run overlaid (e.g. spheres)
+  std::optional<std::filesystem::path>
+      paper_values;  // unset: io::share_dir()/data/paper-values.json
 };
 
 // rotational / total kinetic energy over time (the paper's figure 2a). the mean is over the
@@ -40,15 +41,15 @@ struct EnergyRatio {
   double in_motion_j = 0;                   // unit: J, the total a row needs to count
 };
 
-// energy.csv: t, E_translational, E_rotational (J). throws InputError on a missing column.
-EnergyRatio energy_ratio(const CsvTable& energy);
+// energy.csv: t, E_translational, E_rotational (J). throws io::InputError on a missing column.
+EnergyRatio energy_ratio(const io::CsvTable& energy);
 
 // a barrier upstream of the end wall (run.json "barriers"): its record wall_forces_<name>.csv
 // measured as the end wall's, and the mass past it (overflow.csv).
 struct BarrierAnalysis {
   std::string name;
   nlohmann::json geometry;  // run.json's entry: x_m, height_m, inclination_deg, segments, ...
-  CsvTable forces;
+  io::CsvTable forces;
   ImpactMetrics impact;
 };
 
@@ -62,10 +63,10 @@ struct Overflow {
 // one results folder, read and measured.
 struct RunAnalysis {
   std::filesystem::path dir;
-  std::string label;     // the folder's name and grain shape, for legends and tables
-  nlohmann::json run;    // run.json as written
-  std::string test;      // run.json "test"
-  CsvTable wall_forces;  // the raw record
+  std::string label;         // the folder's name and grain shape, for legends and tables
+  nlohmann::json run;        // run.json as written
+  std::string test;          // run.json "test"
+  io::CsvTable wall_forces;  // the raw record
   ImpactMetrics impact;
   std::optional<FlowState> flow;               // none without a (non-empty) flow_window.csv
   std::optional<PooledFlowState> pooled_flow;  // the records around the same time
@@ -80,7 +81,7 @@ struct RunAnalysis {
   TalusHeadline headline() const;
 };
 
-// throws InputError when a file or a run.json key the analysis needs is missing or malformed.
+// throws io::InputError when a file or a run.json key the analysis needs is missing or malformed.
 RunAnalysis analyse_run(const std::filesystem::path& dir, const ReportOptions& options);
 
 // the one entry point: analyses `dir` (and options.compare_dir) and writes into `dir`
@@ -94,7 +95,7 @@ RunAnalysis analyse_run(const std::filesystem::path& dir, const ReportOptions& o
 // each file is written as NAME.part and renamed into place. reported numbers are rounded to 6
 // significant digits (relative differences to 0.1 %), in summary.json and report.html alike.
 // summary.json and smoothed.csv are written before the figures, so a missing python
-// (PythonError) still leaves them. throws InputError for bad input folders,
+// (io::PythonError) still leaves them. throws io::InputError for bad input folders,
 // std::invalid_argument for bad options.
 void write_report(const std::filesystem::path& dir, const ReportOptions& options = {});
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "analysis/python.h"
 #include "campaign/case_plan.h"
 #include "campaign/sweep.h"
+#include "io/python.h"
 #include "runner/output_files.h"
 #include "scenario/keys.h"
 
@@ -117,11 +117,10 @@ CalibrationResult calibrate(const CalibrationOptions& o, const MpiWorld* world) 
   runner::write_file(o.out / "calibration.csv", table);
   runner::write_file(o.out / "calibration.json", summary.dump(2) + "\n");
   try {
-    analysis::run_python(
-        analysis::find_python(), analysis::share_dir() / "tools" / "plot_calibration.py",
-        {(o.out / "calibration.json").string(), (o.out / "calibration.csv").string(),
-         (o.out / "calibration.png").string()});
-  } catch (const analysis::PythonError& e) {
+    io::run_python(io::find_python(), io::share_dir() / "tools" / "plot_calibration.py",
+                   {(o.out / "calibration.json").string(), (o.out / "calibration.csv").string(),
+                    (o.out / "calibration.png").string()});
+  } catch (const io::PythonError& e) {
     if (o.log) *o.log << "talus: calibration plot not drawn: " << e.what() << "\n";
   }
   if (o.log) {

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <thread>
 
-#include "analysis/python.h"
 #include "analysis/report.h"
+#include "io/python.h"
 #include "runner/checkpoint.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
@@ -102,7 +102,7 @@ CaseOutcome run_case(const fs::path& root, const Case& c, const PoolOptions& o) 
     }
     try {
       analysis::write_report(dir);
-    } catch (const analysis::PythonError&) {
+    } catch (const io::PythonError&) {
       // summary.json and smoothed.csv are written before the figures: the tables have them.
     }
     outcome.status = CaseStatus::ran;

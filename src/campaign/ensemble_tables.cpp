@@ -7,9 +7,9 @@
 #include <fstream>
 #include <limits>
 
-#include "analysis/atomic_write.h"
-#include "analysis/csv_table.h"
-#include "analysis/python.h"
+#include "io/atomic_write.h"
+#include "io/csv_table.h"
+#include "io/python.h"
 #include "scenario/keys.h"
 
 namespace talus::campaign {
@@ -22,11 +22,11 @@ constexpr double design_gravity = 9.81;  // m/s^2, the flume's g
 
 ordered_json read_summary(const fs::path& file) {
   std::ifstream in(file);
-  if (!in) throw analysis::InputError(fmt::format("{}: cannot read it", file.string()));
+  if (!in) throw io::InputError(fmt::format("{}: cannot read it", file.string()));
   try {
     return ordered_json::parse(in);
   } catch (const ordered_json::exception& e) {
-    throw analysis::InputError(fmt::format("{}: {}", file.string(), e.what()));
+    throw io::InputError(fmt::format("{}: {}", file.string(), e.what()));
   }
 }
 
@@ -46,12 +46,12 @@ std::string file_stem(const PointTable& t) {
 // the mean smoothed curves of a point with the 95 % interval of the mean at every row; empty
 // when the cases' records do not line up (then the point has no curve file).
 std::string mean_curves(const fs::path& root, const PointTable& t, std::string& why_not) {
-  std::vector<analysis::CsvTable> runs;
+  std::vector<io::CsvTable> runs;
   for (const std::string& name : t.cases)
-    runs.push_back(analysis::read_csv(root / name / "smoothed.csv"));
+    runs.push_back(io::read_csv(root / name / "smoothed.csv"));
   if (runs.empty()) return why_not = "no finished case", "";
-  const analysis::CsvTable& first = runs.front();
-  for (const analysis::CsvTable& r : runs)
+  const io::CsvTable& first = runs.front();
+  for (const io::CsvTable& r : runs)
     if (r.names() != first.names() || r.rows() != first.rows() ||
         r.column("t") != first.column("t"))
       return why_not = fmt::format("{} and {} have different rows", first.source().string(),
@@ -67,7 +67,7 @@ std::string mean_curves(const fs::path& root, const PointTable& t, std::string& 
     text += number(time[row]);
     for (const std::string& c : curves) {
       std::vector<double> x;
-      for (const analysis::CsvTable& r : runs) x.push_back(r.column(c)[row]);
+      for (const io::CsvTable& r : runs) x.push_back(r.column(c)[row]);
       const Statistics s = describe(x);
       const double half = s.n < 2 ? 0 : s.ci95_half;
       text += "," + number(s.mean) + "," + number(s.mean - half) + "," + number(s.mean + half);
@@ -226,7 +226,7 @@ void write_tables(const fs::path& root, const Plan& plan, const std::vector<Poin
     std::string why_not;
     const std::string curves = mean_curves(root, t, why_not);
     const fs::path curve_file = fs::path("curves") / (file_stem(t) + ".csv");
-    if (!curves.empty()) analysis::write_atomically(root / curve_file, curves);
+    if (!curves.empty()) io::write_atomically(root / curve_file, curves);
     ordered_json set = ordered_json::array();
     for (const Assignment& a : plan.points[p].overrides) set.push_back(a.text());
     points.push_back(
@@ -245,16 +245,15 @@ void write_tables(const fs::path& root, const Plan& plan, const std::vector<Poin
   const ordered_json all = {{"plan", plan_json},
                             {"interval", "95 % interval of the mean (student t, n - 1 dof)"},
                             {"points", points}};
-  analysis::write_atomically(root / "ensemble.csv", csv);
-  analysis::write_atomically(root / "variability.csv", variability);
-  analysis::write_atomically(root / "ensemble.json", all.dump(2) + "\n");
+  io::write_atomically(root / "ensemble.csv", csv);
+  io::write_atomically(root / "variability.csv", variability);
+  io::write_atomically(root / "ensemble.json", all.dump(2) + "\n");
   try {
     fs::create_directories(root / "figures");
-    analysis::run_python(analysis::find_python(),
-                         analysis::share_dir() / "tools" / "plot_ensemble.py",
-                         {(root / "ensemble.json").string(),
-                          (analysis::share_dir() / "data" / "paper-values.json").string()});
-  } catch (const analysis::PythonError& e) {
+    io::run_python(io::find_python(), io::share_dir() / "tools" / "plot_ensemble.py",
+                   {(root / "ensemble.json").string(),
+                    (io::share_dir() / "data" / "paper-values.json").string()});
+  } catch (const io::PythonError& e) {
     if (log) *log << "talus: ensemble figures not drawn: " << e.what() << "\n";
   }
 }

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <iostream>
 
-#include "analysis/atomic_write.h"
 #include "campaign/mpi_pool.h"
+#include "io/atomic_write.h"
 #include "runner/output_files.h"
 
 namespace talus::campaign {
@@ -76,7 +76,7 @@ void prepare_sweep_folder(const fs::path& out, const Plan& plan, bool force) {
   for (const Case& c : plan.cases) case_state(out / c.dir, c);
   std::ofstream(out / sweep_marker) << "talus sweep folder\n";
   try {
-    analysis::write_atomically(out / "sweep.json", wanted.dump(2) + "\n");
+    io::write_atomically(out / "sweep.json", wanted.dump(2) + "\n");
   } catch (const std::runtime_error& e) {
     throw runner::OutputError(e.what());
   }

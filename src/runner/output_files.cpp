@@ -5,7 +5,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "analysis/atomic_write.h"
+#include "io/atomic_write.h"
 
 namespace talus::runner {
 
@@ -98,7 +98,7 @@ void PartFile::finish() {
 
 void write_file(const fs::path& path, const std::string& text) {
   try {
-    analysis::write_atomically(path, text);
+    io::write_atomically(path, text);
   } catch (const std::runtime_error& e) {
     throw WriteError(e.what());
   }

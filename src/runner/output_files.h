@@ -46,7 +46,7 @@ class PartFile {
   bool done_ = false;
 };
 
-// the whole file at once, through a .part and a rename (analysis::write_atomically); WriteError
+// the whole file at once, through a .part and a rename (io::write_atomically); WriteError
 // when it cannot be written.
 void write_file(const std::filesystem::path& path, const std::string& text);
 

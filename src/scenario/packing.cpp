@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "analysis/csv_table.h"
+#include "io/csv_table.h"
 #include "scenario/keys.h"
 
 namespace talus::scenario {
@@ -21,7 +21,7 @@ constexpr const char* key = "sample.packing";
 std::vector<PackedGrain> read_packing(const std::string& path) {
   try {
     // the reader of talus' own records: a header, then finite numbers only.
-    const analysis::CsvTable table = analysis::read_csv(path);
+    const io::CsvTable table = io::read_csv(path);
     auto col = [&](const char* name) -> const std::vector<double>& { return table.column(name); };
     const auto &id = col("id"), &d = col("diameter_m"), &m = col("mass_kg");
     const auto &x = col("x_m"), &y = col("y_m"), &z = col("z_m");
@@ -47,7 +47,7 @@ std::vector<PackedGrain> read_packing(const std::string& path) {
     }
     if (grains.empty()) fail(path, "holds no grain");
     return grains;
-  } catch (const analysis::InputError& e) {
+  } catch (const io::InputError& e) {
     fail(path, e.what());
   }
 }

@@ -114,7 +114,7 @@ TEST(WindowRecords, GroupedByTimeAndNearestChosen) {
                          "0.005,2,0.03,2\n"
                          "0.01,7,0.04,2.5\n"
                          "0.005,3,0.05,3\n";
-  const auto records = window_records(read_csv(file));
+  const auto records = window_records(io::read_csv(file));
   ASSERT_EQ(records.size(), 2u);
   EXPECT_DOUBLE_EQ(records[0].t_s, 0.005);
   EXPECT_EQ(records[0].z_m.size(), 3u);
@@ -129,7 +129,7 @@ TEST(WindowRecords, GroupedByTimeAndNearestChosen) {
   EXPECT_THROW(nearest_record({}, 0), std::invalid_argument);
 
   std::ofstream(dir / "no_z.csv") << "t,grain,v_x\n0.005,1,1\n";
-  EXPECT_THROW(window_records(read_csv(dir / "no_z.csv")), InputError);
+  EXPECT_THROW(window_records(io::read_csv(dir / "no_z.csv")), io::InputError);
 }
 
 TEST(PooledFlowState, MeansAndStandardErrorsOfTheRecordsInTheWindow) {

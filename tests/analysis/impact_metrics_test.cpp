@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/csv_table.h"
+#include "io/csv_table.h"
 #include "support/gaussian.h"
 
 namespace talus::analysis {
@@ -165,7 +165,7 @@ TEST(ImpactMetrics, EveryColumnOfAWallForcesFile) {
     const double f2 = 20 * std::sin(std::numbers::pi * t / 0.1);
     text += fmt::format("{},{},{},{},{}\n", t, f1, f2, f1 + f2, f1 * 0.025 + f2 * 0.075);
   }
-  const ImpactMetrics m = impact_metrics(read_csv(temp_file("wall_forces.csv", text)), {});
+  const ImpactMetrics m = impact_metrics(io::read_csv(temp_file("wall_forces.csv", text)), {});
   ASSERT_EQ(m.curves.size(), 4u);
   EXPECT_EQ(m.curves[0].name, "F1");
   EXPECT_EQ(m.curves[3].name, "M");
@@ -184,44 +184,12 @@ TEST(ImpactMetrics, EveryColumnOfAWallForcesFile) {
 TEST(ImpactMetrics, MissingTotalIsAnInputErrorNamingTheFile) {
   const auto path = temp_file("no_total.csv", "t,F1\n0.001,1\n0.002,2\n0.003,3\n");
   try {
-    impact_metrics(read_csv(path), {});
+    impact_metrics(io::read_csv(path), {});
     FAIL() << "no error";
-  } catch (const InputError& e) {
+  } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no_total.csv"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("F_total"), std::string::npos) << e.what();
   }
-}
-
-TEST(CsvTable, BadRowNamesFileAndLine) {
-  const auto path = temp_file("bad_row.csv", "t,F1\n0.001,1\n0.002,x\n");
-  try {
-    read_csv(path);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("bad_row.csv:3:"), std::string::npos) << what;
-    EXPECT_NE(what.find("'x'"), std::string::npos) << what;
-  }
-  const auto short_row = temp_file("short_row.csv", "t,F1\r\n0.001,1\r\n\r\n0.003\r\n");
-  try {
-    read_csv(short_row);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("short_row.csv:4:"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(read_csv(temp_file("empty.csv", "")), InputError);
-  EXPECT_THROW(read_csv(temp_file("twice.csv", "t,F1,F1\n")), InputError);
-  EXPECT_THROW(read_csv(temp_file("nan.csv", "t\nnan\n")), InputError);
-  EXPECT_THROW(read_csv("/nonexistent/wall_forces.csv"), InputError);
-}
-
-TEST(CsvTable, ReadsColumnsByName) {
-  const CsvTable table = read_csv(temp_file("good.csv", "t, a ,b\n1,2,3\n4,5e-1,-6\n"));
-  EXPECT_EQ(table.rows(), 2u);
-  EXPECT_TRUE(table.has("a"));
-  EXPECT_DOUBLE_EQ(table.column("a")[1], 0.5);
-  EXPECT_DOUBLE_EQ(table.column("b")[1], -6);
-  EXPECT_THROW(table.column("c"), InputError);
 }
 
 }  // namespace

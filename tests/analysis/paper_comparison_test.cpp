@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/csv_table.h"
+#include "io/csv_table.h"
 
 namespace talus::analysis {
 namespace {
@@ -177,10 +177,10 @@ TEST(PaperComparison, TwoRunsAndCurvesOnlyThePaperHas) {
 }
 
 TEST(PaperComparison, MissingFileIsAnInputError) {
-  EXPECT_THROW(load_paper_values("/nonexistent/paper-values.json"), InputError);
+  EXPECT_THROW(load_paper_values("/nonexistent/paper-values.json"), io::InputError);
   const auto bad = std::filesystem::temp_directory_path() / "talus_paper_values_bad.json";
   std::ofstream(bad) << "{\"source\": 1}";
-  EXPECT_THROW(load_paper_values(bad), InputError);
+  EXPECT_THROW(load_paper_values(bad), io::InputError);
 }
 
 }  // namespace

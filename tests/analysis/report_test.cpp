@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/python.h"
+#include "io/python.h"
 #include "support/gaussian.h"
 
 namespace talus::analysis {
@@ -137,7 +137,7 @@ PngCounts png_counts(const fs::path& png) {
         "spread = rgb.max(axis=2) - rgb.min(axis=2)\n"
         "print(img.shape[1], img.shape[0], int((spread > 0.15).sum()), int((rgb.max(axis=2) < "
         "0.3).sum()))\n");
-  std::istringstream out(run_python(find_python(), script, {png.string()}));
+  std::istringstream out(io::run_python(io::find_python(), script, {png.string()}));
   PngCounts c;
   out >> c.width >> c.height >> c.coloured >> c.dark;
   return c;
@@ -245,7 +245,7 @@ TEST_F(Report, WritesEveryFileWithNumbersMatchingTheSummary) {
   for (const auto& [name, value] : summary.at("curves").items()) order.push_back(name);
   EXPECT_EQ(order, (std::vector<std::string>{"F1", "F2", "F3", "F4", "F5", "F6", "F_total", "M"}));
   // impulse of the raw total, rectangle rule.
-  const CsvTable raw = read_csv(dir / "wall_forces.csv");
+  const io::CsvTable raw = io::read_csv(dir / "wall_forces.csv");
   const double impulse = interval_impulse(raw.column("t"), raw.column("F_total"));
   EXPECT_NEAR(summary.at("impulse_N_s_per_m").get<double>(), impulse, 1e-5 * impulse);
   // the flow state at the total's peak: 40 grains at 1.6 mm (g + 1/2), 90 % at the 36th.
@@ -269,7 +269,7 @@ TEST_F(Report, WritesEveryFileWithNumbersMatchingTheSummary) {
               0.005);
 
   // smoothed.csv: wall_forces.csv's header and rows.
-  const CsvTable smoothed = read_csv(dir / "smoothed.csv");
+  const io::CsvTable smoothed = io::read_csv(dir / "smoothed.csv");
   EXPECT_EQ(smoothed.names(), raw.names());
   EXPECT_EQ(smoothed.rows(), raw.rows());
   EXPECT_NEAR(*std::max_element(smoothed.column("F1").begin(), smoothed.column("F1").end()),
@@ -326,7 +326,7 @@ TEST_F(Report, TimeFlagsPastTheFlowAreRefusedNamingTheFlagAndTheFlow) {
   try {
     write_report(dir, late);
     ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
+  } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--flow-time 1.7 s: past the end of the flow"),
               std::string::npos)
         << e.what();
@@ -334,7 +334,7 @@ TEST_F(Report, TimeFlagsPastTheFlowAreRefusedNamingTheFlagAndTheFlow) {
   ReportOptions long_window;
   long_window.degrees_of_freedom = 40;
   long_window.residual_window_s = end + 1;
-  EXPECT_THROW(write_report(dir, long_window), InputError);
+  EXPECT_THROW(write_report(dir, long_window), io::InputError);
   long_window.residual_window_s = end / 2;  // within the flow: fine
   EXPECT_NO_THROW(write_report(dir, long_window));
 }
@@ -463,7 +463,7 @@ TEST_F(Report, MissingPythonIsAClearErrorAfterTheSummary) {
   try {
     write_report(dir);
     FAIL() << "no error";
-  } catch (const PythonError& e) {
+  } catch (const io::PythonError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("/nonexistent/bin/python3"), std::string::npos) << what;
     EXPECT_NE(what.find("set TALUS_PYTHON"), std::string::npos) << what;
@@ -473,55 +473,13 @@ TEST_F(Report, MissingPythonIsAClearErrorAfterTheSummary) {
   EXPECT_FALSE(fs::exists(dir / "report.html"));
 }
 
-TEST(PythonSearch, ListsEveryInterpreterTried) {
-  const fs::path bin = temp_root() / "fake_bin";
-  fs::create_directories(bin);
-  write(bin / "python3", "#!/bin/sh\nexit 1\n");  // a python3 without matplotlib
-  fs::permissions(bin / "python3", fs::perms::owner_all);
-  PythonSearch search;
-  search.path_variable = "/nonexistent/bin:" + bin.string();
-  search.fallback = "/nonexistent/usr/bin/python3";
-  try {
-    find_python(search);
-    FAIL() << "no error";
-  } catch (const PythonError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find((bin / "python3").string() + " (cannot import matplotlib)"),
-              std::string::npos)
-        << what;
-    EXPECT_NE(what.find("/nonexistent/usr/bin/python3 (not found)"), std::string::npos) << what;
-    EXPECT_NE(what.find("TALUS_PYTHON"), std::string::npos) << what;
-  }
-  // with a working fallback, the broken one on PATH is passed over.
-  search.fallback = "/usr/bin/python3";
-  EXPECT_EQ(find_python(search), "/usr/bin/python3");
-  // an explicit TALUS_PYTHON is used alone: broken, it is an error, not a fallback.
-  search.talus_python = (bin / "python3").string();
-  EXPECT_THROW(find_python(search), PythonError);
-  search.talus_python = "/usr/bin/python3";
-  EXPECT_EQ(find_python(search), "/usr/bin/python3");
-}
-
-TEST(PythonSearch, QuotingAndTheShareFolder) {
-  EXPECT_EQ(shell_quoted("a b'c"), "'a b'\\''c'");
-  const char* saved = std::getenv("TALUS_SHARE_DIR");
-  const std::optional<std::string> before =
-      saved ? std::optional<std::string>(saved) : std::nullopt;
-  setenv("TALUS_SHARE_DIR", "/opt/talus/share", 1);
-  EXPECT_EQ(share_dir(), fs::path("/opt/talus/share"));
-  unsetenv("TALUS_SHARE_DIR");
-  EXPECT_EQ(share_dir(), fs::path(TALUS_SOURCE_DIR));  // the source tree, where the script is
-  EXPECT_TRUE(fs::exists(share_dir() / "tools" / "plot_report.py"));
-  if (before) setenv("TALUS_SHARE_DIR", before->c_str(), 1);
-}
-
 TEST(ReportInput, MissingAndMalformedFilesNameThemselves) {
   const fs::path dir = make_run(temp_root() / "bad_input" / "run", {});
   fs::remove(dir / "run.json");
   try {
     write_report(dir);
     FAIL() << "no error";
-  } catch (const InputError& e) {
+  } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("run.json"), std::string::npos) << e.what();
   }
   make_run(dir, {});
@@ -529,7 +487,7 @@ TEST(ReportInput, MissingAndMalformedFilesNameThemselves) {
   try {
     write_report(dir);
     FAIL() << "no error";
-  } catch (const InputError& e) {
+  } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("wall_forces.csv:3:"), std::string::npos) << e.what();
   }
   make_run(dir, {});
@@ -537,7 +495,7 @@ TEST(ReportInput, MissingAndMalformedFilesNameThemselves) {
   try {
     write_report(dir);
     FAIL() << "no error";
-  } catch (const InputError& e) {
+  } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/sample_mass_kg"), std::string::npos) << e.what();
   }
   ReportOptions same;
@@ -545,13 +503,13 @@ TEST(ReportInput, MissingAndMalformedFilesNameThemselves) {
   same.compare_dir = dir;
   EXPECT_THROW(write_report(dir, same), std::invalid_argument);
   same.compare_dir = dir / "nonexistent";
-  EXPECT_THROW(write_report(dir, same), InputError);
+  EXPECT_THROW(write_report(dir, same), io::InputError);
 }
 
 TEST(EnergyRatio, MeanOverTheRowsInMotion) {
   const fs::path file = temp_root() / "energy.csv";
   write(file, "t,E_translational,E_rotational\n0.001,0,0\n0.002,3,1\n0.003,1,1\n");
-  const EnergyRatio r = energy_ratio(read_csv(file));
+  const EnergyRatio r = energy_ratio(io::read_csv(file));
   EXPECT_EQ(r.rows_used, 2u);
   EXPECT_TRUE(std::isnan(r.rotational_fraction[0]));
   EXPECT_DOUBLE_EQ(r.rotational_fraction[1], 0.25);
@@ -565,7 +523,7 @@ TEST(EnergyRatio, TheDepositAtRestDoesNotCountInTheMean) {
   write(file,
         "t,E_translational,E_rotational\n0.001,3,1\n0.002,1.5,0.5\n0.003,1e-3,2e-2\n"
         "0.004,3e-8,1e-7\n");
-  const EnergyRatio r = energy_ratio(read_csv(file));
+  const EnergyRatio r = energy_ratio(io::read_csv(file));
   EXPECT_DOUBLE_EQ(r.in_motion_j, 0.04);
   EXPECT_EQ(r.rows_used, 2u);
   EXPECT_DOUBLE_EQ(r.mean, 0.25);

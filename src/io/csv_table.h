@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace talus::analysis {
+namespace talus::io {
 
 // a results file that is missing, malformed or lacks what the analysis needs; the message names
 // the file (and the line, for a bad row).
@@ -39,4 +39,4 @@ class CsvTable {
 // name, a row with the wrong field count, or a field that is not a finite number.
 CsvTable read_csv(const std::filesystem::path& file);
 
-}  // namespace talus::analysis
+}  // namespace talus::io

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace talus::analysis {
+namespace talus::io {
 
 // no usable interpreter, or a script that failed; the message says what was tried.
 struct PythonError : std::runtime_error {
@@ -40,4 +40,4 @@ std::filesystem::path share_dir();
 // single-quoted for /bin/sh.
 std::string shell_quoted(const std::string& text);
 
-}  // namespace talus::analysis
+}  // namespace talus::io

@@ -1,4 +1,4 @@
-#include "analysis/csv_table.h"
+#include "io/csv_table.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <system_error>
 
-namespace talus::analysis {
+namespace talus::io {
 namespace {
 
 std::string_view trimmed(std::string_view text) {
@@ -98,4 +98,4 @@ CsvTable read_csv(const std::filesystem::path& file) {
   return CsvTable(file, std::move(names), std::move(columns));
 }
 
-}  // namespace talus::analysis
+}  // namespace talus::io

@@ -1,4 +1,4 @@
-#include "analysis/atomic_write.h"
+#include "io/atomic_write.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 
 #include "support/file_bytes.h"
 
-namespace talus::analysis {
+namespace talus::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -46,4 +46,4 @@ TEST(AtomicWrite, AMissingFolderNamesThePartFile) {
 }
 
 }  // namespace
-}  // namespace talus::analysis
+}  // namespace talus::io

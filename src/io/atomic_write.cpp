@@ -1,4 +1,4 @@
-#include "analysis/atomic_write.h"
+#include "io/atomic_write.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace talus::analysis {
+namespace talus::io {
 
 namespace fs = std::filesystem;
 
@@ -34,4 +34,4 @@ void write_atomically(const fs::path& path, const std::string& text) {
   }
 }
 
-}  // namespace talus::analysis
+}  // namespace talus::io

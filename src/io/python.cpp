@@ -1,4 +1,4 @@
-#include "analysis/python.h"
+#include "io/python.h"
 
 #include <fmt/format.h>
 #include <sys/wait.h>
@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-namespace talus::analysis {
+namespace talus::io {
 namespace {
 
 std::optional<std::string> environment(const char* name) {
@@ -134,4 +134,4 @@ std::filesystem::path share_dir() {
 #endif
 }
 
-}  // namespace talus::analysis
+}  // namespace talus::io

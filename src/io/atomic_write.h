@@ -1,12 +1,10 @@
 #pragma once
 // the whole file at once, through NAME.part and a rename: a reader never sees half a file
-// under its final name. it lives in analysis because both layers that write files use it and
-// the runner already links analysis, while analysis may not depend on the runner; a library
-// of its own would cost a target for one function.
+// under its final name. the runner, the analysis and the campaign all write files this way.
 #include <filesystem>
 #include <string>
 
-namespace talus::analysis {
+namespace talus::io {
 
 // throws std::runtime_error naming the .part file and the system's reason ("No space left on
 // device") when it cannot be written or renamed; the .part is removed, so a full disk is not
@@ -14,4 +12,4 @@ namespace talus::analysis {
 // WriteError.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
 
-}  // namespace talus::analysis
+}  // namespace talus::io
