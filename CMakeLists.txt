@@ -76,15 +76,14 @@ target_link_libraries(talus_io PUBLIC fmt::fmt)
 # where tools/ and data/ live for share_dir() (TALUS_SHARE_DIR overrides).
 target_compile_definitions(talus_io PUBLIC TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# scenario: toml file -> validated spec -> sample and flume geometry.
+# scenario: toml file -> validated spec through the kind's table of keys and rules; the shared
+# keys and rules, and the stl reader.
 add_library(talus_scenario
   src/scenario/keys.cpp
+  src/scenario/shared_keys.cpp
   src/scenario/key_rules.cpp
+  src/scenario/kind_table.cpp
   src/scenario/scenario_file.cpp
-  src/scenario/test_name.cpp
-  src/scenario/sample.cpp
-  src/scenario/packing.cpp
-  src/scenario/flume.cpp
   src/scenario/stl.cpp)
 target_link_libraries(talus_scenario PUBLIC talus_engine talus_io PkgConfig::TOMLPP fmt::fmt nlohmann_json::nlohmann_json)
 
@@ -98,11 +97,9 @@ add_library(talus_analysis
 target_include_directories(talus_analysis PUBLIC src)
 target_link_libraries(talus_analysis PUBLIC talus_io fmt::fmt nlohmann_json::nlohmann_json)
 
-# runner: the run driver, the scenario kinds it runs, and the files they write.
+# runner: the run driver, the interface of the scenario kinds it runs, and the files they write.
 add_library(talus_runner
   src/runner/checkpoint.cpp
-  src/runner/flume_kind.cpp
-  src/runner/kinds.cpp
   src/runner/run_driver.cpp
   src/runner/output_files.cpp
   src/runner/progress.cpp
@@ -110,6 +107,23 @@ add_library(talus_runner
   src/runner/vtk_output.cpp)
 target_compile_definitions(talus_runner PUBLIC TALUS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(talus_runner PUBLIC talus_scenario nlohmann_json::nlohmann_json fmt::fmt)
+
+# flume: the scenario kind of the paper, whole: its sections, keys and rules, sample, packing,
+# geometry, the kind and what it records.
+add_library(talus_flume
+  src/flume/spec.cpp
+  src/flume/keys.cpp
+  src/flume/key_rules.cpp
+  src/flume/sample.cpp
+  src/flume/packing.cpp
+  src/flume/test_name.cpp
+  src/flume/geometry.cpp
+  src/flume/flume_kind.cpp)
+target_link_libraries(talus_flume PUBLIC talus_runner)
+
+# kinds: the kinds talus knows, by scenario.kind, and the runs that start from a spec.
+add_library(talus_kinds src/kinds/kinds.cpp)
+target_link_libraries(talus_kinds PUBLIC talus_flume)
 
 # campaign: ensembles and sweeps of runs, on this machine or over mpi ranks, and their
 # statistics.
@@ -121,10 +135,10 @@ add_library(talus_campaign
   src/campaign/ensemble_tables.cpp
   src/campaign/sweep.cpp
   src/campaign/calibration.cpp)
-target_link_libraries(talus_campaign PUBLIC talus_runner talus_analysis Boost::headers MPI::MPI_CXX)
+target_link_libraries(talus_campaign PUBLIC talus_kinds talus_analysis Boost::headers MPI::MPI_CXX)
 
 add_executable(talus app/main.cpp)
-target_link_libraries(talus PRIVATE talus_campaign talus_runner talus_analysis CLI11::CLI11)
+target_link_libraries(talus PRIVATE talus_campaign talus_kinds talus_analysis CLI11::CLI11)
 
 add_subdirectory(bench)
 add_subdirectory(verification)

@@ -15,6 +15,7 @@
 #include "flag_checks.h"
 #include "io/csv_table.h"
 #include "io/python.h"
+#include "kinds/kinds.h"
 #include "runner/checkpoint.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
@@ -104,7 +105,7 @@ int run_command(const std::string& scenario_file, const std::vector<std::string>
     return bad_input;
   }
   return guarded(scenario_file, [&] {
-    talus::runner::run_scenario(spec, options);
+    talus::kinds::run_scenario(spec, options);
     report_after_run(options.out);
   });
 }
@@ -163,6 +164,7 @@ int sweep_command(const std::string& source, MakePlan make_plan,
 }  // namespace
 
 int main(int argc, char** argv) {
+  talus::kinds::add_known_kinds();
   CLI::App app{"talus: discrete element simulation of granular flows against structures"};
   app.require_subcommand(1);
   const CLI::Validator threads_check = talus::app::whole_number(1, 1024, "threads");
@@ -304,7 +306,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("resume")) {
       options.out = resume_dir;
       return guarded(resume_dir, [&] {
-        talus::runner::resume_run(options);
+        talus::kinds::resume_run(options);
         report_after_run(options.out);
       });
     }

@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(stages_bench stages_bench.cpp)
-target_link_libraries(stages_bench PRIVATE talus_scenario benchmark::benchmark)
+target_link_libraries(stages_bench PRIVATE talus_flume benchmark::benchmark)
 
 # the whole-workload comparison with yade and lammps: tools/bench-workloads.sh.
 add_executable(box_workload box_workload.cpp)

@@ -6,8 +6,8 @@
 #include "engine/integrate.h"
 #include "engine/neighbours.h"
 #include "engine/world.h"
-#include "scenario/flume.h"
-#include "scenario/sample.h"
+#include "flume/geometry.h"
+#include "flume/sample.h"
 
 namespace {
 
@@ -17,17 +17,17 @@ using namespace talus;
 World& settled_heap() {
   static World* world = [] {
     scenario::ScenarioSpec spec;
-    spec.sample.length = 0.20;
-    spec.sample.height = 0.10;
-    auto* w = new World(scenario::flume_model(spec));
-    const auto sample = scenario::build_sample(spec, w->model().shapes[0].bounding_radius);
+    flume::sections(spec).sample.length = 0.20;
+    flume::sections(spec).sample.height = 0.10;
+    auto* w = new World(flume::flume_model(spec));
+    const auto sample = flume::build_sample(spec, w->model().shapes[0].bounding_radius);
     for (const auto& g : sample.grains) {
       BodyPose pose;
       pose.position = g.position;
       pose.orientation = g.orientation;
       w->add_body(0, g.diameter, pose);
     }
-    w->set_walls(scenario::settling_walls(spec, sample.cloud_top + 0.05));
+    w->set_walls(flume::settling_walls(spec, sample.cloud_top + 0.05));
     w->set_time_step(4e-6);
     w->set_numerical_damping(0.3);
     for (int i = 0; i < 100000; ++i) w->step();

@@ -16,10 +16,15 @@ set(sanitizers -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover
 add_library(talus_readers STATIC
   inputs.cpp
   ${src}/scenario/keys.cpp
+  ${src}/scenario/shared_keys.cpp
   ${src}/scenario/key_rules.cpp
+  ${src}/scenario/kind_table.cpp
   ${src}/scenario/scenario_file.cpp
-  ${src}/scenario/sample.cpp
-  ${src}/scenario/test_name.cpp
+  ${src}/flume/spec.cpp
+  ${src}/flume/keys.cpp
+  ${src}/flume/key_rules.cpp
+  ${src}/flume/sample.cpp
+  ${src}/flume/test_name.cpp
   ${src}/runner/checkpoint.cpp
   ${src}/runner/output_files.cpp
   ${src}/io/atomic_write.cpp)

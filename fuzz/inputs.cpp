@@ -6,12 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "flume/keys.h"
+#include "flume/sample.h"
+#include "flume/test_name.h"
 #include "runner/checkpoint.h"
 #include "scenario/key_rules.h"
 #include "scenario/keys.h"
-#include "scenario/sample.h"
+#include "scenario/kind_table.h"
 #include "scenario/scenario_file.h"
-#include "scenario/test_name.h"
 
 namespace talus::fuzz {
 namespace {
@@ -21,9 +23,16 @@ namespace {
   std::abort();
 }
 
+// the flume's table, the one kind the readers hold (talus adds it in src/kinds/kinds.cpp).
+void add_flume_table() {
+  static const bool added = (scenario::add_kind_table(flume::kind_table()), true);
+  (void)added;
+}
+
 }  // namespace
 
 void scenario_input(std::string_view bytes) {
+  add_flume_table();
   const std::string text(bytes);
   std::vector<std::string> overrides;
   for (size_t at = 0; at < text.size();) {
@@ -39,8 +48,8 @@ void scenario_input(std::string_view bytes) {
   }
   // what a run does with an accepted scenario before any work: its name, its grain count, its
   // resolved form (run.json, a checkpoint), read back as a resumed run does.
-  (void)scenario::test_name(spec);
-  if (scenario::eq6_grain_count(spec) < 0) broken("a negative grain count");
+  (void)flume::test_name(spec);
+  if (flume::eq6_grain_count(spec) < 0) broken("a negative grain count");
   const nlohmann::json resolved = scenario::resolved_json(spec);
   scenario::ScenarioSpec back;
   try {
@@ -55,6 +64,7 @@ void scenario_input(std::string_view bytes) {
 
 void checkpoint_input(std::string_view bytes) {
   if (bytes.empty()) return;
+  add_flume_table();
   const std::string rest(bytes.substr(1));
   const std::string file = (bytes[0] & 1) ? runner::frame_checkpoint_payload(rest) : rest;
   runner::Checkpoint c;

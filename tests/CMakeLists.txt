@@ -37,22 +37,29 @@ talus_test(engine_tests
   engine/divergence_test.cpp)
 
 set(TALUS_TEST_LIBS talus_scenario)
-talus_test(scenario_tests
-  scenario/scenario_file_test.cpp
-  scenario/key_rules_test.cpp
-  scenario/sample_test.cpp
-  scenario/stl_test.cpp
-  scenario/flume_test.cpp)
-target_compile_definitions(scenario_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+talus_test(scenario_tests scenario/stl_test.cpp)
 
 # the wall types read their mesh from an stl file: the scenario layer's reader.
 talus_test(wall_types_tests engine/wall_types_test.cpp)
 
 set(TALUS_TEST_LIBS talus_runner)
-talus_suite(runner_tests runner/flume_kind_test.cpp)
 talus_test(thread_governor_tests runner/thread_governor_test.cpp)
-talus_test(run_driver_tests runner/run_driver_test.cpp)
-talus_suite(determinism_tests runner/determinism_test.cpp)
+talus_test(run_driver_tests runner/run_driver_test.cpp runner/output_files_test.cpp)
+
+# the flume's tests, and the runs of flume scenarios: the kinds added first, as talus's main does.
+set(TALUS_TEST_LIBS talus_kinds)
+set(TALUS_KNOWN_KINDS ${CMAKE_CURRENT_SOURCE_DIR}/support/known_kinds.cpp)
+talus_test(flume_tests
+  flume/scenario_file_test.cpp
+  flume/key_rules_test.cpp
+  flume/sample_test.cpp
+  flume/geometry_test.cpp
+  ${TALUS_KNOWN_KINDS})
+target_compile_definitions(flume_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+talus_suite(flume_kind_tests flume/flume_kind_test.cpp ${TALUS_KNOWN_KINDS})
+talus_suite(determinism_tests runner/determinism_test.cpp ${TALUS_KNOWN_KINDS})
+# a second kind, for tests only, beside the flume.
+talus_test(kinds_tests kinds/second_kind_test.cpp)
 
 set(TALUS_TEST_LIBS talus_io)
 talus_test(io_tests io/atomic_write_test.cpp io/csv_table_test.cpp io/python_test.cpp)
@@ -88,12 +95,12 @@ add_dependencies(vtk_output_tests talus)
 
 set(TALUS_TEST_LIBS talus_campaign)
 talus_test(campaign_tests campaign/statistics_test.cpp campaign/case_plan_test.cpp
-  campaign/ensemble_tables_test.cpp campaign/case_pool_test.cpp)
-talus_suite(calibration_tests campaign/calibration_test.cpp)
+  campaign/ensemble_tables_test.cpp campaign/case_pool_test.cpp ${TALUS_KNOWN_KINDS})
+talus_suite(calibration_tests campaign/calibration_test.cpp ${TALUS_KNOWN_KINDS})
 
 # the fuzz targets' inputs, replayed by the ordinary build (tools/fuzz.sh runs the fuzzers).
 talus_suite(fuzz_regression_tests fuzz/regressions_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/inputs.cpp)
-target_link_libraries(fuzz_regression_tests PRIVATE talus_runner talus_scenario)
+target_link_libraries(fuzz_regression_tests PRIVATE talus_flume)
 target_compile_definitions(fuzz_regression_tests PRIVATE TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # the verification cases' analytic answers (docs/verification.md sets yade's beside them).

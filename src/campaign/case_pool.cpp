@@ -8,6 +8,7 @@
 
 #include "analysis/report.h"
 #include "io/python.h"
+#include "kinds/kinds.h"
 #include "runner/checkpoint.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
@@ -95,10 +96,10 @@ CaseOutcome run_case(const fs::path& root, const Case& c, const PoolOptions& o) 
     run.threads = o.threads;
     run.checkpoint_every = o.checkpoint_every;
     run.force = true;  // a case started and killed before its first checkpoint starts again
-    if (state == CaseState::resumable) runner::resume_run(run);
+    if (state == CaseState::resumable) kinds::resume_run(run);
     if (state == CaseState::absent || state == CaseState::started) {
       fs::create_directories(dir.parent_path());
-      runner::run_scenario(c.spec, run);
+      kinds::run_scenario(c.spec, run);
     }
     try {
       analysis::write_report(dir);

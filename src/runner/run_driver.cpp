@@ -376,10 +376,6 @@ int stop_signal() {
   return pending_signal;
 }
 
-RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
-  return run_kind(make_kind(spec), spec, options);
-}
-
 RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const ScenarioSpec& spec,
                    const RunOptions& options) {
   RunDriver run(spec, options, std::move(kind));
@@ -387,7 +383,7 @@ RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const ScenarioSpec& spec,
   return run.run();
 }
 
-RunResult resume_run(const RunOptions& options) {
+RunResult resume_run(const RunOptions& options, const KindMaker& make_kind) {
   Checkpoint checkpoint = read_checkpoint(options.out / "checkpoint.bin");
   const ScenarioSpec spec =
       scenario::spec_from_json(nlohmann::json::parse(checkpoint.scenario_json));

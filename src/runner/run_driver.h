@@ -5,6 +5,7 @@
 // as .part files until the run is whole, takes paraview frames, and writes run.json (reproducible)
 // and timing.json (this machine's clock).
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <ostream>
 #include <stdexcept>
@@ -39,17 +40,16 @@ struct Interrupted : std::runtime_error {
   bool checkpointed;
 };
 
-// a new run of the scenario's kind into options.out.
-RunResult run_scenario(const scenario::ScenarioSpec& spec, const RunOptions& options);
-
-// a new run of a given kind (one not in make_kind: tests, or a program of its own); the spec
-// gives the shared keys (run.*).
+// a new run of a given kind into options.out (kinds::run_scenario makes the kind a scenario
+// names; a test may hand one of its own); the spec gives the shared keys (run.*).
 class ScenarioKind;
 RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const scenario::ScenarioSpec& spec,
                    const RunOptions& options);
 
-// continues the run in options.out from its checkpoint.bin (options.force is ignored).
-RunResult resume_run(const RunOptions& options);
+// continues the run in options.out from its checkpoint.bin (options.force is ignored), as the
+// kind `make_kind` makes of the checkpoint's scenario.
+using KindMaker = std::function<std::unique_ptr<ScenarioKind>(const scenario::ScenarioSpec&)>;
+RunResult resume_run(const RunOptions& options, const KindMaker& make_kind);
 
 // SIGINT and SIGTERM make a running run checkpoint and stop after the step under way.
 // the request stays until cleared: every run of the process (a sweep's cases) stops on it.

@@ -3,7 +3,7 @@
 // phases (each a run of whole sampling intervals), the files it records each interval, and
 // what it adds to run.json. the driver owns everything every run has: the interval loop, the
 // divergence guard, checkpoint and resume, signals, .part files, paraview frames, timing.json.
-// a new kind is a class of this shape and one line in make_kind (kinds.cpp).
+// a new kind is a class of this shape and one line in make_kind (src/kinds/kinds.cpp).
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -63,8 +63,5 @@ class ScenarioKind {
   // adds the kind's blocks to run.json and fills its part of the result.
   virtual void finish(const World& world, nlohmann::json& run, RunResult& result) = 0;
 };
-
-// the kind a scenario names in scenario.kind.
-std::unique_ptr<ScenarioKind> make_kind(const scenario::ScenarioSpec& spec);
 
 }  // namespace talus::runner

@@ -1,10 +1,12 @@
 #pragma once
-// the rules between keys: each key's own range is in keys.cpp; here is every pair (or group)
-// of keys that can contradict each other, in one table. a scenario is checked against all of
-// them before any work, and a contradiction is refused naming the keys and their values.
+// the rules between keys: each key's own range is in its table; a rule ties a pair (or group)
+// of keys that can contradict each other. a scenario is checked against every rule of its
+// kind's table (kind_table.h) before any work, and a contradiction is refused naming the keys
+// and their values. here: the shared rules, in blocks a kind's table lists beside its own.
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scenario/spec.h"
@@ -23,12 +25,18 @@ struct KeyRule {
   std::function<std::optional<Contradiction>(const ScenarioSpec&)> check;
 };
 
-const std::vector<KeyRule>& key_rules();
+// the grading; the run's whole sampling intervals; the report's window and smoothing.
+std::vector<KeyRule> grain_rules();
+std::vector<KeyRule> run_rules();
+std::vector<KeyRule> report_rules();
 
-// the first rule the spec breaks, as a ScenarioError ("where: key: what").
+// the rules of a kind's table.
+const std::vector<KeyRule>& key_rules(std::string_view kind = default_kind);
+
+// the first rule of its kind the spec breaks, as a ScenarioError ("where: key: what").
 void validate(const ScenarioSpec& spec, const std::string& where);
 
-// the rules as comment lines for `talus keys`.
-std::string key_rules_text();
+// the rules of a kind as comment lines for `talus keys`.
+std::string key_rules_text(std::string_view kind = default_kind);
 
 }  // namespace talus::scenario

@@ -1,6 +1,7 @@
 #pragma once
-// the table of scenario keys: dotted name, type, unit, accepted range, and where in the spec
-// it lands. the file parser and --set both go through it, so both give the same errors.
+// a scenario key: dotted name, type, unit, accepted range, and where in the spec it lands; each
+// kind's table lists its keys (kind_table.h). the file parser and --set both go through it, so
+// both give the same errors.
 #include <toml++/toml.h>
 
 #include <functional>
@@ -36,9 +37,10 @@ struct Key {
   std::function<void*(ScenarioSpec&)> field;
 };
 
-const std::vector<Key>& scenario_keys();
-const Key* find_key(std::string_view name);
-std::string nearest_key(std::string_view name);
+// the keys of a kind's table (kind_table.h).
+const std::vector<Key>& scenario_keys(std::string_view kind = default_kind);
+const Key* find_key(std::string_view name, std::string_view kind = default_kind);
+std::string nearest_key(std::string_view name, std::string_view kind = default_kind);
 
 // sets one key from a toml value; `where` names the source ("file.toml:12:5", "--set").
 void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where);
@@ -47,13 +49,15 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const 
 // spelling of that rule, for the scenario's keys and for names in summary.json alike.
 nlohmann::json::json_pointer json_pointer_of(std::string_view dotted_name);
 
-// the whole resolved scenario as nested json, every key with its value (unset optionals: null).
+// the whole resolved scenario as nested json, every key of its kind with its value (unset
+// optionals: null).
 nlohmann::json resolved_json(const ScenarioSpec& spec);
 
-// the inverse of resolved_json (a checkpoint's scenario); throws ScenarioError as set_key does.
+// the inverse of resolved_json (a checkpoint's scenario), through the table of the kind it
+// names; throws ScenarioError as set_key does.
 ScenarioSpec spec_from_json(const nlohmann::json& resolved);
 
-// every key with its default, unit and range, as a commented toml file.
-std::string defaults_toml();
+// every key of a kind with its default, unit and range, as a commented toml file.
+std::string defaults_toml(std::string_view kind = default_kind);
 
 }  // namespace talus::scenario

@@ -14,43 +14,19 @@ std::string position(const std::string& name, const toml::source_region& where) 
   return fmt::format("{}:{}:{}", name, where.begin.line, where.begin.column);
 }
 
-void unknown(const std::string& where, const std::string& key) {
+void unknown(const std::string& where, const std::string& key, std::string_view kind) {
   throw ScenarioError(
       fmt::format("{}: unknown key '{}' (did you mean '{}'? `talus keys` lists them all)", where,
-                  key, nearest_key(key)),
+                  key, nearest_key(key, kind)),
       key);
 }
 
-void apply_table(ScenarioSpec& spec, const toml::table& table, const std::string& prefix,
-                 const std::string& name) {
-  for (const auto& [leaf, node] : table) {
-    const std::string key =
-        prefix.empty() ? std::string(leaf.str()) : prefix + "." + std::string(leaf.str());
-    const Key* known = find_key(key);
-    if (const toml::table* sub = node.as_table(); sub && !known) {
-      // a table is a section only if some key lives under it.
-      bool section = false;
-      for (const Key& k : scenario_keys()) section = section || k.name.rfind(key + ".", 0) == 0;
-      if (!section) unknown(position(name, node.source()), key);
-      apply_table(spec, *sub, key, name);
-      continue;
-    }
-    if (!known) unknown(position(name, node.source()), key);
-    set_key(spec, *known, node, position(name, node.source()));
-  }
-}
-
-}  // namespace
-
-void apply_override(ScenarioSpec& spec, const std::string& assignment) {
+// "key=value" split, the value parsed as toml (a bare word as a string).
+std::pair<std::string, toml::table> split_override(const std::string& assignment) {
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ScenarioError(fmt::format("--set {}: expected key=value", assignment), assignment);
-  const std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
-  const Key* known = find_key(key);
-  const std::string where = "--set " + assignment;
-  if (!known) unknown(where, key);
   toml::table parsed;
   try {
     parsed = toml::parse("value = " + value);
@@ -58,6 +34,47 @@ void apply_override(ScenarioSpec& spec, const std::string& assignment) {
     // a bare word such as member: the value as a string.
     parsed = toml::table{{"value", value}};
   }
+  return {assignment.substr(0, eq), std::move(parsed)};
+}
+
+// the kind the file and its overrides name, whose table reads them (a name that is not a text
+// leaves the default, and its key refuses it).
+std::string named_kind(const toml::table& file, const std::vector<std::string>& overrides) {
+  std::string kind = file["scenario"]["kind"].value<std::string>().value_or(default_kind);
+  for (const std::string& o : overrides) {
+    if (o.rfind("scenario.kind=", 0) != 0) continue;
+    kind = split_override(o).second["value"].value<std::string>().value_or(kind);
+  }
+  return kind;
+}
+
+void apply_table(ScenarioSpec& spec, const toml::table& table, const std::string& prefix,
+                 const std::string& name) {
+  const std::string& kind = spec.scenario.kind;
+  for (const auto& [leaf, node] : table) {
+    const std::string key =
+        prefix.empty() ? std::string(leaf.str()) : prefix + "." + std::string(leaf.str());
+    const Key* known = find_key(key, kind);
+    if (const toml::table* sub = node.as_table(); sub && !known) {
+      // a table is a section only if some key lives under it.
+      bool section = false;
+      for (const Key& k : scenario_keys(kind)) section = section || k.name.rfind(key + ".", 0) == 0;
+      if (!section) unknown(position(name, node.source()), key, kind);
+      apply_table(spec, *sub, key, name);
+      continue;
+    }
+    if (!known) unknown(position(name, node.source()), key, kind);
+    set_key(spec, *known, node, position(name, node.source()));
+  }
+}
+
+}  // namespace
+
+void apply_override(ScenarioSpec& spec, const std::string& assignment) {
+  const auto [key, parsed] = split_override(assignment);
+  const Key* known = find_key(key, spec.scenario.kind);
+  const std::string where = "--set " + assignment;
+  if (!known) unknown(where, key, spec.scenario.kind);
   set_key(spec, *known, *parsed.get("value"), where);
 }
 
@@ -70,6 +87,7 @@ ScenarioSpec parse_scenario(std::string_view text, const std::string& name,
     throw ScenarioError(fmt::format("{}: {}", position(name, e.source()), e.description()), "");
   }
   ScenarioSpec spec;
+  spec.scenario.kind = named_kind(table, overrides);
   apply_table(spec, table, "", name);
   for (const std::string& o : overrides) apply_override(spec, o);
   validate(spec, overrides.empty() ? name : name + " with --set");

@@ -1,7 +1,9 @@
 #pragma once
 // the validated scenario: plain structs with units and defaults (DESIGN 2). every field is a
-// key of the scenario file under the dotted name in its comment; keys.cpp is the one table of
-// names, ranges and defaults, so a default lives in exactly one place: here.
+// key of the scenario file under the dotted name in its comment; the kind's key table
+// (kind_table.h) gives names and ranges, so a default lives in exactly one place: here, or in
+// the kind's own sections.
+#include <any>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,52 +13,10 @@ namespace talus::scenario {
 
 // which scenario kind runs it; the kind's own keys live under its sections (the flume's:
 // flume, walls, sample, settling), the others (grain, contact, run, report) are shared.
+inline constexpr const char* default_kind = "flume";  // of a scenario file that names none
+
 struct KindSpec {
-  std::string kind = "flume";  // scenario.kind: "flume"
-};
-
-// barriers across the flume upstream of the end wall, one entry of each list per barrier; the
-// end wall is the last barrier of every flume. each is a plate the flume's width wide, with
-// sensor segments of flume.segment_height along its face from its foot.
-struct BarriersSpec {
-  std::vector<double> x;                // flume.barriers.x, m: foot of each, ascending
-  std::vector<double> height;           // flume.barriers.height, m: top above the base
-  std::vector<double> inclination_deg;  // flume.barriers.inclination_deg, degree (empty: all 90)
-  std::vector<double> segment_count;    // flume.barriers.segment_count (empty: those that fit)
-};
-
-struct FlumeSpec {
-  double length = 2.19;            // flume.length, m: base 0 <= x <= length, end wall at x = length
-  double width = 0.30;             // flume.width, m
-  double height = 0.35;            // flume.height, m: side, back and end walls
-  double slope_deg = 40;           // flume.slope_deg, degree: g = 9.81 (sin a, 0, -cos a)
-  std::int64_t segment_count = 6;  // flume.segment_count: end-wall sensor segments, 1 = bottom
-  double segment_height = 0.05;    // flume.segment_height, m
-  BarriersSpec barriers;
-};
-
-struct SurfaceSpec {
-  double friction_deg;                  // walls.<surface>.friction_deg, degree
-  std::optional<double> young_modulus;  // walls.<surface>.young_modulus, Pa (unset: walls')
-};
-
-struct WallsSpec {
-  std::optional<double> young_modulus;  // walls.young_modulus, Pa (unset: 10 x grain E)
-  SurfaceSpec base{25, {}};
-  SurfaceSpec sides{15, {}};
-  SurfaceSpec back{15, {}};
-  SurfaceSpec end{21, {}};
-  SurfaceSpec gate{15, {}};
-  SurfaceSpec barrier{21, {}};  // the barriers upstream of the end wall
-};
-
-struct SampleSpec {
-  double length = 0.44;                 // sample.length, m: L of the box behind the gate
-  double height = 0.15;                 // sample.height, m: H
-  double unit_weight = 13500;           // sample.unit_weight, N/m^3: gamma_t of eq. 6
-  std::optional<double> gate_position;  // sample.gate_position, m (unset: sample.length)
-  std::string mass_basis = "grading";   // sample.mass_basis: "grading" or "eq6"
-  std::string packing;  // sample.packing: a settled_grains.csv to start the flow from ("": none)
+  std::string kind = default_kind;  // scenario.kind: "flume"
 };
 
 struct PsdSpec {  // a grading table; empty diameters: uniform in number over [d_min, d_max]
@@ -84,12 +44,6 @@ struct ContactSpec {
   std::string friction_rule = "own";  // contact.friction_rule: "own" or "min" (grain-wall angle)
 };
 
-struct SettlingSpec {
-  double damping = 0.3;           // settling.damping: numerical damping while settling
-  double speed_threshold = 0.01;  // settling.speed_threshold, m/s: fastest grain below it ends it
-  double max_time = 1.0;          // settling.max_time, s
-};
-
 struct RunSpec {
   double flow_time = 4.0;             // run.flow_time, s after gate removal
   double sampling_interval = 0.001;   // run.sampling_interval, s: force means and output rows
@@ -106,16 +60,16 @@ struct ReportSpec {
   double residual_window = 0.5;            // report.residual_window, s at the end of the record
 };
 
+// the shared sections, and the kind's own as one value of the kind's type (the flume's:
+// FlumeSections, src/flume/spec.h), copied with the spec. only the kind's code and its key
+// table look inside; the cost is a type check where they do, never in the step.
 struct ScenarioSpec {
   KindSpec scenario;
-  FlumeSpec flume;
-  WallsSpec walls;
-  SampleSpec sample;
   GrainSpec grain;
   ContactSpec contact;
-  SettlingSpec settling;
   RunSpec run;
   ReportSpec report;
+  std::any sections;
 };
 
 constexpr double standard_gravity = 9.81;  // m/s^2, as the paper and DESIGN use

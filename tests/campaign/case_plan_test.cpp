@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "flume/spec.h"
 #include "scenario/keys.h"
 #include "support/small_flume.h"
 
@@ -75,8 +76,8 @@ TEST_F(CasePlan, TheGridIsTheProductOfItsKeysInTheFilesOrder) {
   EXPECT_EQ(plan.points[5].label, "sample.length=0.1,flume.slope_deg=45");
   const Case& c = plan.cases[3];  // point 1 (0.06, 45), second seed
   EXPECT_EQ(c.name(), "cases/sample.length=0.06,flume.slope_deg=45/seed8");
-  EXPECT_EQ(c.spec.sample.length, 0.06);
-  EXPECT_EQ(c.spec.flume.slope_deg, 45);
+  EXPECT_EQ(flume::sections(c.spec).sample.length, 0.06);
+  EXPECT_EQ(flume::sections(c.spec).flume.slope_deg, 45);
   EXPECT_EQ(c.spec.run.flow_time, 0.05);       // [set]
   EXPECT_EQ(c.spec.contact.restitution, 0.6);  // --set
   EXPECT_EQ(c.spec.run.seed, 8);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "kinds/kinds.h"
 #include "runner/run_driver.h"
 #include "scenario/scenario_file.h"
 #include "support/file_bytes.h"
@@ -26,7 +27,7 @@ fs::path run_with(int threads, const std::string& name) {
   options.out = fs::temp_directory_path() / ("talus-determinism-" + name);
   options.force = true;
   options.threads = threads;
-  run_scenario(spec, options);
+  kinds::run_scenario(spec, options);
   return options.out;
 }
 

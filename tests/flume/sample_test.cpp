@@ -1,4 +1,4 @@
-#include "scenario/sample.h"
+#include "flume/sample.h"
 
 #include <gtest/gtest.h>
 
@@ -9,13 +9,15 @@
 #include "engine/clump_template.h"
 #include "scenario/scenario_file.h"
 
-namespace talus::scenario {
+namespace talus::flume {
 namespace {
+
+using scenario::ScenarioSpec;
 
 ScenarioSpec sized(double length, double height) {
   ScenarioSpec s;
-  s.sample.length = length;
-  s.sample.height = height;
+  sections(s).sample.length = length;
+  sections(s).sample.height = height;
   return s;
 }
 
@@ -87,7 +89,7 @@ TEST(Sample, TheEq6MassBasisWeighsTheCountOfD50Spheres) {
     return sum;
   };
   const Sample grading = build_sample(s, bounding);
-  s.sample.mass_basis = "eq6";
+  sections(s).sample.mass_basis = "eq6";
   const Sample eq6 = build_sample(s, bounding);
   ASSERT_EQ(eq6.grains.size(), grading.grains.size());
   const double d50_spheres = static_cast<double>(eq6.grains.size()) * std::pow(0.015, 3);
@@ -118,4 +120,4 @@ TEST(Sample, OrientationsAreUniform) {
 }
 
 }  // namespace
-}  // namespace talus::scenario
+}  // namespace talus::flume

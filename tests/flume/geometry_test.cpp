@@ -1,4 +1,4 @@
-#include "scenario/flume.h"
+#include "flume/geometry.h"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,11 @@
 
 #include "engine/world.h"
 
-namespace talus::scenario {
+namespace talus::flume {
 namespace {
+
+using scenario::ScenarioSpec;
+using scenario::standard_gravity;
 
 double radians(double degrees) {
   return degrees * std::numbers::pi / 180;
@@ -21,7 +24,7 @@ double sliding_acceleration(const ScenarioSpec& spec) {
   world.set_walls(flow_walls(spec));
   const double d = 0.015, r = d * std::cbrt(2.0 / 27.0);  // the dyad's member radius
   BodyPose pose;
-  pose.position = Vec3(0.5, 0.5 * spec.flume.width, r);
+  pose.position = Vec3(0.5, 0.5 * sections(spec).flume.width, r);
   pose.orientation = Quat(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitY()));  // z -> x
   world.add_body(0, d, pose);
   const double dt = 1e-5;  // s: some 40 steps a contact period against the base
@@ -36,7 +39,7 @@ double sliding_acceleration(const ScenarioSpec& spec) {
 
 TEST(Flume, MinRuleGivesTheBaseTheGrainsAngleWhenItIsTheSmaller) {
   ScenarioSpec spec;
-  spec.flume.slope_deg = 40;
+  sections(spec).flume.slope_deg = 40;
   spec.grain.friction_deg = 18;
   const double g = standard_gravity, a = radians(40);
   spec.contact.friction_rule = "min";
@@ -60,4 +63,4 @@ TEST(Flume, MinRuleTakesTheSmallerAngleOfEachWall) {
 }
 
 }  // namespace
-}  // namespace talus::scenario
+}  // namespace talus::flume

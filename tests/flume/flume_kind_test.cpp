@@ -10,14 +10,21 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "flume/spec.h"
+#include "kinds/kinds.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
 #include "scenario/key_rules.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
 
-namespace talus::runner {
+namespace talus::flume {
 namespace {
+
+using kinds::run_scenario;
+using runner::MomentumAccount;
+using runner::RunOptions;
+using runner::RunResult;
 
 namespace fs = std::filesystem;
 
@@ -134,7 +141,7 @@ TEST_F(ReducedFlume, WritesTheSettledSample) {
 // first run's flow did (its tangential springs start at zero, so not to the byte).
 TEST_F(ReducedFlume, AFlowStartsFromThePackingItWrote) {
   scenario::ScenarioSpec spec = reduced_flume();
-  spec.sample.packing = (out_ / "settled_grains.csv").string();
+  sections(spec).sample.packing = (out_ / "settled_grains.csv").string();
   spec.run.flow_time = 0.05;
   const fs::path out = fs::temp_directory_path() / "talus-reduced-flume-packing";
   fs::remove_all(out);
@@ -174,7 +181,7 @@ TEST_F(ReducedFlume, AFlowStartsFromThePackingItWrote) {
 
 TEST_F(ReducedFlume, APackingReadUnderAnotherGrainModelIsRefused) {
   scenario::ScenarioSpec spec = reduced_flume();
-  spec.sample.packing = (out_ / "settled_grains.csv").string();
+  sections(spec).sample.packing = (out_ / "settled_grains.csv").string();
   spec.grain.unit_weight = 25000;  // N/m^3, not the 26,500 it was made with
   RunOptions options;
   options.out = fs::temp_directory_path() / "talus-reduced-flume-packing-refused";
@@ -188,7 +195,7 @@ TEST_F(ReducedFlume, APackingReadUnderAnotherGrainModelIsRefused) {
   }
   EXPECT_FALSE(fs::exists(options.out));  // refused before anything was written
   spec = reduced_flume();
-  spec.sample.packing = (out_ / "no-such-file.csv").string();
+  sections(spec).sample.packing = (out_ / "no-such-file.csv").string();
   EXPECT_THROW(run_scenario(spec, options), scenario::ScenarioError);
   EXPECT_FALSE(fs::exists(options.out));
 }
@@ -234,8 +241,8 @@ struct WithBarrier {
   static constexpr const char* folder = "talus-reduced-flume-barrier";
   static scenario::ScenarioSpec spec() {
     scenario::ScenarioSpec spec = reduced_flume();
-    spec.flume.barriers.x = {0.25};
-    spec.flume.barriers.height = {0.02};
+    sections(spec).flume.barriers.x = {0.25};
+    sections(spec).flume.barriers.height = {0.02};
     scenario::validate(spec, "barrier test");
     return spec;
   }
@@ -287,21 +294,5 @@ TEST_F(ReducedFlumeWithBarrier, BarrierAndEndWallRecordsMatchTheMomentumBalance)
   EXPECT_NEAR(barrier + end, balance, 0.01 * (barrier + end));
 }
 
-TEST(OutputFolder, RefusesForeignFoldersAndOldRunsWithoutForce) {
-  const fs::path dir = fs::temp_directory_path() / "talus-folder-test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "notes.txt") << "mine";
-  EXPECT_THROW(prepare_output_folder(dir, true), OutputError);
-  EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // nothing of the user's is touched
-  fs::remove_all(dir);
-  prepare_output_folder(dir, false);
-  std::ofstream(dir / "wall_forces.csv") << "old";
-  EXPECT_THROW(prepare_output_folder(dir, false), OutputError);
-  prepare_output_folder(dir, true);
-  EXPECT_FALSE(fs::exists(dir / "wall_forces.csv"));
-  fs::remove_all(dir);
-}
-
 }  // namespace
-}  // namespace talus::runner
+}  // namespace talus::flume

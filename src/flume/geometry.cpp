@@ -1,4 +1,4 @@
-#include "scenario/flume.h"
+#include "flume/geometry.h"
 
 #include <fmt/format.h>
 
@@ -6,11 +6,14 @@
 #include <cmath>
 #include <numbers>
 
-namespace talus::scenario {
+namespace talus::flume {
+
+using scenario::ScenarioSpec;
+using scenario::standard_gravity;
 namespace {
 
 WallMaterial material(const ScenarioSpec& s, const SurfaceSpec& surface) {
-  const double walls = s.walls.young_modulus.value_or(10 * s.grain.young_modulus);
+  const double walls = sections(s).walls.young_modulus.value_or(10 * s.grain.young_modulus);
   const FrictionRule rule =
       s.contact.friction_rule == "min" ? FrictionRule::min : FrictionRule::own;
   return {surface.young_modulus.value_or(walls),
@@ -28,31 +31,37 @@ Wall make_wall(const char* name, Vec3 origin, Vec3 u, Vec3 v, WallMaterial m) {
 }
 
 double inclination_deg(const ScenarioSpec& s, size_t i) {
-  return s.flume.barriers.inclination_deg.empty() ? 90 : s.flume.barriers.inclination_deg[i];
+  return sections(s).flume.barriers.inclination_deg.empty()
+             ? 90
+             : sections(s).flume.barriers.inclination_deg[i];
 }
 
 std::vector<Wall> walls(const ScenarioSpec& s, double side_height, bool with_gate) {
-  const double L = s.flume.length, W = s.flume.width, H = s.flume.height;
+  const double L = sections(s).flume.length, W = sections(s).flume.width,
+               H = sections(s).flume.height;
   // each normal u x v points into the flume (the end wall's and the barriers': upslope).
   std::vector<Wall> out = {
-      make_wall("base", {0, 0, 0}, {L, 0, 0}, {0, W, 0}, material(s, s.walls.base)),
-      make_wall("side y=0", {0, 0, 0}, {0, 0, side_height}, {L, 0, 0}, material(s, s.walls.sides)),
-      make_wall("side y=W", {0, W, 0}, {L, 0, 0}, {0, 0, side_height}, material(s, s.walls.sides)),
-      make_wall("back", {0, 0, 0}, {0, W, 0}, {0, 0, side_height}, material(s, s.walls.back)),
-      make_wall("end", {L, W, 0}, {0, -W, 0}, {0, 0, H}, material(s, s.walls.end)),
+      make_wall("base", {0, 0, 0}, {L, 0, 0}, {0, W, 0}, material(s, sections(s).walls.base)),
+      make_wall("side y=0", {0, 0, 0}, {0, 0, side_height}, {L, 0, 0},
+                material(s, sections(s).walls.sides)),
+      make_wall("side y=W", {0, W, 0}, {L, 0, 0}, {0, 0, side_height},
+                material(s, sections(s).walls.sides)),
+      make_wall("back", {0, 0, 0}, {0, W, 0}, {0, 0, side_height},
+                material(s, sections(s).walls.back)),
+      make_wall("end", {L, W, 0}, {0, -W, 0}, {0, 0, H}, material(s, sections(s).walls.end)),
   };
-  const BarriersSpec& b = s.flume.barriers;
+  const BarriersSpec& b = sections(s).flume.barriers;
   for (size_t i = 0; i < b.x.size(); ++i) {
     // the face from the foot at x up to the top at height, leaning by its inclination.
     const double a = inclination_deg(s, i) * std::numbers::pi / 180;
     const Vec3 face = b.height[i] / std::sin(a) * Vec3(std::cos(a), 0, std::sin(a));
     out.push_back(make_wall(fmt::format("barrier{}", i + 1).c_str(), {b.x[i], W, 0}, {0, -W, 0},
-                            face, material(s, s.walls.barrier)));
+                            face, material(s, sections(s).walls.barrier)));
   }
   if (with_gate) {
-    const double gate = s.sample.gate_position.value_or(s.sample.length);
+    const double gate = sections(s).sample.gate_position.value_or(sections(s).sample.length);
     out.push_back(make_wall("gate", {gate, W, 0}, {0, -W, 0}, {0, 0, side_height},
-                            material(s, s.walls.gate)));
+                            material(s, sections(s).walls.gate)));
   }
   return out;
 }
@@ -61,8 +70,8 @@ std::vector<Wall> walls(const ScenarioSpec& s, double side_height, bool with_gat
 
 std::vector<Barrier> barriers(const ScenarioSpec& s) {
   std::vector<Barrier> out;
-  const BarriersSpec& b = s.flume.barriers;
-  const double segment = s.flume.segment_height;
+  const BarriersSpec& b = sections(s).flume.barriers;
+  const double segment = sections(s).flume.segment_height;
   for (size_t i = 0; i < b.x.size(); ++i) {
     Barrier r;
     r.name = fmt::format("barrier{}", i + 1);
@@ -80,9 +89,9 @@ std::vector<Barrier> barriers(const ScenarioSpec& s) {
   Barrier end;
   end.name = "end";
   end.wall = end_wall;
-  end.x = s.flume.length;
-  end.height = s.flume.height;
-  end.segments = static_cast<int>(s.flume.segment_count);  // <= 1000, checked
+  end.x = sections(s).flume.length;
+  end.height = sections(s).flume.height;
+  end.segments = static_cast<int>(sections(s).flume.segment_count);  // <= 1000, checked
   end.segment_length = segment;
   out.push_back(end);
   for (Barrier& r : out)
@@ -98,15 +107,15 @@ std::vector<Sensor> barrier_sensors(const ScenarioSpec& s, const std::vector<Wal
 }
 
 std::vector<Wall> flow_walls(const ScenarioSpec& s) {
-  return walls(s, s.flume.height, false);
+  return walls(s, sections(s).flume.height, false);
 }
 
 std::vector<Wall> settling_walls(const ScenarioSpec& s, double holding_height) {
-  return walls(s, std::max(holding_height, s.flume.height), true);
+  return walls(s, std::max(holding_height, sections(s).flume.height), true);
 }
 
 Vec3 flume_gravity(const ScenarioSpec& s) {
-  const double a = s.flume.slope_deg * std::numbers::pi / 180;
+  const double a = sections(s).flume.slope_deg * std::numbers::pi / 180;
   return standard_gravity * Vec3(std::sin(a), 0, -std::cos(a));
 }
 
@@ -129,8 +138,8 @@ Model flume_model(const ScenarioSpec& s) {
   // the end wall flies on alone.
   const double margin = 0.05;  // m, more than a grain
   m.domain_lower = Vec3(-margin, -margin, -margin);
-  m.domain_upper = Vec3(s.flume.length + margin, s.flume.width + margin, 10.0);
+  m.domain_upper = Vec3(sections(s).flume.length + margin, sections(s).flume.width + margin, 10.0);
   return m;
 }
 
-}  // namespace talus::scenario
+}  // namespace talus::flume

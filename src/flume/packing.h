@@ -8,7 +8,7 @@
 
 #include "engine/vec.h"
 
-namespace talus::scenario {
+namespace talus::flume {
 
 struct PackedGrain {
   long long id = 0;
@@ -20,8 +20,8 @@ struct PackedGrain {
   Vec3 angular_velocity{0, 0, 0};       // unit: rad/s
 };
 
-// the file's grains in its row order; a missing file, column or number throws ScenarioError
-// naming sample.packing, the file and the row.
+// the file's grains in its row order; a missing file, column or number throws
+// scenario::ScenarioError naming sample.packing, the file and the row.
 std::vector<PackedGrain> read_packing(const std::string& path);
 
-}  // namespace talus::scenario
+}  // namespace talus::flume

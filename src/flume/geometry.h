@@ -8,9 +8,9 @@
 #include "engine/model.h"
 #include "engine/sensors.h"
 #include "engine/wall.h"
-#include "scenario/spec.h"
+#include "flume/spec.h"
 
-namespace talus::scenario {
+namespace talus::flume {
 
 // wall order is kept across phases so that springs carry over: the flume's own five, then the
 // barriers by x, then (while settling) the gate, last.
@@ -29,23 +29,24 @@ struct Barrier {
 };
 
 // the barriers in downslope order, the end wall last; sensor i is barrier i's.
-std::vector<Barrier> barriers(const ScenarioSpec& spec);
+std::vector<Barrier> barriers(const scenario::ScenarioSpec& spec);
 
 // the walls during the flow: all of the flume's own height.
-std::vector<Wall> flow_walls(const ScenarioSpec& spec);
+std::vector<Wall> flow_walls(const scenario::ScenarioSpec& spec);
 
 // while settling: the back wall, the sides and the gate reach up to holding_height (m) to hold
 // the placement cloud; the end wall and the barriers keep their heights.
-std::vector<Wall> settling_walls(const ScenarioSpec& spec, double holding_height);
+std::vector<Wall> settling_walls(const scenario::ScenarioSpec& spec, double holding_height);
 
 // one sensor per barrier (segments along its face, total force, moment about its foot line),
 // in barriers() order; the walls are those of flow_walls or settling_walls.
-std::vector<Sensor> barrier_sensors(const ScenarioSpec& spec, const std::vector<Wall>& walls);
+std::vector<Sensor> barrier_sensors(const scenario::ScenarioSpec& spec,
+                                    const std::vector<Wall>& walls);
 
 // g = 9.81 (sin a, 0, -cos a) m/s^2
-Vec3 flume_gravity(const ScenarioSpec& spec);
+Vec3 flume_gravity(const scenario::ScenarioSpec& spec);
 
 // the engine model: gravity, grain material, contact law, the grain shape (index 0), skin.
-Model flume_model(const ScenarioSpec& spec);
+Model flume_model(const scenario::ScenarioSpec& spec);
 
-}  // namespace talus::scenario
+}  // namespace talus::flume

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "engine/vec.h"
-#include "scenario/spec.h"
+#include "flume/spec.h"
 
-namespace talus::scenario {
+namespace talus::flume {
 
 // the scenario's random numbers, stable across platforms and standard libraries.
 class Rng {
@@ -22,18 +22,18 @@ class Rng {
 };
 
 // D50 (m): grain.d50, else the table's 50 % passing by mass, else 0.015 m.
-double resolved_d50(const ScenarioSpec& spec);
+double resolved_d50(const scenario::ScenarioSpec& spec);
 
 // eq. 6 before rounding: V_t gamma_t / (V_s gamma_s), V_s the D50 sphere (the rules check it
 // lies in [1, 1e8] before anything rounds it).
-double eq6_grains(const ScenarioSpec& spec);
+double eq6_grains(const scenario::ScenarioSpec& spec);
 // eq. 6: round(eq6_grains).
-long eq6_grain_count(const ScenarioSpec& spec);
+long eq6_grain_count(const scenario::ScenarioSpec& spec);
 
 // smallest and largest diameter the grading can give, m.
-std::pair<double, double> diameter_range(const ScenarioSpec& spec);
+std::pair<double, double> diameter_range(const scenario::ScenarioSpec& spec);
 
-std::vector<double> draw_diameters(const ScenarioSpec& spec, Rng& rng, long count);
+std::vector<double> draw_diameters(const scenario::ScenarioSpec& spec, Rng& rng, long count);
 
 // sample.mass_basis = "eq6": every diameter times one factor, so that the grains weigh as many
 // D50 spheres as there are grains (the paper: the sample's weight is num x one D50 sphere's).
@@ -52,7 +52,7 @@ struct Sample {
 };
 
 // places the grains behind the gate, as tall as it needs (a placement cloud of bounding
-// spheres, solid fraction ~0.15); throws ScenarioError when they cannot be placed.
-Sample build_sample(const ScenarioSpec& spec, double bounding_radius_per_diameter);
+// spheres, solid fraction ~0.15); throws scenario::ScenarioError when they cannot be placed.
+Sample build_sample(const scenario::ScenarioSpec& spec, double bounding_radius_per_diameter);
 
-}  // namespace talus::scenario
+}  // namespace talus::flume

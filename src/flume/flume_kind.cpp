@@ -1,4 +1,4 @@
-#include "runner/flume_kind.h"
+#include "flume/flume_kind.h"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -8,20 +8,31 @@
 
 #include "engine/spatial_sort.h"
 #include "engine/time_step.h"
+#include "flume/geometry.h"
+#include "flume/packing.h"
+#include "flume/sample.h"
+#include "flume/spec.h"
+#include "flume/test_name.h"
 #include "runner/output_files.h"
-#include "scenario/flume.h"
 #include "scenario/keys.h"
-#include "scenario/packing.h"
-#include "scenario/sample.h"
-#include "scenario/test_name.h"
 
 namespace talus::runner {
 
+// beside the struct, where json's lookup finds it: the flume's checkpoint counters hold one.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MomentumAccount, momentum_start, momentum_end, gravity_impulse,
                                    wall_impulse, wall_names)
 
+}  // namespace talus::runner
+
+namespace talus::flume {
 namespace {
 
+using runner::MomentumAccount;
+using runner::PartFile;
+using runner::Phase;
+using runner::RunResult;
+using runner::ScenarioKind;
+using runner::WallPatchLoads;
 using scenario::ScenarioSpec;
 
 // the flow-thickness window of the paper: grains 0.40-0.50 m upstream of the wall, every 5 ms.
@@ -116,18 +127,18 @@ struct FlumeCounters {
 
 class FlumeKind : public ScenarioKind {
  public:
-  explicit FlumeKind(ScenarioSpec spec)
-      : spec_(std::move(spec)), barriers_(scenario::barriers(spec_)) {}
+  explicit FlumeKind(ScenarioSpec spec) : spec_(std::move(spec)), barriers_(barriers(spec_)) {}
 
-  Model model() const override { return scenario::flume_model(spec_); }
-  std::string test_name() const override { return scenario::test_name(spec_); }
+  Model model() const override { return flume_model(spec_); }
+  std::string test_name() const override { return flume::test_name(spec_); }
 
   std::vector<Phase> phases() const override {
     const double dt_sample = spec_.run.sampling_interval;
     // a packing is settled already: its settling phase holds no interval.
-    const long long settling = spec_.sample.packing.empty()
-                                   ? std::llround(std::ceil(spec_.settling.max_time / dt_sample))
-                                   : 0;
+    const long long settling =
+        sections(spec_).sample.packing.empty()
+            ? std::llround(std::ceil(sections(spec_).settling.max_time / dt_sample))
+            : 0;
     return {{"settling", settling, false},
             {"flow", std::llround(spec_.run.flow_time / dt_sample), true}};
   }
@@ -135,9 +146,9 @@ class FlumeKind : public ScenarioKind {
   nlohmann::json build(World& world, std::ostream* log) override {
     const ClumpTemplate& shape = world.model().shapes[0];
     double smallest = 1e300, mass = 0;
-    if (spec_.sample.packing.empty()) {
-      const scenario::Sample sample = scenario::build_sample(spec_, shape.bounding_radius);
-      for (const scenario::Grain& g : sample.grains) {
+    if (sections(spec_).sample.packing.empty()) {
+      const Sample sample = build_sample(spec_, shape.bounding_radius);
+      for (const Grain& g : sample.grains) {
         BodyPose pose;  // at rest
         pose.position = g.position;
         pose.orientation = g.orientation;
@@ -152,12 +163,13 @@ class FlumeKind : public ScenarioKind {
     for (double m : world.state().bodies.mass) mass += m;
     // the time step from the smallest grain actually drawn, against every wall material.
     std::vector<WallMaterial> materials;
-    for (const Wall& w : scenario::flow_walls(spec_)) materials.push_back(w.material);
+    for (const Wall& w : flow_walls(spec_)) materials.push_back(w.material);
     const TimeStep step =
         choose_time_step(contact_time_scale(world.model(), shape, smallest, materials),
                          spec_.run.dt_factor, spec_.run.sampling_interval);
-    const double eq6_mass = spec_.sample.length * spec_.sample.height * spec_.flume.width *
-                            spec_.sample.unit_weight / scenario::standard_gravity;
+    const double eq6_mass = sections(spec_).sample.length * sections(spec_).sample.height *
+                            sections(spec_).flume.width * sections(spec_).sample.unit_weight /
+                            scenario::standard_gravity;
     if (log) {
       *log << fmt::format(
           "talus {}: {} grains ({}), {} spheres; sample mass {:.3f} kg = {:.3f} x V_t gamma_t / g\n"
@@ -183,9 +195,9 @@ class FlumeKind : public ScenarioKind {
   // the grains of sample.packing as they lie, moving as they moved; returns the smallest
   // diameter. each must weigh what the file says under this scenario's grain model.
   double add_packing(World& world) {
-    const std::string& path = spec_.sample.packing;
+    const std::string& path = sections(spec_).sample.packing;
     double smallest = 1e300, top = 0;
-    for (const scenario::PackedGrain& g : scenario::read_packing(path)) {
+    for (const PackedGrain& g : read_packing(path)) {
       const Index i = world.add_body(0, g.diameter,
                                      {g.position, g.orientation, g.velocity, g.angular_velocity});
       const double mass = world.state().bodies.mass[i];
@@ -206,13 +218,13 @@ class FlumeKind : public ScenarioKind {
   }
 
   std::vector<std::pair<std::string, std::string>> part_files() const override {
-    auto forces_header = [](const scenario::Barrier& b) {
+    auto forces_header = [](const Barrier& b) {
       std::string header = "t";
       for (int i = 1; i <= b.segments; ++i) header += fmt::format(",F{}", i);
       return header + ",F_total,M";
     };
     std::string overflow = "t";
-    for (const scenario::Barrier& b : barriers_) overflow += "," + b.name;
+    for (const Barrier& b : barriers_) overflow += "," + b.name;
     std::vector<std::pair<std::string, std::string>> files = {
         {"wall_forces.csv", forces_header(barriers_.back())},
         {"energy.csv", "t,E_translational,E_rotational"},
@@ -226,14 +238,14 @@ class FlumeKind : public ScenarioKind {
   void configure(World& world, const Phase& phase) override {
     if (phase.name == "settling") {
       // against the closed gate, walls raised to hold the cloud, numerical damping.
-      std::vector<Wall> walls = scenario::settling_walls(spec_, c_.holding_height);
-      std::vector<Sensor> sensors = scenario::barrier_sensors(spec_, walls);
+      std::vector<Wall> walls = settling_walls(spec_, c_.holding_height);
+      std::vector<Sensor> sensors = barrier_sensors(spec_, walls);
       world.set_walls(std::move(walls), std::move(sensors));
-      world.set_numerical_damping(spec_.settling.damping);
+      world.set_numerical_damping(sections(spec_).settling.damping);
     } else {
       // gate removal at t = 0: the flume's own walls, no numerical damping.
-      std::vector<Wall> walls = scenario::flow_walls(spec_);
-      std::vector<Sensor> sensors = scenario::barrier_sensors(spec_, walls);
+      std::vector<Wall> walls = flow_walls(spec_);
+      std::vector<Sensor> sensors = barrier_sensors(spec_, walls);
       world.set_walls(std::move(walls), std::move(sensors));
       world.set_numerical_damping(0);
     }
@@ -247,7 +259,7 @@ class FlumeKind : public ScenarioKind {
       c_.settle_speed = fastest_speed(state);
       // the grains start at rest: the speed test counts once the cloud could have fallen.
       const double elapsed = k * spec_.run.sampling_interval;
-      return elapsed > c_.fall_time && c_.settle_speed < spec_.settling.speed_threshold;
+      return elapsed > c_.fall_time && c_.settle_speed < sections(spec_).settling.speed_threshold;
     }
     record_flow(world, k, parts);
     return false;
@@ -256,11 +268,12 @@ class FlumeKind : public ScenarioKind {
   Files end_phase(World& world, const Phase& phase) override {
     if (phase.name != "settling") return {};
     const State& state = world.state();
-    const double gate = spec_.sample.gate_position.value_or(spec_.sample.length);
+    const double gate =
+        sections(spec_).sample.gate_position.value_or(sections(spec_).sample.length);
     c_.profile = surface_profile(state, gate);
     c_.settle_steps = state.step;
     c_.account.momentum_start = momentum_x(state);
-    const std::vector<Wall> flow = scenario::flow_walls(spec_);
+    const std::vector<Wall> flow = flow_walls(spec_);
     c_.account.wall_impulse.assign(flow.size(), 0.0);
     c_.account.wall_names.clear();
     for (const Wall& w : flow) c_.account.wall_names.push_back(w.name);
@@ -271,7 +284,7 @@ class FlumeKind : public ScenarioKind {
 
   WallPatchLoads frame_loads(const World& world) const override {
     const SensorSums& sums = world.sensors();
-    const double width = spec_.flume.width;
+    const double width = sections(spec_).flume.width;
     const double steps = static_cast<double>(std::max(1LL, sums.steps));
     WallPatchLoads loads;
     loads.sensors = sums.sensors;
@@ -298,14 +311,14 @@ class FlumeKind : public ScenarioKind {
     result.momentum.momentum_end = momentum_x(state);
     result.momentum.gravity_impulse =
         result.sample_mass * world.model().gravity.x() * flow_steps * dt;
-    run["d50_m"] = scenario::resolved_d50(spec_);
+    run["d50_m"] = resolved_d50(spec_);
     run["settling"] = {{"time_s", c_.settle_intervals * spec_.run.sampling_interval},
                        {"fastest_grain_mps", c_.settle_speed},
                        {"steps", c_.settle_steps}};
     run["settled_surface"] = c_.profile;
     nlohmann::json barriers = nlohmann::json::array();
     for (size_t i = 0; i < barriers_.size(); ++i) {
-      const scenario::Barrier& b = barriers_[i];
+      const Barrier& b = barriers_[i];
       const bool end = i + 1 == barriers_.size();
       barriers.push_back({{"name", b.name},
                           {"x_m", b.x},
@@ -325,13 +338,13 @@ class FlumeKind : public ScenarioKind {
 
  private:
   ScenarioSpec spec_;
-  std::vector<scenario::Barrier> barriers_;  // the end wall last; sensor i is barrier i's
+  std::vector<Barrier> barriers_;  // the end wall last; sensor i is barrier i's
   FlumeCounters c_;
 
   // a barrier's row: its segments, F_total = their sum, M = sum F_i h_i about its foot.
   std::vector<double> barrier_row(const SensorSums& sums, size_t i) const {
-    const scenario::Barrier& b = barriers_[i];
-    const double width = spec_.flume.width;
+    const Barrier& b = barriers_[i];
+    const double width = sections(spec_).flume.width;
     std::vector<double> values(b.segments + 2);
     double total = 0, moment = 0;
     for (int s = 0; s < b.segments; ++s) {
@@ -348,7 +361,7 @@ class FlumeKind : public ScenarioKind {
   // thrown out of the flume), summed in id order.
   std::vector<double> overflow(const State& state) const {
     std::vector<Vec3> origin, normal;  // each barrier's plane, once, not once a grain
-    for (const scenario::Barrier& b : barriers_) {
+    for (const Barrier& b : barriers_) {
       origin.push_back(state.walls[b.wall].origin);
       normal.push_back(state.walls[b.wall].normal());
     }
@@ -364,8 +377,8 @@ class FlumeKind : public ScenarioKind {
   void record_flow(World& world, long long k, std::vector<std::unique_ptr<PartFile>>& parts) {
     const State& state = world.state();
     const double dt = world.time_step();
-    const double window_far = spec_.flume.length - window_upstream_far;
-    const double window_near = spec_.flume.length - window_upstream_near;
+    const double window_far = sections(spec_).flume.length - window_upstream_far;
+    const double window_near = sections(spec_).flume.length - window_upstream_near;
     const long long window_every =
         std::max(1LL, std::llround(window_interval / spec_.run.sampling_interval));
     const double t = k * spec_.run.sampling_interval;
@@ -402,4 +415,4 @@ std::unique_ptr<ScenarioKind> make_flume_kind(const ScenarioSpec& spec) {
   return std::make_unique<FlumeKind>(spec);
 }
 
-}  // namespace talus::runner
+}  // namespace talus::flume

@@ -5,11 +5,18 @@
 #include <cmath>
 #include <numbers>
 
-#include "scenario/flume.h"
-#include "scenario/test_name.h"
+#include "flume/geometry.h"
+#include "flume/test_name.h"
 
-namespace talus::scenario {
+namespace talus::flume {
 namespace {
+
+using scenario::defaults_toml;
+using scenario::load_scenario;
+using scenario::parse_scenario;
+using scenario::resolved_json;
+using scenario::ScenarioError;
+using scenario::ScenarioSpec;
 
 std::string error_key(std::string_view text, const std::vector<std::string>& overrides = {}) {
   try {
@@ -35,9 +42,9 @@ TEST(ScenarioFile, PaperTestsResolveToTheirNames) {
   EXPECT_EQ(test_name(load_scenario(dir + "/L44-H15-a40.toml")), "L44-H15-a40");
   EXPECT_EQ(test_name(load_scenario(dir + "/L44-H20-a40.toml")), "L44-H20-a40");
   const ScenarioSpec s = load_scenario(dir + "/L44-H20-a40.toml");
-  EXPECT_DOUBLE_EQ(s.sample.height, 0.20);
-  EXPECT_DOUBLE_EQ(s.flume.length, 2.19);          // a default
-  EXPECT_DOUBLE_EQ(s.walls.end.friction_deg, 21);  // the paper's end wall
+  EXPECT_DOUBLE_EQ(sections(s).sample.height, 0.20);
+  EXPECT_DOUBLE_EQ(sections(s).flume.length, 2.19);          // a default
+  EXPECT_DOUBLE_EQ(sections(s).walls.end.friction_deg, 21);  // the paper's end wall
 }
 
 TEST(ScenarioFile, BarrierScenariosPlaceTheirBarriersAndNameThem) {
@@ -71,7 +78,7 @@ TEST(ScenarioFile, TheDefaultsAsTalusKeysPrintsThemAreAScenario) {
   // every key at its default, empty lists included, reads back as the default spec.
   const ScenarioSpec s = parse_scenario(defaults_toml(), "keys.toml");
   EXPECT_EQ(resolved_json(s), resolved_json(ScenarioSpec{}));
-  EXPECT_TRUE(s.flume.barriers.x.empty());
+  EXPECT_TRUE(sections(s).flume.barriers.x.empty());
 }
 
 TEST(ScenarioFile, OverridesApplyInOrderAndNameTheTest) {
@@ -121,4 +128,4 @@ TEST(ScenarioFile, GradingTableMustBeAValidCurve) {
 }
 
 }  // namespace
-}  // namespace talus::scenario
+}  // namespace talus::flume

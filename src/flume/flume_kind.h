@@ -7,9 +7,10 @@
 #include <memory>
 
 #include "runner/scenario_kind.h"
+#include "scenario/spec.h"
 
-namespace talus::runner {
+namespace talus::flume {
 
-std::unique_ptr<ScenarioKind> make_flume_kind(const scenario::ScenarioSpec& spec);
+std::unique_ptr<runner::ScenarioKind> make_flume_kind(const scenario::ScenarioSpec& spec);
 
-}  // namespace talus::runner
+}  // namespace talus::flume

@@ -4,10 +4,10 @@
 // "L44-H15-a40-with-2-barriers".
 #include <string>
 
-#include "scenario/spec.h"
+#include "flume/spec.h"
 
-namespace talus::scenario {
+namespace talus::flume {
 
-std::string test_name(const ScenarioSpec& spec);
+std::string test_name(const scenario::ScenarioSpec& spec);
 
-}  // namespace talus::scenario
+}  // namespace talus::flume

@@ -1,4 +1,4 @@
-#include "scenario/sample.h"
+#include "flume/sample.h"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,12 @@
 
 #include "scenario/keys.h"
 
-namespace talus::scenario {
+namespace talus::flume {
+
+using scenario::default_d50;
+using scenario::PsdSpec;
+using scenario::ScenarioError;
+using scenario::ScenarioSpec;
 namespace {
 
 // cumulative mass fraction at each table diameter for a number-based table (number density
@@ -65,9 +70,10 @@ double resolved_d50(const ScenarioSpec& spec) {
 
 double eq6_grains(const ScenarioSpec& s) {
   const double d50 = resolved_d50(s);
-  const double sample_volume = s.sample.length * s.sample.height * s.flume.width;
+  const double sample_volume =
+      sections(s).sample.length * sections(s).sample.height * sections(s).flume.width;
   const double grain_volume = std::numbers::pi * d50 * d50 * d50 / 6;
-  return sample_volume * s.sample.unit_weight / (grain_volume * s.grain.unit_weight);
+  return sample_volume * sections(s).sample.unit_weight / (grain_volume * s.grain.unit_weight);
 }
 
 long eq6_grain_count(const ScenarioSpec& s) {
@@ -126,11 +132,11 @@ Sample build_sample(const ScenarioSpec& s, double bounding_per_d) {
   Rng rng(static_cast<std::uint64_t>(s.run.seed));
   const long count = eq6_grain_count(s);
   std::vector<double> diameters = draw_diameters(s, rng, count);
-  if (s.sample.mass_basis == "eq6") scale_to_eq6_mass(diameters, resolved_d50(s));
+  if (sections(s).sample.mass_basis == "eq6") scale_to_eq6_mass(diameters, resolved_d50(s));
   // largest first: random sequential addition jams later with small grains filling gaps.
   std::sort(diameters.begin(), diameters.end(), std::greater<>());
-  const double gate = s.sample.gate_position.value_or(s.sample.length);
-  const double width = s.flume.width;
+  const double gate = sections(s).sample.gate_position.value_or(sections(s).sample.length);
+  const double width = sections(s).flume.width;
   double bounding_volume = 0;
   for (double d : diameters)
     bounding_volume += 4.0 / 3.0 * std::numbers::pi * std::pow(bounding_per_d * d, 3);
@@ -187,4 +193,4 @@ Sample build_sample(const ScenarioSpec& s, double bounding_per_d) {
   return sample;
 }
 
-}  // namespace talus::scenario
+}  // namespace talus::flume

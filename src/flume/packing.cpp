@@ -1,4 +1,4 @@
-#include "scenario/packing.h"
+#include "flume/packing.h"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,9 @@
 #include "io/csv_table.h"
 #include "scenario/keys.h"
 
-namespace talus::scenario {
+namespace talus::flume {
+
+using scenario::ScenarioError;
 namespace {
 
 constexpr const char* key = "sample.packing";
@@ -52,4 +54,4 @@ std::vector<PackedGrain> read_packing(const std::string& path) {
   }
 }
 
-}  // namespace talus::scenario
+}  // namespace talus::flume

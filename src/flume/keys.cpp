@@ -1,0 +1,133 @@
+#include "flume/keys.h"
+
+#include "flume/key_rules.h"
+#include "flume/spec.h"
+#include "scenario/key_makers.h"
+#include "scenario/shared_keys.h"
+
+namespace talus::flume {
+namespace {
+
+using namespace scenario::key;
+using scenario::Key;
+using scenario::ScenarioSpec;
+
+std::vector<Key> surface_keys(const std::string& surface, SurfaceSpec WallsSpec::*member) {
+  return {
+      angle("walls." + surface + ".friction_deg", "degree, grain-" + surface + " friction angle",
+            [member](ScenarioSpec& s) -> double& {
+              return (sections(s).walls.*member).friction_deg;
+            }),
+      optional_positive("walls." + surface + ".young_modulus",
+                        "Pa, stiffness E of this surface (unset: walls.young_modulus)",
+                        [member](ScenarioSpec& s) -> std::optional<double>& {
+                          return (sections(s).walls.*member).young_modulus;
+                        })};
+}
+
+// the flume's own keys before the grain's: its geometry, barriers, walls and sample.
+std::vector<Key> geometry_and_sample_keys() {
+  using S = ScenarioSpec;
+  return {
+      positive("flume.length", "m, base 0 <= x <= length; the end wall stands at x = length",
+               [](S& s) -> double& { return sections(s).flume.length; }),
+      positive("flume.width", "m, between the side walls",
+               [](S& s) -> double& { return sections(s).flume.width; }),
+      positive("flume.height", "m, of the side, back and end walls",
+               [](S& s) -> double& { return sections(s).flume.height; }),
+      angle("flume.slope_deg", "degree, inclination: g = 9.81 (sin a, 0, -cos a) m/s^2",
+            [](S& s) -> double& { return sections(s).flume.slope_deg; }),
+      integer("flume.segment_count", "force-measuring segments of the end wall, 1 = bottom", 1,
+              1000, [](S& s) -> std::int64_t& { return sections(s).flume.segment_count; }),
+      positive("flume.segment_height", "m, height of each segment (along a barrier's face)",
+               [](S& s) -> double& { return sections(s).flume.segment_height; }),
+      number_list("flume.barriers.x",
+                  "m, foot of each barrier upstream of the end wall, downstream of the gate", 0,
+                  inf, [](S& s) -> std::vector<double>& { return sections(s).flume.barriers.x; }),
+      number_list("flume.barriers.height", "m, top of each barrier above the base", 0, inf,
+                  [](S& s) -> std::vector<double>& { return sections(s).flume.barriers.height; }),
+      number_list(
+          "flume.barriers.inclination_deg",
+          "degree, each face against the downslope base: 90 normal to it, < 90 leaning "
+          "downslope (unset: 90)",
+          1, 179,
+          [](S& s) -> std::vector<double>& { return sections(s).flume.barriers.inclination_deg; }),
+      number_list(
+          "flume.barriers.segment_count",
+          "sensor segments of each barrier from its foot (unset: as many of "
+          "flume.segment_height as its face holds)",
+          1, 1000,
+          [](S& s) -> std::vector<double>& { return sections(s).flume.barriers.segment_count; }),
+      optional_positive(
+          "walls.young_modulus", "Pa, wall stiffness E_wall (unset: 10 x grain.young_modulus)",
+          [](S& s) -> std::optional<double>& { return sections(s).walls.young_modulus; }),
+      positive("sample.length", "m, L: length of the sample box behind the gate",
+               [](S& s) -> double& { return sections(s).sample.length; }),
+      positive("sample.height", "m, H: height of the sample box",
+               [](S& s) -> double& { return sections(s).sample.height; }),
+      positive("sample.unit_weight", "N/m^3, gamma_t: the sample's specific weight (eq. 6)",
+               [](S& s) -> double& { return sections(s).sample.unit_weight; }),
+      optional_positive(
+          "sample.gate_position", "m, x of the gate (unset: sample.length)",
+          [](S& s) -> std::optional<double>& { return sections(s).sample.gate_position; }),
+      text("sample.mass_basis",
+           "\"grading\": eq. 6's count of grains drawn from the grading, weighing what they "
+           "weigh (1.11 x V_t gamma_t for 10-20 mm uniform in number; the readme's ensemble, "
+           "calibration and campaign tables); \"eq6\": their sizes scaled by one factor so "
+           "that the sample weighs the count x one D50 sphere = V_t gamma_t, as the paper "
+           "states (the readme's paper tables, tools/paper-tables.sh)",
+           {"grading", "eq6"}, [](S& s) -> std::string& { return sections(s).sample.mass_basis; }),
+      text("sample.packing",
+           "a settled_grains.csv (as a run writes at the end of settling) to start the flow "
+           "from, its grains as they lie, instead of placing and settling a sample; a path "
+           "from the working directory (\"\": place and settle)",
+           {}, [](S& s) -> std::string& { return sections(s).sample.packing; }),
+  };
+}
+
+std::vector<Key> settling_keys() {
+  using S = ScenarioSpec;
+  return {
+      number("settling.damping", "numerical damping while settling (yade's NewtonIntegrator)", 0, 1,
+             false, true, [](S& s) -> double& { return sections(s).settling.damping; }),
+      positive("settling.speed_threshold", "m/s, settling ends when the fastest grain is slower",
+               [](S& s) -> double& { return sections(s).settling.speed_threshold; }),
+      positive("settling.max_time", "s, settling ends at the latest after this",
+               [](S& s) -> double& { return sections(s).settling.max_time; }),
+  };
+}
+
+void append(std::vector<Key>& to, std::vector<Key> keys) {
+  for (Key& k : keys) to.push_back(std::move(k));
+}
+
+// the order `talus keys` prints: the flume's geometry and sample, the shared grain and
+// contact, settling, the shared run and report, then each wall surface's material.
+std::vector<Key> build_keys() {
+  std::vector<Key> k = {scenario::kind_key(
+      "which scenario kind runs it (src/runner/kinds.cpp): the flume test of the paper",
+      {"flume"})};
+  append(k, geometry_and_sample_keys());
+  append(k, scenario::grain_keys());
+  append(k, scenario::contact_keys());
+  append(k, settling_keys());
+  append(k, scenario::run_keys());
+  append(k, scenario::report_keys());
+  for (auto [name, member] : {std::pair{"base", &WallsSpec::base},
+                              {"sides", &WallsSpec::sides},
+                              {"back", &WallsSpec::back},
+                              {"end", &WallsSpec::end},
+                              {"gate", &WallsSpec::gate},
+                              {"barrier", &WallsSpec::barrier}}) {
+    append(k, surface_keys(name, member));
+  }
+  return k;
+}
+
+}  // namespace
+
+scenario::KindTable kind_table() {
+  return {"flume", build_keys(), key_rules()};
+}
+
+}  // namespace talus::flume

@@ -1,0 +1,77 @@
+#pragma once
+// the flume's own sections of a scenario (DESIGN 2): its geometry and barriers, its walls'
+// materials, the sample and its settling. they ride in ScenarioSpec::sections; the flume's key
+// table (keys.h) reads and writes them there, and the flume's code reads them through
+// sections().
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario/spec.h"
+
+namespace talus::flume {
+
+// barriers across the flume upstream of the end wall, one entry of each list per barrier; the
+// end wall is the last barrier of every flume. each is a plate the flume's width wide, with
+// sensor segments of flume.segment_height along its face from its foot.
+struct BarriersSpec {
+  std::vector<double> x;                // flume.barriers.x, m: foot of each, ascending
+  std::vector<double> height;           // flume.barriers.height, m: top above the base
+  std::vector<double> inclination_deg;  // flume.barriers.inclination_deg, degree (empty: all 90)
+  std::vector<double> segment_count;    // flume.barriers.segment_count (empty: those that fit)
+};
+
+struct FlumeSpec {
+  double length = 2.19;            // flume.length, m: base 0 <= x <= length, end wall at x = length
+  double width = 0.30;             // flume.width, m
+  double height = 0.35;            // flume.height, m: side, back and end walls
+  double slope_deg = 40;           // flume.slope_deg, degree: g = 9.81 (sin a, 0, -cos a)
+  std::int64_t segment_count = 6;  // flume.segment_count: end-wall sensor segments, 1 = bottom
+  double segment_height = 0.05;    // flume.segment_height, m
+  BarriersSpec barriers;
+};
+
+struct SurfaceSpec {
+  double friction_deg;                  // walls.<surface>.friction_deg, degree
+  std::optional<double> young_modulus;  // walls.<surface>.young_modulus, Pa (unset: walls')
+};
+
+struct WallsSpec {
+  std::optional<double> young_modulus;  // walls.young_modulus, Pa (unset: 10 x grain E)
+  SurfaceSpec base{25, {}};
+  SurfaceSpec sides{15, {}};
+  SurfaceSpec back{15, {}};
+  SurfaceSpec end{21, {}};
+  SurfaceSpec gate{15, {}};
+  SurfaceSpec barrier{21, {}};  // the barriers upstream of the end wall
+};
+
+struct SampleSpec {
+  double length = 0.44;                 // sample.length, m: L of the box behind the gate
+  double height = 0.15;                 // sample.height, m: H
+  double unit_weight = 13500;           // sample.unit_weight, N/m^3: gamma_t of eq. 6
+  std::optional<double> gate_position;  // sample.gate_position, m (unset: sample.length)
+  std::string mass_basis = "grading";   // sample.mass_basis: "grading" or "eq6"
+  std::string packing;  // sample.packing: a settled_grains.csv to start the flow from ("": none)
+};
+
+struct SettlingSpec {
+  double damping = 0.3;           // settling.damping: numerical damping while settling
+  double speed_threshold = 0.01;  // settling.speed_threshold, m/s: fastest grain below it ends it
+  double max_time = 1.0;          // settling.max_time, s
+};
+
+struct FlumeSections {
+  FlumeSpec flume;
+  WallsSpec walls;
+  SampleSpec sample;
+  SettlingSpec settling;
+};
+
+// the spec's flume sections, made with their defaults when it holds none (a spec built in code).
+FlumeSections& sections(scenario::ScenarioSpec& spec);
+// the same, read only: the defaults when it holds none.
+const FlumeSections& sections(const scenario::ScenarioSpec& spec);
+
+}  // namespace talus::flume
