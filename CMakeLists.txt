@@ -87,15 +87,22 @@ add_library(talus_scenario
   src/scenario/stl.cpp)
 target_link_libraries(talus_scenario PUBLIC talus_engine talus_io PkgConfig::TOMLPP fmt::fmt nlohmann_json::nlohmann_json)
 
-# analysis: the paper's data treatment of the recorded curves.
+# the flume's part of the report: the flow window read as the paper measures the flow, and the
+# comparison with the paper's values. a library of its own below analysis, which reads flume
+# runs, while the kind (talus_flume) sits above the runner.
+add_library(talus_flume_report
+  src/flume/flow_state.cpp
+  src/flume/paper_comparison.cpp)
+target_include_directories(talus_flume_report PUBLIC src)
+target_link_libraries(talus_flume_report PUBLIC talus_io fmt::fmt nlohmann_json::nlohmann_json)
+
+# analysis: the paper's data treatment of the recorded curves, summary.json and report.html.
 add_library(talus_analysis
   src/analysis/smoothing_spline.cpp
   src/analysis/impact_metrics.cpp
-  src/analysis/flow_state.cpp
-  src/analysis/paper_comparison.cpp
   src/analysis/report.cpp)
 target_include_directories(talus_analysis PUBLIC src)
-target_link_libraries(talus_analysis PUBLIC talus_io fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(talus_analysis PUBLIC talus_flume_report talus_io fmt::fmt nlohmann_json::nlohmann_json)
 
 # runner: the run driver, the interface of the scenario kinds it runs, and the files they write.
 add_library(talus_runner

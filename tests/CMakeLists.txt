@@ -64,12 +64,13 @@ talus_test(kinds_tests kinds/second_kind_test.cpp)
 set(TALUS_TEST_LIBS talus_io)
 talus_test(io_tests io/atomic_write_test.cpp io/csv_table_test.cpp io/python_test.cpp)
 
+set(TALUS_TEST_LIBS talus_flume_report)
+talus_test(flume_report_tests flume/flow_state_test.cpp flume/paper_comparison_test.cpp)
+
 set(TALUS_TEST_LIBS talus_analysis)
 talus_test(analysis_tests
   analysis/smoothing_spline_test.cpp
   analysis/impact_metrics_test.cpp
-  analysis/flow_state_test.cpp
-  analysis/paper_comparison_test.cpp
   analysis/report_test.cpp)
 
 # the command line, through the real binary.

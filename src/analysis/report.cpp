@@ -95,7 +95,7 @@ ImpactOptions impact_options(const ReportOptions& options) {
   return o;
 }
 
-ordered_json flow_state_json(const FlowState& s, bool requested) {
+ordered_json flow_state_json(const flume::FlowState& s, bool requested) {
   ordered_json profile = ordered_json::array();
   for (const auto& b : s.profile)
     profile.push_back({{"z_low_m", reported(b.z_low_m)},
@@ -129,12 +129,12 @@ ordered_json curves_json(const ImpactMetrics& impact) {
   return curves;
 }
 
-ordered_json difference_json(const std::optional<Difference>& d) {
+ordered_json difference_json(const std::optional<flume::Difference>& d) {
   if (!d) return nullptr;
   return {{"difference", reported(d->absolute)}, {"relative_pct", reported_percent(d->relative)}};
 }
 
-ordered_json comparison_json(const PaperComparison& c,
+ordered_json comparison_json(const flume::PaperComparison& c,
                              const std::vector<const RunAnalysis*>& runs) {
   ordered_json labels = ordered_json::array();
   for (const auto* r : runs) labels.push_back(r->label);
@@ -148,7 +148,7 @@ ordered_json comparison_json(const PaperComparison& c,
     rows.push_back({{"key", row.key},
                     {"label", row.label},
                     {"unit", row.unit},
-                    {"kind", row.kind == QuantityKind::lag ? "lag" : "value"},
+                    {"kind", row.kind == flume::QuantityKind::lag ? "lag" : "value"},
                     {"model", reported(row.model)},
                     {"experiment", reported(row.experiment)},
                     {"runs", cells}});
@@ -218,8 +218,8 @@ ordered_json barriers_json(const RunAnalysis& a) {
   return out;
 }
 
-ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const PaperComparison& paper,
-                          const ReportOptions& options) {
+ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b,
+                          const flume::PaperComparison& paper, const ReportOptions& options) {
   std::vector<const RunAnalysis*> runs{&a};
   if (b) runs.push_back(b);
   const std::string method = options.lambda_s3            ? "given lambda"
@@ -252,7 +252,7 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b, const Pape
   };
   if (a.flow) {
     s["flow_state"] = flow_state_json(*a.flow, options.flow_state_time_s.has_value());
-    auto pooled_json = [](const PooledFlowState& p) {
+    auto pooled_json = [](const flume::PooledFlowState& p) {
       return ordered_json{
           {"window_s",
            {reported(p.centre_s - p.half_window_s), reported(p.centre_s + p.half_window_s)}},
@@ -609,8 +609,8 @@ EnergyRatio energy_ratio(const io::CsvTable& energy) {
   return out;
 }
 
-TalusHeadline RunAnalysis::headline() const {
-  TalusHeadline h;
+flume::TalusHeadline RunAnalysis::headline() const {
+  flume::TalusHeadline h;
   for (const auto& c : impact.curves)
     h.curves.push_back({c.name, c.peak, c.peak_time_s, c.residual});
   if (flow) {
@@ -633,12 +633,12 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   io::CsvTable wall_forces = io::read_csv(dir / "wall_forces.csv");
   ImpactMetrics impact = impact_metrics(wall_forces, impact_options(options));
 
-  std::optional<FlowState> flow;
-  std::optional<PooledFlowState> pooled_flow, incoming_flow;
+  std::optional<flume::FlowState> flow;
+  std::optional<flume::PooledFlowState> pooled_flow, incoming_flow;
   if (fs::exists(dir / "flow_window.csv")) {
-    const auto records = window_records(io::read_csv(dir / "flow_window.csv"));
+    const auto records = flume::window_records(io::read_csv(dir / "flow_window.csv"));
     if (!records.empty()) {
-      FlowStateOptions o;
+      flume::FlowStateOptions o;
       o.d50_m = required_as<double>(run, dir, "/d50_m");
       o.slope_deg = required_as<double>(run, dir, "/scenario/flume/slope_deg");
       // the window's length: run.json's (older runs: the paper's 0.40-0.50 m upstream).
@@ -651,10 +651,10 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
                         static_cast<double>(required_as<long long>(run, dir, "/grains"));
       const double wanted = options.flow_state_time_s.value_or(impact.curve("F_total").peak_time_s);
       try {
-        flow = flow_state(nearest_record(records, wanted), wanted, o);
-        pooled_flow = pooled_flow_state(records, wanted, options.flow_pool_half_window_s, o);
-        incoming_flow = pooled_flow_state(records, fullest_record(records).t_s,
-                                          options.flow_pool_half_window_s, o);
+        flow = flume::flow_state(flume::nearest_record(records, wanted), wanted, o);
+        pooled_flow = flume::pooled_flow_state(records, wanted, options.flow_pool_half_window_s, o);
+        incoming_flow = flume::pooled_flow_state(records, flume::fullest_record(records).t_s,
+                                                 options.flow_pool_half_window_s, o);
       } catch (const std::invalid_argument& e) {
         throw io::InputError(fmt::format("{}: {}", (dir / "flow_window.csv").string(), e.what()));
       }
@@ -756,10 +756,10 @@ void write_report(const fs::path& dir, const ReportOptions& given) {
 
   const fs::path paper_file =
       options.paper_values.value_or(io::share_dir() / "data" / "paper-values.json");
-  std::vector<TalusHeadline> headlines{a.headline()};
+  std::vector<flume::TalusHeadline> headlines{a.headline()};
   if (b) headlines.push_back(b->headline());
-  const PaperComparison paper =
-      compare_with_paper(load_paper_values(paper_file), a.test, headlines);
+  const flume::PaperComparison paper =
+      flume::compare_with_paper(flume::load_paper_values(paper_file), a.test, headlines);
   const ordered_json summary = summary_json(a, b ? &*b : nullptr, paper, options);
 
   io::write_atomically(dir / "smoothed.csv", smoothed_csv(a));

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/flow_state.h"
 #include "analysis/impact_metrics.h"
-#include "analysis/paper_comparison.h"
+#include "flume/flow_state.h"
+#include "flume/paper_comparison.h"
 #include "io/csv_table.h"
 
 namespace talus::analysis {
@@ -68,17 +68,17 @@ struct RunAnalysis {
   std::string test;          // run.json "test"
   io::CsvTable wall_forces;  // the raw record
   ImpactMetrics impact;
-  std::optional<FlowState> flow;               // none without a (non-empty) flow_window.csv
-  std::optional<PooledFlowState> pooled_flow;  // the records around the same time
+  std::optional<flume::FlowState> flow;               // none without a (non-empty) flow_window.csv
+  std::optional<flume::PooledFlowState> pooled_flow;  // the records around the same time
   // the incoming flow: pooled around the record with the most grains in the window (the
   // flow's body passing it), what the wall design formulas take for h, v and rho. at the
   // total-force peak of a short sample the window may hold a last grain or two.
-  std::optional<PooledFlowState> incoming_flow;
+  std::optional<flume::PooledFlowState> incoming_flow;
   EnergyRatio energy;
   std::vector<BarrierAnalysis> barriers;  // upstream of the end wall; none in the paper's tests
   std::optional<Overflow> overflow;       // runs with barriers
 
-  TalusHeadline headline() const;
+  flume::TalusHeadline headline() const;
 };
 
 // throws io::InputError when a file or a run.json key the analysis needs is missing or malformed.

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace talus::analysis {
+namespace talus::flume {
 
 // throws io::InputError when the file is missing or is not json with a "tests" object.
 nlohmann::json load_paper_values(const std::filesystem::path& file);
@@ -67,4 +67,4 @@ struct PaperComparison {
 PaperComparison compare_with_paper(const nlohmann::json& paper, const std::string& test,
                                    const std::vector<TalusHeadline>& runs);
 
-}  // namespace talus::analysis
+}  // namespace talus::flume

@@ -1,4 +1,4 @@
-#include "analysis/flow_state.h"
+#include "flume/flow_state.h"
 
 #include <fmt/format.h>
 
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <tuple>
 
-namespace talus::analysis {
+namespace talus::flume {
 
 std::vector<WindowRecord> window_records(const io::CsvTable& flow_window) {
   const auto& t = flow_window.column("t");
@@ -144,4 +144,4 @@ std::optional<PooledFlowState> pooled_flow_state(const std::vector<WindowRecord>
   return p;
 }
 
-}  // namespace talus::analysis
+}  // namespace talus::flume

@@ -1,4 +1,4 @@
-#include "analysis/paper_comparison.h"
+#include "flume/paper_comparison.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 
 #include "io/csv_table.h"
 
-namespace talus::analysis {
+namespace talus::flume {
 namespace {
 
 using nlohmann::json;
@@ -211,4 +211,4 @@ PaperComparison compare_with_paper(const nlohmann::json& paper, const std::strin
   return out;
 }
 
-}  // namespace talus::analysis
+}  // namespace talus::flume

@@ -1,4 +1,4 @@
-#include "analysis/flow_state.h"
+#include "flume/flow_state.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace talus::analysis {
+namespace talus::flume {
 namespace {
 
 // twenty grains at heights 5, 10, ..., 100 mm with v_x = 0.1 m/s per 5 mm of height, listed out
@@ -175,4 +175,4 @@ TEST(PooledFlowState, MeansAndStandardErrorsOfTheRecordsInTheWindow) {
 }
 
 }  // namespace
-}  // namespace talus::analysis
+}  // namespace talus::flume

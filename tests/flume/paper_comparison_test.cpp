@@ -1,4 +1,4 @@
-#include "analysis/paper_comparison.h"
+#include "flume/paper_comparison.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "io/csv_table.h"
 
-namespace talus::analysis {
+namespace talus::flume {
 namespace {
 
 const nlohmann::json& paper() {
@@ -184,4 +184,4 @@ TEST(PaperComparison, MissingFileIsAnInputError) {
 }
 
 }  // namespace
-}  // namespace talus::analysis
+}  // namespace talus::flume

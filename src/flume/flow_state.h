@@ -7,7 +7,7 @@
 
 #include "io/csv_table.h"
 
-namespace talus::analysis {
+namespace talus::flume {
 
 // the grains in the window at one record time.
 struct WindowRecord {
@@ -89,4 +89,4 @@ std::optional<PooledFlowState> pooled_flow_state(const std::vector<WindowRecord>
                                                  double centre_s, double half_window_s,
                                                  const FlowStateOptions& options);
 
-}  // namespace talus::analysis
+}  // namespace talus::flume
