@@ -8,15 +8,17 @@
 #include <memory>
 #include <thread>
 
-#include "analysis/csv_table.h"
-#include "analysis/paper_comparison.h"
-#include "analysis/python.h"
 #include "analysis/report.h"
 #include "campaign/calibration.h"
 #include "campaign/case_plan.h"
 #include "campaign/mpi_pool.h"
 #include "campaign/sweep.h"
 #include "flag_checks.h"
+#include "flume/paper_comparison.h"
+#include "flume/test_name.h"
+#include "io/csv_table.h"
+#include "io/python.h"
+#include "kinds/kinds.h"
 #include "runner/checkpoint.h"
 #include "runner/folder_lock.h"
 #include "runner/output_files.h"
@@ -24,7 +26,6 @@
 #include "scenario/key_rules.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
-#include "scenario/test_name.h"
 
 namespace {
 
@@ -87,7 +88,7 @@ void report_after_run(const std::filesystem::path& dir) {
     const auto lock = report_lock(dir);
     talus::analysis::write_report(dir);
     std::cout << "  report: " << (dir / "report.html").string() << "\n";
-  } catch (const talus::analysis::PythonError& e) {
+  } catch (const talus::io::PythonError& e) {
     std::cerr << "talus: figures not drawn: " << e.what() << "; then run `talus report "
               << dir.string() << "`\n";
   }
@@ -98,7 +99,7 @@ int report_command(const std::string& dir, const talus::analysis::ReportOptions&
     const auto lock = report_lock(dir);
     talus::analysis::write_report(dir, options);
     std::cout << "report: " << (std::filesystem::path(dir) / "report.html").string() << "\n";
-  } catch (const talus::analysis::InputError& e) {
+  } catch (const talus::io::InputError& e) {
     std::cerr << "talus: " << e.what() << "\n";
     return bad_input;
   } catch (const std::invalid_argument& e) {
@@ -121,7 +122,7 @@ int run_command(const std::string& scenario_file, const std::vector<std::string>
     return bad_input;
   }
   return guarded(scenario_file, [&] {
-    talus::runner::run_scenario(spec, options);
+    talus::kinds::run_scenario(spec, options);
     report_after_run(options.out);
   });
 }
@@ -196,6 +197,7 @@ int sweep_command(const std::string& source, MakePlan make_plan,
 }  // namespace
 
 int main(int argc, char** argv) {
+  talus::kinds::add_known_kinds();
   CLI::App app{"talus: discrete element simulation of granular flows against structures"};
   app.require_subcommand(1);
   const CLI::Validator threads_check = talus::app::whole_number(1, 1024, "threads");
@@ -368,7 +370,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("resume")) {
       options.out = resume_dir;
       return guarded(resume_dir, [&] {
-        talus::runner::resume_run(options);
+        talus::kinds::resume_run(options);
         report_after_run(options.out);
       });
     }
@@ -387,9 +389,9 @@ int main(int argc, char** argv) {
         for (const std::string& t : calibration_target_texts)
           calibration.targets.push_back(talus::campaign::parse_target(t));
         if (!calibration_targets_file.empty()) {
-          const std::string test = talus::scenario::test_name(calibration.plan.cases.front().spec);
+          const std::string test = talus::flume::test_name(calibration.plan.cases.front().spec);
           const auto paper = talus::campaign::paper_targets(
-              talus::analysis::load_paper_values(calibration_targets_file), test);
+              talus::flume::load_paper_values(calibration_targets_file), test);
           if (paper.empty())
             throw talus::scenario::ScenarioError(
                 fmt::format("--targets {}: no values for test {}", calibration_targets_file, test),
@@ -404,7 +406,7 @@ int main(int argc, char** argv) {
                << (message.rfind(calibration_source, 0) == 0 ? "" : calibration_source + ": ")
                << message << "\n";
         return bad_input;
-      } catch (const talus::analysis::InputError& e) {
+      } catch (const talus::io::InputError& e) {
         errors << "talus: " << e.what() << "\n";
         return bad_input;
       }

@@ -7,11 +7,11 @@
 #include <limits>
 #include <numeric>
 
-#include "analysis/paper_comparison.h"
-#include "analysis/python.h"
 #include "campaign/misfit.h"
+#include "flume/paper_comparison.h"
+#include "io/python.h"
+#include "kinds/kinds.h"
 #include "runner/output_files.h"
-#include "runner/scenario_kind.h"
 #include "scenario/keys.h"
 
 namespace talus::campaign {
@@ -29,7 +29,7 @@ std::string cell(double x) {
   return std::isnan(x) ? "" : fmt::format("{:.9g}", x);
 }
 
-// the summary's names for the paper's rows (analysis/paper_comparison.h): "peak.F1" ->
+// the summary's names for the paper's rows (flume/paper_comparison.h): "peak.F1" ->
 // "curves.F1.peak"; the flow as the pooled reading.
 std::optional<std::string> metric_of_row(const std::string& key) {
   if (key == "flow.thickness") return "flow_state.pooled.thickness_m";
@@ -110,10 +110,10 @@ Target parse_target(const std::string& text) {
 }
 
 std::vector<Target> paper_targets(const nlohmann::json& paper, const std::string& test) {
-  const analysis::PaperComparison c = analysis::compare_with_paper(paper, test, {});
+  const flume::PaperComparison c = flume::compare_with_paper(paper, test, {});
   std::vector<Target> out;
   if (!c.in_paper) return out;
-  for (const analysis::ComparisonRow& row : c.rows)
+  for (const flume::ComparisonRow& row : c.rows)
     if (row.model)
       if (const auto metric = metric_of_row(row.key))
         out.push_back({*metric, *row.model, "paper model: " + row.label});
@@ -123,7 +123,7 @@ std::vector<Target> paper_targets(const nlohmann::json& paper, const std::string
 std::vector<std::string> run_metrics(const scenario::ScenarioSpec& spec) {
   // the curves are the columns of the kind's wall_forces.csv, as the report reads them.
   ordered_json summary = {{"curves", ordered_json::object()}};
-  for (const auto& [name, header] : runner::make_kind(spec)->part_files()) {
+  for (const auto& [name, header] : kinds::make_kind(spec)->part_files()) {
     if (name != "wall_forces.csv") continue;
     for (std::size_t start = 0; start <= header.size();) {
       const std::size_t comma = std::min(header.find(',', start), header.size());
@@ -340,9 +340,8 @@ CalibrationResult calibrate(const CalibrationOptions& o, const MpiWorld* world) 
   std::ostream* log = o.sweep.pool.log;
   try {
     std::filesystem::create_directories(out / "figures");
-    analysis::run_python(analysis::find_python(),
-                         analysis::share_dir() / "tools" / "plot_calibration.py",
-                         {(out / "calibration.json").string(), (out / "figures").string()});
+    io::run_python(io::find_python(), io::share_dir() / "tools" / "plot_calibration.py",
+                   {(out / "calibration.json").string(), (out / "figures").string()});
   } catch (const std::exception& e) {
     if (log) *log << "talus: calibration figures not drawn: " << e.what() << "\n";
   }

@@ -6,8 +6,9 @@
 #include <fstream>
 #include <thread>
 
-#include "analysis/python.h"
 #include "analysis/report.h"
+#include "io/python.h"
+#include "kinds/kinds.h"
 #include "runner/checkpoint.h"
 #include "runner/folder_lock.h"
 #include "runner/output_files.h"
@@ -98,12 +99,11 @@ CaseOutcome run_case(const fs::path& root, const Case& c, const PoolOptions& o) 
     run.threads = o.threads;
     run.checkpoint_every = o.checkpoint_every;
     run.force = true;  // a case started and killed before its first checkpoint starts again
-    if (state == CaseState::resumable) runner::resume_run(run);
-    if (state == CaseState::absent || state == CaseState::started)
-      runner::run_scenario(c.spec, run);
+    if (state == CaseState::resumable) kinds::resume_run(run);
+    if (state == CaseState::absent || state == CaseState::started) kinds::run_scenario(c.spec, run);
     try {
       analysis::write_report(dir);
-    } catch (const analysis::PythonError&) {
+    } catch (const io::PythonError&) {
       // summary.json and smoothed.csv are written before the figures: the tables have them.
     }
     outcome.status = CaseStatus::ran;

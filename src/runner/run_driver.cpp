@@ -381,10 +381,6 @@ int stop_signal() {
   return pending_signal;
 }
 
-RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
-  return run_kind(make_kind(spec), spec, options);
-}
-
 RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const ScenarioSpec& spec,
                    const RunOptions& options) {
   RunDriver run(spec, options, std::move(kind));
@@ -392,7 +388,7 @@ RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const ScenarioSpec& spec,
   return run.run();
 }
 
-RunResult resume_run(const RunOptions& options) {
+RunResult resume_run(const RunOptions& options, const KindMaker& make_kind) {
   // a folder another process writes is refused before its checkpoint is even read.
   std::error_code ec;
   std::optional<FolderLock> lock;

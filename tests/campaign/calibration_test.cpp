@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "analysis/paper_comparison.h"
 #include "campaign/misfit.h"
+#include "flume/paper_comparison.h"
 #include "scenario/keys.h"
 #include "support/file_bytes.h"
 #include "support/small_flume.h"
@@ -135,7 +135,7 @@ TEST(Calibration, AMetricNoRunWritesIsRefusedBeforeAnythingRuns) {
 }
 
 TEST(Calibration, ThePapersTargetsForATestAreItsModelsPeaksResidualsAndFlow) {
-  const auto paper = analysis::load_paper_values(TALUS_DATA_DIR "/paper-values.json");
+  const auto paper = flume::load_paper_values(TALUS_DATA_DIR "/paper-values.json");
   const std::vector<Target> t = paper_targets(paper, "L44-H15-a40");
   const auto value = [&](const std::string& metric) -> double {
     for (const Target& x : t)

@@ -1,0 +1,418 @@
+#include "flume/flume_kind.h"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/spatial_sort.h"
+#include "engine/time_step.h"
+#include "flume/geometry.h"
+#include "flume/packing.h"
+#include "flume/sample.h"
+#include "flume/spec.h"
+#include "flume/test_name.h"
+#include "runner/output_files.h"
+#include "scenario/keys.h"
+
+namespace talus::runner {
+
+// beside the struct, where json's lookup finds it: the flume's checkpoint counters hold one.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MomentumAccount, momentum_start, momentum_end, gravity_impulse,
+                                   wall_impulse, wall_names)
+
+}  // namespace talus::runner
+
+namespace talus::flume {
+namespace {
+
+using runner::MomentumAccount;
+using runner::PartFile;
+using runner::Phase;
+using runner::RunResult;
+using runner::ScenarioKind;
+using runner::WallPatchLoads;
+using scenario::ScenarioSpec;
+
+// the flow-thickness window of the paper: grains 0.40-0.50 m upstream of the wall, every 5 ms.
+constexpr double window_upstream_far = 0.50, window_upstream_near = 0.40;  // m
+constexpr double window_interval = 0.005;                                  // s
+
+// the files, in order; then one wall_forces_<name>.csv per barrier upstream of the end wall.
+enum Part { wall_forces_part, energy_part, window_part, overflow_part, first_barrier_part };
+
+double fastest_speed(const State& s) {
+  double fastest2 = 0;
+  for (const Vec3& v : s.bodies.velocity) fastest2 = std::max(fastest2, v.squaredNorm());
+  return std::sqrt(fastest2);
+}
+
+double momentum_x(const State& s) {
+  double p = 0;  // in id order
+  for (const Index i : index_by_id(s.bodies.id)) p += s.bodies.mass[i] * s.bodies.velocity[i].x();
+  return p;
+}
+
+// the highest grain top in 1 cm bins of x behind the gate.
+nlohmann::json surface_profile(const State& s, double gate) {
+  const double bin = 0.01;
+  const int bins = static_cast<int>(std::ceil(gate / bin - 1e-9));
+  std::vector<double> top(bins, 0.0);
+  for (size_t k = 0; k < s.spheres.size(); ++k) {
+    const Vec3& x = s.spheres.position[k];
+    const int b = std::clamp(static_cast<int>(std::floor(x.x() / bin)), 0, bins - 1);
+    top[b] = std::max(top[b], x.z() + s.spheres.radius[k]);
+  }
+  std::vector<double> centre;
+  for (int b = 0; b < bins; ++b) centre.push_back((b + 0.5) * bin);
+  return {{"bin_width_m", bin},
+          {"x_m", centre},
+          {"top_m", top},
+          {"max_m", *std::max_element(top.begin(), top.end())}};
+}
+
+// the settled sample as plain text, for another code to start from the same grains (every
+// number to 17 digits: it reads back to the same double): one row a grain in id order, and one
+// a member sphere.
+std::string settled_grains_csv(const State& s) {
+  std::string out =
+      "id,diameter_m,mass_kg,inertia_1_kg_m2,inertia_2_kg_m2,inertia_3_kg_m2,x_m,y_m,z_m,q_w,q_x,"
+      "q_y,q_z,v_x_mps,v_y_mps,v_z_mps,omega_x_rad_s,omega_y_rad_s,omega_z_rad_s\n";
+  const BodyArrays& b = s.bodies;
+  for (const Index i : index_by_id(b.id)) {
+    const Vec3 &x = b.position[i], &v = b.velocity[i], &w = b.angular_velocity[i],
+               &I = b.inertia[i];
+    const Quat& q = b.orientation[i];
+    out += fmt::format(
+        "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+        "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+        b.id[i], b.diameter[i], b.mass[i], I.x(), I.y(), I.z(), x.x(), x.y(), x.z(), q.w(), q.x(),
+        q.y(), q.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z());
+  }
+  return out;
+}
+
+std::string settled_spheres_csv(const State& s) {
+  std::string out = "id,grain,radius_m,x_m,y_m,z_m\n";
+  const SphereArrays& p = s.spheres;
+  for (const Index k : index_by_id(p.id)) {
+    const Vec3& x = p.position[k];
+    out += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g}\n", p.id[k], s.bodies.id[p.body[k]],
+                       p.radius[k], x.x(), x.y(), x.z());
+  }
+  return out;
+}
+
+std::string row(double t, const std::vector<double>& values) {
+  std::string out = fmt::format("{:.9g}", t);
+  for (double v : values) out += fmt::format(",{:.9g}", v);
+  return out + "\n";
+}
+
+// the counters a resumed run continues from.
+struct FlumeCounters {
+  double holding_height = 0;  // m, of the settling walls
+  double fall_time = 0;       // s, before the settling speed test counts
+  double settle_speed = 0;    // m/s, the fastest grain at the last settling interval
+  long long settle_intervals = 0, settle_steps = 0, flow_intervals = 0;
+  nlohmann::json profile;  // the settled surface
+  MomentumAccount account;
+  double peak_total = 0, final_total = 0;  // N/m, raw F_total rows
+
+  NLOHMANN_DEFINE_TYPE_INTRUSIVE(FlumeCounters, holding_height, fall_time, settle_speed,
+                                 settle_intervals, settle_steps, flow_intervals, profile, account,
+                                 peak_total, final_total)
+};
+
+class FlumeKind : public ScenarioKind {
+ public:
+  explicit FlumeKind(ScenarioSpec spec) : spec_(std::move(spec)), barriers_(barriers(spec_)) {}
+
+  Model model() const override { return flume_model(spec_); }
+  std::string test_name() const override { return flume::test_name(spec_); }
+
+  std::vector<Phase> phases() const override {
+    const double dt_sample = spec_.run.sampling_interval;
+    // a packing is settled already: its settling phase holds no interval.
+    const long long settling =
+        sections(spec_).sample.packing.empty()
+            ? std::llround(std::ceil(sections(spec_).settling.max_time / dt_sample))
+            : 0;
+    return {{"settling", settling, false},
+            {"flow", std::llround(spec_.run.flow_time / dt_sample), true}};
+  }
+
+  nlohmann::json build(World& world, std::ostream* log) override {
+    const ClumpTemplate& shape = world.model().shapes[0];
+    double smallest = 1e300, mass = 0;
+    if (sections(spec_).sample.packing.empty()) {
+      const Sample sample = build_sample(spec_, shape.bounding_radius);
+      for (const Grain& g : sample.grains) {
+        BodyPose pose;  // at rest
+        pose.position = g.position;
+        pose.orientation = g.orientation;
+        world.add_body(0, g.diameter, pose);
+        smallest = std::min(smallest, g.diameter);
+      }
+      c_.holding_height = sample.cloud_top + 0.05;
+      c_.fall_time = std::sqrt(2 * sample.cloud_top / std::abs(world.model().gravity.z()));
+    } else {
+      smallest = add_packing(world);
+    }
+    for (double m : world.state().bodies.mass) mass += m;
+    // the time step from the smallest grain actually drawn, against every wall material.
+    std::vector<WallMaterial> materials;
+    for (const Wall& w : flow_walls(spec_)) materials.push_back(w.material);
+    const TimeStep step =
+        choose_time_step(contact_time_scale(world.model(), shape, smallest, materials),
+                         spec_.run.dt_factor, spec_.run.sampling_interval);
+    const double eq6_mass = sections(spec_).sample.length * sections(spec_).sample.height *
+                            sections(spec_).flume.width * sections(spec_).sample.unit_weight /
+                            scenario::standard_gravity;
+    if (log) {
+      *log << fmt::format(
+          "talus {}: {} grains ({}), {} spheres; sample mass {:.3f} kg = {:.3f} x V_t gamma_t / g\n"
+          "  dt = {:.4g} s ({} steps per {:g} s sample), {:.1f}x below the stability limit; {} "
+          "threads\n",
+          test_name(), world.state().bodies.size(), spec_.grain.shape, world.state().spheres.size(),
+          mass, mass / eq6_mass, step.dt, step.steps_per_interval, spec_.run.sampling_interval,
+          step.margin(), omp_get_max_threads());
+    }
+    return {{"grains", world.state().bodies.size()},
+            {"spheres", world.state().spheres.size()},
+            {"sample_mass_kg", mass},
+            {"sample_mass_over_eq6", mass / eq6_mass},
+            {"dt_s", step.dt},
+            {"dt_margin", step.margin()},
+            {"steps_per_interval", step.steps_per_interval},
+            {"flow_window",
+             {{"upstream_far_m", window_upstream_far},
+              {"upstream_near_m", window_upstream_near},
+              {"interval_s", window_interval}}}};
+  }
+
+  // the grains of sample.packing as they lie, moving as they moved; returns the smallest
+  // diameter. each must weigh what the file says under this scenario's grain model.
+  double add_packing(World& world) {
+    const std::string& path = sections(spec_).sample.packing;
+    double smallest = 1e300, top = 0;
+    for (const PackedGrain& g : read_packing(path)) {
+      const Index i = world.add_body(0, g.diameter,
+                                     {g.position, g.orientation, g.velocity, g.angular_velocity});
+      const double mass = world.state().bodies.mass[i];
+      if (std::abs(mass - g.mass) > 1e-9 * g.mass)
+        throw scenario::ScenarioError(
+            fmt::format(
+                "sample.packing = \"{}\": grain {} weighs {:.9g} kg there and {:.9g} kg as a "
+                "{} of grain.unit_weight = {:g} N/m^3: read it with the grain model it "
+                "was made with",
+                path, g.id, g.mass, mass, spec_.grain.shape, spec_.grain.unit_weight),
+            "sample.packing");
+      smallest = std::min(smallest, g.diameter);
+      top = std::max(top, g.position.z() + g.diameter);  // a member reaches < D from the centre
+    }
+    // the settling phase holds no step, but its walls are set up: above the packing, as ever.
+    c_.holding_height = top + 0.05;
+    return smallest;
+  }
+
+  std::vector<std::pair<std::string, std::string>> part_files() const override {
+    auto forces_header = [](const Barrier& b) {
+      std::string header = "t";
+      for (int i = 1; i <= b.segments; ++i) header += fmt::format(",F{}", i);
+      return header + ",F_total,M";
+    };
+    std::string overflow = "t";
+    for (const Barrier& b : barriers_) overflow += "," + b.name;
+    std::vector<std::pair<std::string, std::string>> files = {
+        {"wall_forces.csv", forces_header(barriers_.back())},
+        {"energy.csv", "t,E_translational,E_rotational"},
+        {"flow_window.csv", "t,grain,z,v_x"},
+        {"overflow.csv", overflow}};
+    for (size_t i = 0; i + 1 < barriers_.size(); ++i)
+      files.emplace_back("wall_forces_" + barriers_[i].name + ".csv", forces_header(barriers_[i]));
+    return files;
+  }
+
+  void configure(World& world, const Phase& phase) override {
+    if (phase.name == "settling") {
+      // against the closed gate, walls raised to hold the cloud, numerical damping.
+      std::vector<Wall> walls = settling_walls(spec_, c_.holding_height);
+      std::vector<Sensor> sensors = barrier_sensors(spec_, walls);
+      world.set_walls(std::move(walls), std::move(sensors));
+      world.set_numerical_damping(sections(spec_).settling.damping);
+    } else {
+      // gate removal at t = 0: the flume's own walls, no numerical damping.
+      std::vector<Wall> walls = flow_walls(spec_);
+      std::vector<Sensor> sensors = barrier_sensors(spec_, walls);
+      world.set_walls(std::move(walls), std::move(sensors));
+      world.set_numerical_damping(0);
+    }
+  }
+
+  bool record(World& world, const Phase& phase, long long k,
+              std::vector<std::unique_ptr<PartFile>>& parts) override {
+    if (phase.name == "settling") {
+      const State& state = world.state();
+      c_.settle_intervals = k;
+      c_.settle_speed = fastest_speed(state);
+      // the grains start at rest: the speed test counts once the cloud could have fallen.
+      const double elapsed = k * spec_.run.sampling_interval;
+      return elapsed > c_.fall_time && c_.settle_speed < sections(spec_).settling.speed_threshold;
+    }
+    record_flow(world, k, parts);
+    return false;
+  }
+
+  Files end_phase(World& world, const Phase& phase) override {
+    if (phase.name != "settling") return {};
+    const State& state = world.state();
+    const double gate =
+        sections(spec_).sample.gate_position.value_or(sections(spec_).sample.length);
+    c_.profile = surface_profile(state, gate);
+    c_.settle_steps = state.step;
+    c_.account.momentum_start = momentum_x(state);
+    const std::vector<Wall> flow = flow_walls(spec_);
+    c_.account.wall_impulse.assign(flow.size(), 0.0);
+    c_.account.wall_names.clear();
+    for (const Wall& w : flow) c_.account.wall_names.push_back(w.name);
+    // the sample as the gate opens: another code can start its flow from these grains.
+    return {{"settled_grains.csv", settled_grains_csv(state)},
+            {"settled_spheres.csv", settled_spheres_csv(state)}};
+  }
+
+  WallPatchLoads frame_loads(const World& world) const override {
+    const SensorSums& sums = world.sensors();
+    const double width = sections(spec_).flume.width;
+    const double steps = static_cast<double>(std::max(1LL, sums.steps));
+    WallPatchLoads loads;
+    loads.sensors = sums.sensors;
+    for (const SensorReading& reading : sums.reading) {
+      loads.segment_force_per_width.emplace_back();
+      for (double bin : reading.bin_load)
+        loads.segment_force_per_width.back().push_back(bin / (steps * width));
+    }
+    for (const Vec3& f : sums.wall_force)
+      loads.wall_force_per_width.push_back(f.norm() / (steps * width));
+    return loads;
+  }
+
+  nlohmann::json progress_json() const override { return c_; }
+  void restore_progress(const nlohmann::json& progress) override { progress.get_to(c_); }
+
+  void finish(const World& world, nlohmann::json& run, RunResult& result) override {
+    const State& state = world.state();
+    const long long flow_steps = state.step - c_.settle_steps;
+    const double dt = run.at("dt_s");
+    result.peak_total = c_.peak_total;
+    result.final_total = c_.final_total;
+    result.momentum = c_.account;
+    result.momentum.momentum_end = momentum_x(state);
+    result.momentum.gravity_impulse =
+        result.sample_mass * world.model().gravity.x() * flow_steps * dt;
+    run["d50_m"] = resolved_d50(spec_);
+    run["settling"] = {{"time_s", c_.settle_intervals * spec_.run.sampling_interval},
+                       {"fastest_grain_mps", c_.settle_speed},
+                       {"steps", c_.settle_steps}};
+    run["settled_surface"] = c_.profile;
+    nlohmann::json barriers = nlohmann::json::array();
+    for (size_t i = 0; i < barriers_.size(); ++i) {
+      const Barrier& b = barriers_[i];
+      const bool end = i + 1 == barriers_.size();
+      barriers.push_back({{"name", b.name},
+                          {"x_m", b.x},
+                          {"height_m", b.height},
+                          {"inclination_deg", b.inclination_deg},
+                          {"segments", b.segments},
+                          {"segment_length_m", b.segment_length},
+                          {"file", end ? "wall_forces.csv" : "wall_forces_" + b.name + ".csv"}});
+    }
+    run["barriers"] = barriers;
+    long outside = 0;  // grains thrown out of the flume
+    for (const Vec3& x : state.bodies.position) outside += !in_domain(world.model(), x);
+    run["flow"] = {{"time_s", c_.flow_intervals * spec_.run.sampling_interval},
+                   {"steps", flow_steps},
+                   {"grains_outside_flume", outside}};
+  }
+
+ private:
+  ScenarioSpec spec_;
+  std::vector<Barrier> barriers_;  // the end wall last; sensor i is barrier i's
+  FlumeCounters c_;
+
+  // a barrier's row: its segments, F_total = their sum, M = sum F_i h_i about its foot.
+  std::vector<double> barrier_row(const SensorSums& sums, size_t i) const {
+    const Barrier& b = barriers_[i];
+    const double width = sections(spec_).flume.width;
+    std::vector<double> values(b.segments + 2);
+    double total = 0, moment = 0;
+    for (int s = 0; s < b.segments; ++s) {
+      values[s] = sums.reading[i].bin_load[s] / (sums.steps * width);
+      total += values[s];
+      moment += values[s] * b.segment_heights[s];
+    }
+    values[b.segments] = total;
+    values[b.segments + 1] = moment;
+    return values;
+  }
+
+  // kg of grains whose centre lies downslope of each barrier's plane (past the end wall:
+  // thrown out of the flume), summed in id order.
+  std::vector<double> overflow(const State& state) const {
+    std::vector<Vec3> origin, normal;  // each barrier's plane, once, not once a grain
+    for (const Barrier& b : barriers_) {
+      origin.push_back(state.walls[b.wall].origin);
+      normal.push_back(state.walls[b.wall].normal());
+    }
+    std::vector<double> mass(barriers_.size(), 0.0);
+    for (const Index i : index_by_id(state.bodies.id)) {
+      const Vec3& x = state.bodies.position[i];
+      for (size_t b = 0; b < barriers_.size(); ++b)
+        if ((x - origin[b]).dot(normal[b]) < 0) mass[b] += state.bodies.mass[i];
+    }
+    return mass;
+  }
+
+  void record_flow(World& world, long long k, std::vector<std::unique_ptr<PartFile>>& parts) {
+    const State& state = world.state();
+    const double dt = world.time_step();
+    const double window_far = sections(spec_).flume.length - window_upstream_far;
+    const double window_near = sections(spec_).flume.length - window_upstream_near;
+    const long long window_every =
+        std::max(1LL, std::llround(window_interval / spec_.run.sampling_interval));
+    const double t = k * spec_.run.sampling_interval;
+    c_.flow_intervals = k;
+    SensorSums& sums = world.sensors();
+    const std::vector<double> values = barrier_row(sums, barriers_.size() - 1);
+    const double total = values[values.size() - 2];
+    parts[wall_forces_part]->stream() << row(t, values);
+    for (size_t i = 0; i + 1 < barriers_.size(); ++i)
+      parts[first_barrier_part + i]->stream() << row(t, barrier_row(sums, i));
+    for (size_t w = 0; w < sums.wall_force.size(); ++w)
+      c_.account.wall_impulse[w] -= sums.wall_force[w].x() * dt;  // the wall's push on grains
+    sums.reset();
+    const KineticEnergy e = kinetic_energy(state);
+    parts[energy_part]->stream() << row(t, {e.translational, e.rotational});
+    parts[overflow_part]->stream() << row(t, overflow(state));
+    if (k % window_every == 0) {
+      for (const Index i : index_by_id(state.bodies.id)) {
+        const Vec3& x = state.bodies.position[i];
+        if (x.x() >= window_far && x.x() <= window_near)
+          parts[window_part]->stream()
+              << fmt::format("{:.9g},{},{:.6g},{:.6g}\n", t, state.bodies.id[i], x.z(),
+                             state.bodies.velocity[i].x());
+      }
+    }
+    c_.peak_total = std::max(c_.peak_total, total);
+    c_.final_total = total;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ScenarioKind> make_flume_kind(const ScenarioSpec& spec) {
+  return std::make_unique<FlumeKind>(spec);
+}
+
+}  // namespace talus::flume
