@@ -125,6 +125,8 @@ add_library(talus_flume
   src/flume/packing.cpp
   src/flume/test_name.cpp
   src/flume/geometry.cpp
+  src/flume/measurements.cpp
+  src/flume/settled_sample.cpp
   src/flume/flume_kind.cpp)
 target_link_libraries(talus_flume PUBLIC talus_runner)
 

@@ -9,8 +9,10 @@
 #include "engine/spatial_sort.h"
 #include "engine/time_step.h"
 #include "flume/geometry.h"
+#include "flume/measurements.h"
 #include "flume/packing.h"
 #include "flume/sample.h"
+#include "flume/settled_sample.h"
 #include "flume/spec.h"
 #include "flume/test_name.h"
 #include "runner/output_files.h"
@@ -35,74 +37,8 @@ using runner::ScenarioKind;
 using runner::WallPatchLoads;
 using scenario::ScenarioSpec;
 
-// the flow-thickness window of the paper: grains 0.40-0.50 m upstream of the wall, every 5 ms.
-constexpr double window_upstream_far = 0.50, window_upstream_near = 0.40;  // m
-constexpr double window_interval = 0.005;                                  // s
-
 // the files, in order; then one wall_forces_<name>.csv per barrier upstream of the end wall.
 enum Part { wall_forces_part, energy_part, window_part, overflow_part, first_barrier_part };
-
-double fastest_speed(const State& s) {
-  double fastest2 = 0;
-  for (const Vec3& v : s.bodies.velocity) fastest2 = std::max(fastest2, v.squaredNorm());
-  return std::sqrt(fastest2);
-}
-
-double momentum_x(const State& s) {
-  double p = 0;  // in id order
-  for (const Index i : index_by_id(s.bodies.id)) p += s.bodies.mass[i] * s.bodies.velocity[i].x();
-  return p;
-}
-
-// the highest grain top in 1 cm bins of x behind the gate.
-nlohmann::json surface_profile(const State& s, double gate) {
-  const double bin = 0.01;
-  const int bins = static_cast<int>(std::ceil(gate / bin - 1e-9));
-  std::vector<double> top(bins, 0.0);
-  for (size_t k = 0; k < s.spheres.size(); ++k) {
-    const Vec3& x = s.spheres.position[k];
-    const int b = std::clamp(static_cast<int>(std::floor(x.x() / bin)), 0, bins - 1);
-    top[b] = std::max(top[b], x.z() + s.spheres.radius[k]);
-  }
-  std::vector<double> centre;
-  for (int b = 0; b < bins; ++b) centre.push_back((b + 0.5) * bin);
-  return {{"bin_width_m", bin},
-          {"x_m", centre},
-          {"top_m", top},
-          {"max_m", *std::max_element(top.begin(), top.end())}};
-}
-
-// the settled sample as plain text, for another code to start from the same grains (every
-// number to 17 digits: it reads back to the same double): one row a grain in id order, and one
-// a member sphere.
-std::string settled_grains_csv(const State& s) {
-  std::string out =
-      "id,diameter_m,mass_kg,inertia_1_kg_m2,inertia_2_kg_m2,inertia_3_kg_m2,x_m,y_m,z_m,q_w,q_x,"
-      "q_y,q_z,v_x_mps,v_y_mps,v_z_mps,omega_x_rad_s,omega_y_rad_s,omega_z_rad_s\n";
-  const BodyArrays& b = s.bodies;
-  for (const Index i : index_by_id(b.id)) {
-    const Vec3 &x = b.position[i], &v = b.velocity[i], &w = b.angular_velocity[i],
-               &I = b.inertia[i];
-    const Quat& q = b.orientation[i];
-    out += fmt::format(
-        "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-        "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-        b.id[i], b.diameter[i], b.mass[i], I.x(), I.y(), I.z(), x.x(), x.y(), x.z(), q.w(), q.x(),
-        q.y(), q.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z());
-  }
-  return out;
-}
-
-std::string settled_spheres_csv(const State& s) {
-  std::string out = "id,grain,radius_m,x_m,y_m,z_m\n";
-  const SphereArrays& p = s.spheres;
-  for (const Index k : index_by_id(p.id)) {
-    const Vec3& x = p.position[k];
-    out += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g}\n", p.id[k], s.bodies.id[p.body[k]],
-                       p.radius[k], x.x(), x.y(), x.z());
-  }
-  return out;
-}
 
 std::string row(double t, const std::vector<double>& values) {
   std::string out = fmt::format("{:.9g}", t);
@@ -341,39 +277,6 @@ class FlumeKind : public ScenarioKind {
   std::vector<Barrier> barriers_;  // the end wall last; sensor i is barrier i's
   FlumeCounters c_;
 
-  // a barrier's row: its segments, F_total = their sum, M = sum F_i h_i about its foot.
-  std::vector<double> barrier_row(const SensorSums& sums, size_t i) const {
-    const Barrier& b = barriers_[i];
-    const double width = sections(spec_).flume.width;
-    std::vector<double> values(b.segments + 2);
-    double total = 0, moment = 0;
-    for (int s = 0; s < b.segments; ++s) {
-      values[s] = sums.reading[i].bin_load[s] / (sums.steps * width);
-      total += values[s];
-      moment += values[s] * b.segment_heights[s];
-    }
-    values[b.segments] = total;
-    values[b.segments + 1] = moment;
-    return values;
-  }
-
-  // kg of grains whose centre lies downslope of each barrier's plane (past the end wall:
-  // thrown out of the flume), summed in id order.
-  std::vector<double> overflow(const State& state) const {
-    std::vector<Vec3> origin, normal;  // each barrier's plane, once, not once a grain
-    for (const Barrier& b : barriers_) {
-      origin.push_back(state.walls[b.wall].origin);
-      normal.push_back(state.walls[b.wall].normal());
-    }
-    std::vector<double> mass(barriers_.size(), 0.0);
-    for (const Index i : index_by_id(state.bodies.id)) {
-      const Vec3& x = state.bodies.position[i];
-      for (size_t b = 0; b < barriers_.size(); ++b)
-        if ((x - origin[b]).dot(normal[b]) < 0) mass[b] += state.bodies.mass[i];
-    }
-    return mass;
-  }
-
   void record_flow(World& world, long long k, std::vector<std::unique_ptr<PartFile>>& parts) {
     const State& state = world.state();
     const double dt = world.time_step();
@@ -384,26 +287,21 @@ class FlumeKind : public ScenarioKind {
     const double t = k * spec_.run.sampling_interval;
     c_.flow_intervals = k;
     SensorSums& sums = world.sensors();
-    const std::vector<double> values = barrier_row(sums, barriers_.size() - 1);
+    const std::vector<double> values =
+        barrier_row(sums, barriers_.size() - 1, barriers_.back(), sections(spec_).flume.width);
     const double total = values[values.size() - 2];
     parts[wall_forces_part]->stream() << row(t, values);
     for (size_t i = 0; i + 1 < barriers_.size(); ++i)
-      parts[first_barrier_part + i]->stream() << row(t, barrier_row(sums, i));
+      parts[first_barrier_part + i]->stream()
+          << row(t, barrier_row(sums, i, barriers_[i], sections(spec_).flume.width));
     for (size_t w = 0; w < sums.wall_force.size(); ++w)
       c_.account.wall_impulse[w] -= sums.wall_force[w].x() * dt;  // the wall's push on grains
     sums.reset();
     const KineticEnergy e = kinetic_energy(state);
     parts[energy_part]->stream() << row(t, {e.translational, e.rotational});
-    parts[overflow_part]->stream() << row(t, overflow(state));
-    if (k % window_every == 0) {
-      for (const Index i : index_by_id(state.bodies.id)) {
-        const Vec3& x = state.bodies.position[i];
-        if (x.x() >= window_far && x.x() <= window_near)
-          parts[window_part]->stream()
-              << fmt::format("{:.9g},{},{:.6g},{:.6g}\n", t, state.bodies.id[i], x.z(),
-                             state.bodies.velocity[i].x());
-      }
-    }
+    parts[overflow_part]->stream() << row(t, overflow(state, barriers_));
+    if (k % window_every == 0)
+      parts[window_part]->stream() << window_rows(state, t, window_far, window_near);
     c_.peak_total = std::max(c_.peak_total, total);
     c_.final_total = total;
   }
