@@ -10,6 +10,7 @@ namespace talus::flume {
 
 using scenario::ScenarioSpec;
 using scenario::standard_gravity;
+
 namespace {
 
 WallMaterial material(const ScenarioSpec& s, const SurfaceSpec& surface) {

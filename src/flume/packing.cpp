@@ -10,6 +10,7 @@
 namespace talus::flume {
 
 using scenario::ScenarioError;
+
 namespace {
 
 constexpr const char* key = "sample.packing";

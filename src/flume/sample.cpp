@@ -15,6 +15,7 @@ using scenario::default_d50;
 using scenario::PsdSpec;
 using scenario::ScenarioError;
 using scenario::ScenarioSpec;
+
 namespace {
 
 // cumulative mass fraction at each table diameter for a number-based table (number density
