@@ -11,6 +11,8 @@
 #include <optional>
 #include <string>
 
+#include "io/quote.h"
+
 namespace talus::app {
 
 // the whole text as a finite number, or nothing.
@@ -31,7 +33,7 @@ inline CLI::Validator number_above(double low, bool inclusive, const std::string
       [low, inclusive, accepted](std::string& text) -> std::string {
         const auto v = finite_number(text);
         if (v && (inclusive ? *v >= low : *v > low)) return "";
-        return fmt::format("got {}; must be a number {}", text, accepted);
+        return fmt::format("got {}; must be a number {}", talus::io::quoted(text), accepted);
       },
       accepted, "");
 }
@@ -47,7 +49,7 @@ inline CLI::Validator whole_number(long low, long high, const std::string& what)
       [low, high, accepted](std::string& text) -> std::string {
         const auto v = finite_number(text);
         if (v && *v == std::floor(*v) && *v >= low && *v <= high) return "";
-        return fmt::format("got {}; must be a whole number {}", text, accepted);
+        return fmt::format("got {}; must be a whole number {}", talus::io::quoted(text), accepted);
       },
       accepted, "");
 }

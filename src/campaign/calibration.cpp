@@ -10,6 +10,7 @@
 #include "campaign/misfit.h"
 #include "flume/paper_comparison.h"
 #include "io/python.h"
+#include "io/quote.h"
 #include "kinds/kinds.h"
 #include "runner/output_files.h"
 #include "scenario/keys.h"
@@ -70,7 +71,8 @@ Plan calibration_plan(const std::filesystem::path& source, const std::vector<std
     for (const std::string& text : params) {
       const std::size_t eq = text.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-        throw ScenarioError(fmt::format("--param {}: expected KEY=V1,V2,...", text), "--param");
+        throw ScenarioError(fmt::format("--param {}: expected KEY=V1,V2,...", io::quoted(text)),
+                            "--param");
       Axis axis{text.substr(0, eq), {}};
       for (std::size_t start = eq + 1; start <= text.size();) {
         const std::size_t comma = std::min(text.find(',', start), text.size());
@@ -79,15 +81,16 @@ Plan calibration_plan(const std::filesystem::path& source, const std::vector<std
       }
       for (const Axis& other : axes)
         if (other.key == axis.key)
-          throw ScenarioError(fmt::format("--param {}: the key is in the grid already", text),
-                              axis.key);
+          throw ScenarioError(
+              fmt::format("--param {}: the key is in the grid already", io::quoted(text)),
+              axis.key);
       axes.push_back(std::move(axis));
     }
   }
   for (const Axis& axis : axes)
     if (!scenario::find_key(axis.key))
-      throw ScenarioError(fmt::format("--param {}: unknown key (did you mean '{}'?)", axis.key,
-                                      scenario::nearest_key(axis.key)),
+      throw ScenarioError(fmt::format("--param {}: unknown key (did you mean '{}'?)",
+                                      io::quoted(axis.key), scenario::nearest_key(axis.key)),
                           axis.key);
   return grid_plan(source, overrides, axes, seeds > 0 ? seeds : 1);
 }
@@ -95,7 +98,8 @@ Plan calibration_plan(const std::filesystem::path& source, const std::vector<std
 Target parse_target(const std::string& text) {
   const std::size_t eq = text.find('=');
   const auto bad = [&](const char* why) {
-    return scenario::ScenarioError(fmt::format("--target {}: {}", text, why), "--target");
+    return scenario::ScenarioError(fmt::format("--target {}: {}", io::quoted(text), why),
+                                   "--target");
   };
   if (eq == std::string::npos || eq == 0) throw bad("expected METRIC=VALUE");
   Target t{text.substr(0, eq), 0, "--target"};
@@ -146,7 +150,7 @@ void check_targets(const std::vector<Target>& targets, const std::vector<std::st
     if (std::find(metrics.begin(), metrics.end(), t.metric) == metrics.end())
       throw scenario::ScenarioError(
           fmt::format("{} {}: no run writes that metric into summary.json (did you mean '{}'?)",
-                      t.source, t.metric, scenario::nearest_name(t.metric, metrics)),
+                      t.source, io::quoted(t.metric), scenario::nearest_name(t.metric, metrics)),
           t.metric);
     for (std::size_t j = 0; j < i; ++j)
       if (targets[j].metric == t.metric)

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "io/input_file.h"
+#include "io/quote.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"
 
@@ -95,7 +97,7 @@ const scenario::Key& known_key(const std::string& key, const std::string& where)
   if (!k)
     throw ScenarioError(fmt::format("{}: unknown key '{}' (did you mean '{}'? `talus keys` lists "
                                     "them all)",
-                                    where, key, scenario::nearest_key(key)),
+                                    where, io::quoted(key), scenario::nearest_key(key)),
                         key);
   if (key == "run.seed")
     throw ScenarioError(fmt::format("{}: run.seed is set per case: give `seeds` (the first seed "
@@ -222,7 +224,7 @@ Plan grid_plan(const fs::path& scenario, const std::vector<std::string>& overrid
     if (o.rfind("run.seed=", 0) == 0)
       throw ScenarioError(fmt::format("--set {}: the first seed is the scenario's run.seed; "
                                       "the cases take it and the next seeds - 1",
-                                      o),
+                                      io::quoted(o)),
                           "run.seed");
   Plan plan;
   plan.scenario = scenario;
@@ -271,6 +273,7 @@ Plan ensemble_plan(const fs::path& scenario, const std::vector<std::string>& ove
 }
 
 bool is_sweep_file(const fs::path& file) {
+  if (io::not_a_file(file)) return false;  // a pipe would block here: the reader names it
   try {
     return toml::parse_file(file.string())["scenario"].is_string();
   } catch (const toml::parse_error&) {
@@ -279,6 +282,8 @@ bool is_sweep_file(const fs::path& file) {
 }
 
 Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides) {
+  if (const auto what = io::not_a_file(file))
+    throw ScenarioError(fmt::format("{}: is {}, not a sweep file", file.string(), *what), "");
   toml::table table;
   try {
     table = toml::parse_file(file.string());
@@ -290,7 +295,7 @@ Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides)
     if (key != "scenario" && key != "seeds" && key != "set" && key != "grid")
       throw ScenarioError(fmt::format("{}: unknown sweep key '{}' (a sweep has scenario, seeds, "
                                       "[set] and [grid])",
-                                      position(file, node.source()), key),
+                                      position(file, node.source()), io::quoted(key)),
                           key);
   }
   const auto scenario_name = table["scenario"].value<std::string>();

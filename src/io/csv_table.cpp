@@ -8,6 +8,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "io/input_file.h"
+
 namespace talus::io {
 namespace {
 
@@ -55,6 +57,8 @@ const std::vector<double>& CsvTable::column(std::string_view name) const {
 }
 
 CsvTable read_csv(const std::filesystem::path& file) {
+  if (const auto what = not_a_file(file))
+    throw InputError(fmt::format("{}: is {}, not a csv file", file.string(), *what));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot be opened", file.string()));
   const std::string where = file.string();

@@ -12,6 +12,8 @@
 #include <mutex>
 #include <sstream>
 
+#include "io/quote.h"
+
 namespace talus::runner {
 namespace {
 
@@ -30,11 +32,6 @@ std::map<std::string, Held>& held() {
   return folders;
 }
 
-std::string cut(std::string text, std::size_t most) {
-  if (text.size() <= most) return text;
-  return text.substr(0, most) + "…";
-}
-
 }  // namespace
 
 std::string own_command_line() {
@@ -45,7 +42,7 @@ std::string own_command_line() {
   while (!line.empty() && line.back() == '\0') line.pop_back();
   for (char& c : line)
     if (c == '\0' || c == '\n') c = ' ';
-  return cut(line, 200);
+  return io::quoted(line, 200);
 }
 
 FolderLock::FolderLock(const fs::path& folder) {
@@ -82,7 +79,7 @@ FolderLock::FolderLock(const fs::path& folder) {
     throw FolderBusy(fmt::format(
         "{}: another talus is writing this folder ({}); wait for it to end, or choose another "
         "folder",
-        folder.string(), holder.empty() ? "its pid unknown" : cut(holder, 120)));
+        folder.string(), holder.empty() ? "its pid unknown" : io::quoted(holder, 120)));
   }
   const std::string me = fmt::format("pid {}: {}\n", ::getpid(), own_command_line());
   // without its note the lock still holds: a refused writer's message then says less.

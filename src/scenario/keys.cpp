@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "io/quote.h"
 #include "scenario/kind_table.h"
 
 namespace talus::scenario {
@@ -48,8 +49,7 @@ std::optional<double> as_number(const toml::node& value) {
 std::string show(const toml::node& value) {
   std::ostringstream out;
   value.visit([&](auto&& v) { out << v; });
-  std::string s = out.str();
-  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+  return io::quoted(out.str());
 }
 
 size_t edit_distance(std::string_view a, std::string_view b) {

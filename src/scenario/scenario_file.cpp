@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/input_file.h"
+#include "io/quote.h"
 #include "scenario/key_rules.h"
 
 namespace talus::scenario {
@@ -17,7 +19,7 @@ std::string position(const std::string& name, const toml::source_region& where) 
 void unknown(const std::string& where, const std::string& key, std::string_view kind) {
   throw ScenarioError(
       fmt::format("{}: unknown key '{}' (did you mean '{}'? `talus keys` lists them all)", where,
-                  key, nearest_key(key, kind)),
+                  io::quoted(key), nearest_key(key, kind)),
       key);
 }
 
@@ -25,7 +27,8 @@ void unknown(const std::string& where, const std::string& key, std::string_view 
 std::pair<std::string, toml::table> split_override(const std::string& assignment) {
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ScenarioError(fmt::format("--set {}: expected key=value", assignment), assignment);
+    throw ScenarioError(fmt::format("--set {}: expected key=value", io::quoted(assignment)),
+                        io::quoted(assignment));
   const std::string value = assignment.substr(eq + 1);
   toml::table parsed;
   try {
@@ -73,7 +76,7 @@ void apply_table(ScenarioSpec& spec, const toml::table& table, const std::string
 void apply_override(ScenarioSpec& spec, const std::string& assignment) {
   const auto [key, parsed] = split_override(assignment);
   const Key* known = find_key(key, spec.scenario.kind);
-  const std::string where = "--set " + assignment;
+  const std::string where = "--set " + io::quoted(assignment);
   if (!known) unknown(where, key, spec.scenario.kind);
   set_key(spec, *known, *parsed.get("value"), where);
 }
@@ -96,6 +99,8 @@ ScenarioSpec parse_scenario(std::string_view text, const std::string& name,
 
 ScenarioSpec load_scenario(const std::filesystem::path& file,
                            const std::vector<std::string>& overrides) {
+  if (const auto what = io::not_a_file(file))
+    throw ScenarioError(fmt::format("{}: is {}, not a scenario file", file.string(), *what), "");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ScenarioError(fmt::format("{}: cannot read the scenario file", file.string()), "");
   std::stringstream text;

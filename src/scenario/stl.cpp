@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/input_file.h"
+
 namespace talus::scenario {
 namespace {
 
@@ -163,6 +165,8 @@ TriangleMesh parse_stl(std::string_view bytes, const std::string& source,
 }
 
 TriangleMesh read_stl(const std::filesystem::path& file, const StlPlacement& placement) {
+  if (const auto what = io::not_a_file(file))
+    throw StlError(fmt::format("{}: is {}, not an stl file", file.string(), *what));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw StlError(fmt::format("{}: cannot read the stl file", file.string()));
   std::ostringstream bytes;

@@ -1,6 +1,7 @@
 // bad scenarios and command lines through the real binary: exit code 2, a message naming the
 // key (or flag, or folder), and nothing written.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <array>
 #include <cctype>
@@ -219,6 +220,63 @@ TEST(BadFlags, CalibrationGridAndTargetsAreCheckedBeforeAnythingRuns) {
     EXPECT_NE(r.output.find(named), std::string::npos) << arguments << "\n" << r.output;
     EXPECT_FALSE(fs::exists(out)) << arguments;
   }
+}
+
+// input quoted back is cut at about 80 characters: a 100,000-character value gives a line.
+TEST(BadFlags, LongInputIsQuotedCutInEveryMessage) {
+  const fs::path work = work_folder();
+  std::ofstream(work / "good.toml") << "[sample]\nlength = 0.1\n";
+  const std::string good = (work / "good.toml").string(), out = (work / "out").string();
+  const std::string huge(100000, 'x'), digits(100000, '7');
+  const std::vector<std::string> cases = {
+      "run " + good + " --out " + out + " --set grain.shape=" + huge,
+      "run " + good + " --out " + out + " --set " + huge + "=1",
+      "run " + good + " --out " + out + " --set " + huge,
+      "run " + good + " --out " + out + " --threads " + digits,
+      "calibrate " + good + " --out " + out + " --param contact.restitution=0.3 --target " + huge +
+          "=1",
+      "calibrate " + good + " --out " + out + " --param " + huge + "=0.3 --target curves.F1.peak=1",
+  };
+  for (const std::string& arguments : cases) {
+    const Outcome r = talus(arguments);
+    EXPECT_EQ(r.exit_code, 2) << r.output.substr(0, 300);
+    EXPECT_LT(r.output.size(), 400u) << r.output.substr(0, 300);
+    EXPECT_NE(r.output.find("…"), std::string::npos) << r.output.substr(0, 300);
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+// a folder, a device or a pipe where a file is read is refused naming the path and what it is
+// (a folder read as a scenario once ran the default test; a pipe would block).
+TEST(BadInputFile, AFolderADeviceOrAPipeIsRefusedNamingWhatItIs) {
+  const fs::path work = work_folder();
+  fs::create_directories(work / "folder");
+  const fs::path pipe = work / "pipe";
+  fs::remove(pipe);
+  ASSERT_EQ(mkfifo(pipe.c_str(), 0644), 0);
+  const std::string out = (work / "out").string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"run " + (work / "folder").string() + " --out " + out, "is a folder, not a scenario file"},
+      {"run /dev/null --out " + out, "/dev/null: is a device, not a scenario file"},
+      {"run " + pipe.string() + " --out " + out, "is a pipe, not a scenario file"},
+      {"sweep " + (work / "folder").string() + " --out " + out, "is a folder, not a sweep file"},
+      {"calibrate " + pipe.string() + " --out " + out +
+           " --param grain.friction_deg=20 --target "
+           "curves.F1.peak=1",
+       "is a pipe, not a scenario file"},
+  };
+  for (const auto& [arguments, named] : cases) {
+    const Outcome r = talus(arguments);
+    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(named), std::string::npos) << arguments << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << arguments;
+  }
+  // a packing named by a key: the csv reader refuses the folder.
+  std::ofstream(work / "packed.toml")
+      << "[sample]\nlength = 0.1\npacking = \"" << (work / "folder").string() << "\"\n";
+  const Outcome r = talus("run " + (work / "packed.toml").string() + " --out " + out);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("is a folder, not a csv file"), std::string::npos) << r.output;
 }
 
 TEST(BadOutputFolder, ForeignFolderIsRefusedEvenWithForce) {

@@ -135,5 +135,16 @@ TEST(Stl, BinaryErrorsNameTheFacetOrTheSize) {
   EXPECT_THROW(parse_stl(one_facet, "x", {0.0, Vec3::Zero()}), StlError);
 }
 
+TEST(Stl, AFolderGivenAsTheFileIsRefusedNamingWhatItIs) {
+  const auto dir = testing::temp_folder("stl-folder");
+  try {
+    read_stl(dir);
+    FAIL() << "no error";
+  } catch (const StlError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder, not an stl file"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace talus::scenario
