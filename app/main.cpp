@@ -36,8 +36,8 @@ constexpr int bad_input = 2;
 constexpr int diverged = 3;
 constexpr int write_failed = 4;
 
-// runs `work` and turns the run's failures into messages (on `err`: a rank of mpirun other
-// than 0 passes a silent one) and exit codes.
+// runs `work` and turns its failures into messages (on `err`: a rank of mpirun other than 0
+// passes a silent one) and exit codes: the one mapping of exceptions to exit codes.
 template <class Work>
 int guarded(const std::string& source, Work work, std::ostream& err = std::cerr) {
   try {
@@ -64,6 +64,12 @@ int guarded(const std::string& source, Work work, std::ostream& err = std::cerr)
   } catch (const talus::scenario::ScenarioError& e) {
     const std::string message = e.what();  // a plan's errors name their file already
     err << "talus: " << (message.rfind(source, 0) == 0 ? "" : source + ": ") << message << "\n";
+    return bad_input;
+  } catch (const talus::io::InputError& e) {  // a record or a table that does not read
+    err << "talus: " << e.what() << "\n";
+    return bad_input;
+  } catch (const std::invalid_argument& e) {  // e.g. report flags the record cannot take
+    err << "talus: " << e.what() << "\n";
     return bad_input;
   } catch (const std::bad_alloc&) {
     err << "talus: out of memory: " << source
@@ -95,33 +101,18 @@ void report_after_run(const std::filesystem::path& dir) {
 }
 
 int report_command(const std::string& dir, const talus::analysis::ReportOptions& options) {
-  try {
+  return guarded(dir, [&] {
     const auto lock = report_lock(dir);
     talus::analysis::write_report(dir, options);
     std::cout << "report: " << (std::filesystem::path(dir) / "report.html").string() << "\n";
-  } catch (const talus::io::InputError& e) {
-    std::cerr << "talus: " << e.what() << "\n";
-    return bad_input;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "talus: " << e.what() << "\n";
-    return bad_input;
-  } catch (const talus::runner::OutputError& e) {
-    std::cerr << "talus: " << e.what() << "\n";
-    return bad_input;
-  }
-  return 0;
+  });
 }
 
 int run_command(const std::string& scenario_file, const std::vector<std::string>& overrides,
                 const talus::runner::RunOptions& options) {
-  talus::scenario::ScenarioSpec spec;
-  try {
-    spec = talus::scenario::load_scenario(scenario_file, overrides);
-  } catch (const talus::scenario::ScenarioError& e) {
-    std::cerr << "talus: " << e.what() << "\n";
-    return bad_input;
-  }
   return guarded(scenario_file, [&] {
+    const talus::scenario::ScenarioSpec spec =
+        talus::scenario::load_scenario(scenario_file, overrides);
     talus::kinds::run_scenario(spec, options);
     report_after_run(options.out);
   });
@@ -170,19 +161,11 @@ int sweep_command(const std::string& source, MakePlan make_plan,
   const CasesSetup setup =
       cases_setup(options.pool.jobs, options.pool.threads, jobs_given, options.pool.log);
   const bool root = setup.root;
+  std::ostream silent(nullptr);  // every rank reads the plan; only rank 0 says what is wrong
   talus::campaign::Plan plan;
-  try {
-    plan = make_plan();
-  } catch (const talus::scenario::ScenarioError& e) {
-    const std::string message = e.what();  // a plan's errors may name their file already
-    if (root)
-      std::cerr << "talus: " << (message.rfind(source, 0) == 0 ? "" : source + ": ") << message
-                << "\n";
-    return bad_input;
-  } catch (const talus::runner::OutputError& e) {
-    if (root) std::cerr << "talus: " << e.what() << "\n";
-    return bad_input;
-  }
+  if (const int refused = guarded(
+          source, [&] { plan = make_plan(); }, root ? std::cerr : silent))
+    return refused;
   if (dry_run) {
     if (root) {
       for (const talus::campaign::Case& c : plan.cases) std::cout << c.name() << "\n";
@@ -382,34 +365,31 @@ int main(int argc, char** argv) {
       calibration.sweep.pool.log = log;
       std::ostream silent(nullptr);  // every rank reads the plan; only rank 0 says what is wrong
       std::ostream& errors = setup.root ? std::cerr : silent;
-      try {
-        calibration.plan = talus::campaign::calibration_plan(
-            calibration_source, calibration_params, calibration_values, calibration_overrides,
-            calibration_seeds);
-        for (const std::string& t : calibration_target_texts)
-          calibration.targets.push_back(talus::campaign::parse_target(t));
-        if (!calibration_targets_file.empty()) {
-          const std::string test = talus::flume::test_name(calibration.plan.cases.front().spec);
-          const auto paper = talus::campaign::paper_targets(
-              talus::flume::load_paper_values(calibration_targets_file), test);
-          if (paper.empty())
-            throw talus::scenario::ScenarioError(
-                fmt::format("--targets {}: no values for test {}", calibration_targets_file, test),
-                "--targets");
-          calibration.targets.insert(calibration.targets.end(), paper.begin(), paper.end());
-        }
-        talus::campaign::check_targets(
-            calibration.targets, talus::campaign::run_metrics(calibration.plan.cases.front().spec));
-      } catch (const talus::scenario::ScenarioError& e) {
-        const std::string message = e.what();
-        errors << "talus: "
-               << (message.rfind(calibration_source, 0) == 0 ? "" : calibration_source + ": ")
-               << message << "\n";
-        return bad_input;
-      } catch (const talus::io::InputError& e) {
-        errors << "talus: " << e.what() << "\n";
-        return bad_input;
-      }
+      const int refused = guarded(
+          calibration_source,
+          [&] {
+            calibration.plan = talus::campaign::calibration_plan(
+                calibration_source, calibration_params, calibration_values, calibration_overrides,
+                calibration_seeds);
+            for (const std::string& t : calibration_target_texts)
+              calibration.targets.push_back(talus::campaign::parse_target(t));
+            if (!calibration_targets_file.empty()) {
+              const std::string test = talus::flume::test_name(calibration.plan.cases.front().spec);
+              const auto paper = talus::campaign::paper_targets(
+                  talus::flume::load_paper_values(calibration_targets_file), test);
+              if (paper.empty())
+                throw talus::scenario::ScenarioError(
+                    fmt::format("--targets {}: no values for test {}", calibration_targets_file,
+                                test),
+                    "--targets");
+              calibration.targets.insert(calibration.targets.end(), paper.begin(), paper.end());
+            }
+            talus::campaign::check_targets(
+                calibration.targets,
+                talus::campaign::run_metrics(calibration.plan.cases.front().spec));
+          },
+          errors);
+      if (refused != 0) return refused;
       if (calibration_dry_run) {
         if (setup.root) {
           for (const talus::campaign::Case& c : calibration.plan.cases)
