@@ -15,7 +15,11 @@ struct Divergence {
   std::string what;          // a sentence naming the body and the cause
 };
 
-// overlap_limit: the largest accepted overlap / smaller radius (e.g. 0.2).
-Divergence check_divergence(const State& state, double overlap_limit);
+// the largest accepted overlap / smaller radius of a run: impacts at 4 m/s reach ~3 %, so a
+// fifth is a step too large for the contacts, not a hard impact.
+constexpr double default_overlap_limit = 0.2;
+
+// overlap_limit: the largest accepted overlap / smaller radius.
+Divergence check_divergence(const State& state, double overlap_limit = default_overlap_limit);
 
 }  // namespace talus

@@ -91,7 +91,7 @@ class FlumeKind : public ScenarioKind {
         world.add_body(0, g.diameter, pose);
         smallest = std::min(smallest, g.diameter);
       }
-      c_.holding_height = sample.cloud_top + 0.05;
+      c_.holding_height = sample.cloud_top + wall_margin_m;
       c_.fall_time = std::sqrt(2 * sample.cloud_top / std::abs(world.model().gravity.z()));
     } else {
       smallest = add_packing(world);
@@ -149,7 +149,7 @@ class FlumeKind : public ScenarioKind {
       top = std::max(top, g.position.z() + g.diameter);  // a member reaches < D from the centre
     }
     // the settling phase holds no step, but its walls are set up: above the packing, as ever.
-    c_.holding_height = top + 0.05;
+    c_.holding_height = top + wall_margin_m;
     return smallest;
   }
 

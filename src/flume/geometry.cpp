@@ -137,7 +137,7 @@ Model flume_model(const ScenarioSpec& s) {
   m.sort_interval = s.run.sort_interval;
   // contacts are sought over the flume and well above it; a grain thrown out over a side or
   // the end wall flies on alone.
-  const double margin = 0.05;  // m, more than a grain
+  const double margin = wall_margin_m;
   m.domain_lower = Vec3(-margin, -margin, -margin);
   m.domain_upper = Vec3(sections(s).flume.length + margin, sections(s).flume.width + margin, 10.0);
   return m;

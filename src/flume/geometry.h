@@ -46,6 +46,11 @@ std::vector<Sensor> barrier_sensors(const scenario::ScenarioSpec& spec,
 // g = 9.81 (sin a, 0, -cos a) m/s^2
 Vec3 flume_gravity(const scenario::ScenarioSpec& spec);
 
+// unit: m. more than a grain (20 mm at most): the settling walls reach this far above the
+// placement cloud or the packing, and contacts are sought this far beyond the flume's walls,
+// so that no grain touches a wall's top edge and none near a wall leaves the contact region.
+constexpr double wall_margin_m = 0.05;
+
 // the engine model: gravity, grain material, contact law, the grain shape (index 0), skin.
 Model flume_model(const scenario::ScenarioSpec& spec);
 

@@ -34,9 +34,6 @@ extern "C" void remember_signal(int signal_number) {
   pending_signal = signal_number;
 }
 
-// overlaps beyond this share of the smaller radius stop the run: impacts at 4 m/s reach ~3 %.
-constexpr double overlap_limit = 0.2;
-
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -263,7 +260,7 @@ class RunDriver {
 
   // once per interval: the divergence guard, then a checkpoint when due or asked for.
   void after_interval(const std::string& when) {
-    const Divergence d = check_divergence(world_.state(), overlap_limit);
+    const Divergence d = check_divergence(world_.state());
     if (d.found) {
       // the state as it diverged, for a look; a periodic checkpoint.bin (the last good state)
       // is kept as it was.
