@@ -26,6 +26,9 @@ fi
 for figure in misfit metrics; do
   cp "$folder/figures/calibration-$figure.png" "docs/images/L44-H15-a40-calibration-$figure.png"
 done
+# beside the best: today's defaults, phi_grain 30 degrees (above every wall's angle, so "min"
+# gives each wall its own, as "own" does), epsilon 0.3, body damping mass.
+defaults="contact.restitution=0.3,contact.damping_mass='body',grain.friction_deg=30"
 "$TALUS_PYTHON" tools/calibration_tables.py "$folder" --readme docs/calibration.md \
-  --out "$folder/tables.md"
+  --out "$folder/tables.md" --against "$defaults" --against-name "today's defaults"
 echo "calibration-tables: docs/calibration.md written"

@@ -2,6 +2,7 @@
 """the calibration tables of docs/calibration.md, from a talus calibrate folder.
 
 usage: calibration_tables.py DIR [--readme docs/calibration.md] [--out FILE.md]
+                            [--against POINT_LABEL [--against-name NAME]]
 
 reads DIR/calibration.json (the targets, every point's fits, misfit and rank, the best set) and
 writes the ranking, the best set and the best point against every target, between the page's
@@ -33,7 +34,7 @@ def interval(m):
     return f"{fmt(m['mean'])} ± {fmt((high - low) / 2, 2)}"
 
 
-def table(folder):
+def table(folder, against=None, against_name="the other point"):
     path = os.path.join(folder, "calibration.json")
     if not os.path.exists(path):
         return (f"{BEGIN}\n(no calibration in {folder}: tools/calibration-tables.sh --run makes "
@@ -57,20 +58,34 @@ def table(folder):
                      + f" | {p['seeds']} | {fmt(p['misfit'])} | "
                      + ("best" if p["rank"] == 1 else "yes" if p["in_best_set"] else "")
                      + " |")
-    unranked = [p for p in points if p["rank"] == 0]
+    unranked = [p for p in points if p["rank"] == 0 and p["seeds"] > 0]
+    waiting = sum(1 for p in points if p["seeds"] == 0)
     if unranked:
         lines += ["", f"Not ranked ({len(unranked)}): fewer than two finished seeds, or a target "
                       "without a spread: " + "; ".join(
                           f"{p['label']} ({p['seeds']} seeds)" for p in unranked) + "."]
+    if waiting:
+        lines += ["", f"Not run yet: {waiting} points (the same command continues the grid)."]
     best = next((p for p in points if p["label"] == cal["best"]), None)
+    other = next((p for p in points if p["label"] == against), None) if against else None
     if best:
-        lines += ["", f"**The best point**, {best['label']}, against every target (mean ± half "
-                      "the 95 % interval of its seeds; z against the seeds' spread):", "",
-                  "| target | paper model | talus | z |", "|---|---:|---:|---:|"]
+        head = f"| target | paper model | best: {best['label']} | z |"
+        rule = "|---|---:|---:|---:|"
+        if other and other is not best:
+            head += f" {against_name}: {other['label']} | z |"
+            rule += "---:|---:|"
+        lines += ["", "**The best point against every target** (mean ± half the 95 % interval of "
+                      "its seeds; z against the seeds' spread)"
+                      + (f", beside {against_name}" if other and other is not best else "") + ":",
+                  "", head, rule]
         for t in cal["targets"]:
             m = best["metrics"][t["metric"]]
-            lines.append(f"| {short(t['metric'])} | {fmt(t['value'])} | {interval(m)} "
-                         f"| {fmt(m['z'], 2)} |")
+            row = (f"| {short(t['metric'])} | {fmt(t['value'])} | {interval(m)} "
+                   f"| {fmt(m['z'], 2)} |")
+            if other and other is not best:
+                o = other["metrics"][t["metric"]]
+                row += f" {interval(o)} | {fmt(o['z'], 2)} |"
+            lines.append(row)
     lines.append(END)
     return "\n".join(lines) + "\n"
 
@@ -80,8 +95,11 @@ def main():
     parser.add_argument("folder")
     parser.add_argument("--readme")
     parser.add_argument("--out")
+    parser.add_argument("--against", help="a point's label to set beside the best")
+    parser.add_argument("--against-name", default="the other point")
     a = parser.parse_args()
-    write_block(table(a.folder), BEGIN, END, a.readme, a.out, "calibration_tables")
+    write_block(table(a.folder, a.against, a.against_name), BEGIN, END, a.readme, a.out,
+                "calibration_tables")
 
 
 if __name__ == "__main__":
