@@ -3,9 +3,11 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "analysis/report.h"
@@ -108,11 +110,37 @@ int report_command(const std::string& dir, const talus::analysis::ReportOptions&
   });
 }
 
+// --reuse: whether `out` holds a finished run (reported) of this very scenario, as this talus
+// reads both; says why not on `log` when it holds another.
+bool holds_this_run(const std::filesystem::path& out, const talus::scenario::ScenarioSpec& spec) {
+  std::error_code ec;
+  if (!std::filesystem::exists(out / "run.json", ec) ||
+      !std::filesystem::exists(out / "summary.json", ec))
+    return false;
+  std::ifstream in(out / "run.json");
+  const nlohmann::json run = nlohmann::json::parse(in, nullptr, false);
+  if (run.is_discarded() || !run.contains("scenario")) return false;
+  const auto difference = talus::scenario::scenario_difference(run["scenario"], spec, "this run");
+  if (difference)
+    std::cout << "talus: " << out.string() << " holds another scenario's run (" << *difference
+              << "): made again\n";
+  return !difference;
+}
+
 int run_command(const std::string& scenario_file, const std::vector<std::string>& overrides,
-                const talus::runner::RunOptions& options) {
+                talus::runner::RunOptions options, bool reuse) {
   return guarded(scenario_file, [&] {
     const talus::scenario::ScenarioSpec spec =
         talus::scenario::load_scenario(scenario_file, overrides);
+    if (reuse) {
+      const auto lock = report_lock(options.out);  // no reading beside a live run
+      if (holds_this_run(options.out, spec)) {
+        std::cout << "talus: " << options.out.string()
+                  << " holds a finished run of this scenario: reused\n";
+        return;
+      }
+      options.force = true;  // a previous talus run of another scenario is replaced
+    }
     talus::kinds::run_scenario(spec, options);
     report_after_run(options.out);
   });
@@ -191,6 +219,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   talus::runner::RunOptions options;
   std::string out;
+  bool reuse_run = false;
   auto* run =
       app.add_subcommand("run", "run a scenario (a flume test, ...) and write its results folder");
   run->add_option("scenario", scenario_file, "scenario file (toml)")->required();
@@ -200,6 +229,9 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides, "override a scenario key: --set flume.slope_deg=45")
       ->take_all();
   run->add_flag("--force", options.force, "replace a previous talus run in --out");
+  run->add_flag("--reuse", reuse_run,
+                "keep a finished run of this very scenario in --out and run nothing; else run, "
+                "replacing a previous talus run");
   run->add_option("--checkpoint-every", options.checkpoint_every,
                   "write DIR/checkpoint.bin every T simulated seconds")
       ->check(simulated_seconds);
@@ -428,7 +460,7 @@ int main(int argc, char** argv) {
       return report_command(report_dir, report);
     }
     options.out = out;
-    return run_command(scenario_file, overrides, options);
+    return run_command(scenario_file, overrides, options, reuse_run);
   } catch (const std::exception& e) {
     std::cerr << "talus: " << e.what() << "\n";
     return 1;

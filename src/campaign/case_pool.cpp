@@ -21,36 +21,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// the first key whose value differs between two resolved scenarios, as "key = a (not b)".
-std::string first_difference(const json& found, const json& wanted) {
-  for (const scenario::Key& k : scenario::scenario_keys()) {
-    const json::json_pointer at = scenario::json_pointer_of(k.name);
-    const json a = found.contains(at) ? found.at(at) : json();
-    const json b = wanted.contains(at) ? wanted.at(at) : json();
-    if (a != b) return fmt::format("{} = {} where the case has {}", k.name, a.dump(), b.dump());
-  }
-  return "a scenario of another talus version";
-}
-
-// a case folder's scenario as this talus resolves it: a key that an older talus did not have
-// takes its default, which keeps the older behaviour (the rule for a new key), so a sweep
-// made before the key was added still counts; a scenario that no longer reads is compared as
-// found.
-json as_resolved_now(const json& found) {
-  try {
-    return scenario::resolved_json(scenario::spec_from_json(found));
-  } catch (const scenario::ScenarioError&) {
-    return found;
-  }
-}
-
-void check_scenario(const fs::path& dir, const json& found_raw, const Case& c) {
-  const json wanted = scenario::resolved_json(c.spec);
-  const json found = as_resolved_now(found_raw);
-  if (found != wanted)
+void check_scenario(const fs::path& dir, const json& found, const Case& c) {
+  if (const auto difference = scenario::scenario_difference(found, c.spec, "the case"))
     throw runner::OutputError(fmt::format(
         "{}: holds a run of another scenario ({}); give --force to replace the whole sweep",
-        dir.string(), first_difference(found, wanted)));
+        dir.string(), *difference));
 }
 
 json read_json(const fs::path& file) {

@@ -227,4 +227,24 @@ std::string defaults_toml(std::string_view kind) {
   return out;
 }
 
+std::optional<std::string> scenario_difference(const nlohmann::json& recorded,
+                                               const ScenarioSpec& wanted_spec,
+                                               std::string_view wanted_name) {
+  nlohmann::json found = recorded;
+  try {
+    found = resolved_json(spec_from_json(recorded));
+  } catch (const ScenarioError&) {
+  }
+  const nlohmann::json wanted = resolved_json(wanted_spec);
+  if (found == wanted) return std::nullopt;
+  for (const Key& k : scenario_keys(wanted_spec.scenario.kind)) {
+    const nlohmann::json::json_pointer at = json_pointer_of(k.name);
+    const nlohmann::json a = found.contains(at) ? found.at(at) : nlohmann::json();
+    const nlohmann::json b = wanted.contains(at) ? wanted.at(at) : nlohmann::json();
+    if (a != b)
+      return fmt::format("{} = {} where {} has {}", k.name, a.dump(), wanted_name, b.dump());
+  }
+  return "a scenario of another talus version";
+}
+
 }  // namespace talus::scenario

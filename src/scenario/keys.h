@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -58,6 +59,15 @@ nlohmann::json resolved_json(const ScenarioSpec& spec);
 // the inverse of resolved_json (a checkpoint's scenario), through the table of the kind it
 // names; throws ScenarioError as set_key does.
 ScenarioSpec spec_from_json(const nlohmann::json& resolved);
+
+// none when a recorded scenario (run.json's, a checkpoint's) is `wanted` as this talus reads
+// it, else the first key that differs, "key = a where <wanted_name> has b". a key an older talus
+// did not have takes its default, which keeps the older behaviour (the rule for a new key), so
+// a run made before the key was added still counts; a record that no longer reads is compared
+// as found.
+std::optional<std::string> scenario_difference(const nlohmann::json& recorded,
+                                               const ScenarioSpec& wanted,
+                                               std::string_view wanted_name);
 
 // every key of a kind with its default, unit and range, as a commented toml file.
 std::string defaults_toml(std::string_view kind = default_kind);

@@ -110,4 +110,29 @@ TEST_F(FolderLock, ASecondSweepAndAReportOfALiveCaseAreRefused) {
               file_bytes(work / "alone" / "wall_forces.csv"));
 }
 
+// --reuse: a finished run of this very scenario is kept and nothing runs; a run of another
+// scenario (one key differs) is made again in its place, the key named.
+TEST_F(FolderLock, ReuseKeepsAFinishedRunOfTheScenarioAndRemakesAnother) {
+  const fs::path out = work / "reused";
+  fs::copy(work / "alone", out, fs::copy_options::recursive);
+  const auto written = fs::last_write_time(out / "wall_forces.csv");
+  ASSERT_EQ(
+      talus({"run", scenario().string(), "--out", out.string(), "--reuse"}, work / "reuse.log"), 0);
+  EXPECT_NE(file_bytes(work / "reuse.log").find("holds a finished run of this scenario: reused"),
+            std::string::npos)
+      << file_bytes(work / "reuse.log");
+  EXPECT_EQ(fs::last_write_time(out / "wall_forces.csv"), written);
+  ASSERT_EQ(talus({"run", scenario().string(), "--out", out.string(), "--reuse", "--threads", "1",
+                   "--set", "contact.restitution=0.5"},
+                  work / "remade.log"),
+            0)
+      << file_bytes(work / "remade.log");
+  EXPECT_NE(file_bytes(work / "remade.log")
+                .find("contact.restitution = 0.3 where this run has 0.5): made again"),
+            std::string::npos)
+      << file_bytes(work / "remade.log");
+  EXPECT_FALSE(file_bytes(out / "wall_forces.csv") ==
+               file_bytes(work / "alone" / "wall_forces.csv"));
+}
+
 }  // namespace
