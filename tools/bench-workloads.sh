@@ -423,7 +423,7 @@ print(t['threads'], round(t['wall_seconds']['total']), r['scenario']['run']['dt_
   if [ "$full_threads" = 2 ]; then
     target "full paper test, wall s on 2 threads (<= 180; stretch 120)" "$full_s" "x <= 180"
   else
-    # tools/paper-tables.sh makes this folder on 1 thread too: the target is for 2.
+    # tools/reproduce.sh paper makes this folder on 1 thread too: the target is for 2.
     printf "  %-56s %10s  (the target is for 2 threads: tools/run-paper-test.sh --threads 2)\n" \
       "full paper test, wall s on $full_threads threads" "$full_s"
   fi

@@ -37,7 +37,7 @@ def interval(m):
 def table(folder, against=None, against_name="the other point"):
     path = os.path.join(folder, "calibration.json")
     if not os.path.exists(path):
-        return (f"{BEGIN}\n(no calibration in {folder}: tools/calibration-tables.sh --run makes "
+        return (f"{BEGIN}\n(no calibration in {folder}: tools/reproduce.sh calibration --run makes "
                 f"it)\n{END}\n")
     cal = load(path)
     points = cal["points"]

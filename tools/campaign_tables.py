@@ -133,7 +133,7 @@ def main():
     parser.add_argument("--figure")
     args = parser.parse_args()
     path = os.path.join(args.folder, "ensemble.json")
-    lines = [BEGIN, "<!-- written by tools/campaign-tables.sh: do not edit by hand -->", ""]
+    lines = [BEGIN, "<!-- written by tools/reproduce.sh campaign: do not edit by hand -->", ""]
     if os.path.exists(path):
         ensemble = load(path)
         table = rows(args.folder, ensemble)

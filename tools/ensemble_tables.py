@@ -116,7 +116,7 @@ def main():
     parser.add_argument("--paper", default=os.path.join(os.path.dirname(__file__), "..", "data",
                                                         "paper-values.json"))
     args = parser.parse_args()
-    lines = [BEGIN, "<!-- written by tools/ensemble-tables.sh: do not edit by hand -->", ""]
+    lines = [BEGIN, "<!-- written by tools/reproduce.sh ensemble: do not edit by hand -->", ""]
     lines += tables(args.folder, load(args.paper))
     lines.append(END)
     text = "\n".join(lines) + "\n"

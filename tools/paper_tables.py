@@ -121,10 +121,10 @@ def main():
                                                         "paper-values.json"))
     args = parser.parse_args()
     paper = load(args.paper)
-    lines = [BEGIN, "<!-- written by tools/paper-tables.sh: do not edit by hand -->", ""]
+    lines = [BEGIN, "<!-- written by tools/reproduce.sh paper: do not edit by hand -->", ""]
     for test in TESTS:
         lines += test_table(args.results, test)
-    lines += ["The calibration of ε is the seeded one below (`tools/calibration-tables.sh`): one "
+    lines += ["The calibration of ε is the seeded one below (`tools/reproduce.sh calibration`): one "
               "seed a value cannot tell the values apart.", ""]
     lines += spheres_table(args.results, paper)
     lines.append(END)

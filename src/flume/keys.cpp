@@ -75,7 +75,7 @@ std::vector<Key> geometry_and_sample_keys() {
            "weigh (1.11 x V_t gamma_t for 10-20 mm uniform in number; the readme's ensemble, "
            "calibration and campaign tables); \"eq6\": their sizes scaled by one factor so "
            "that the sample weighs the count x one D50 sphere = V_t gamma_t, as the paper "
-           "states (the readme's paper tables, tools/paper-tables.sh)",
+           "states (the readme's paper tables, tools/reproduce.sh paper)",
            {"grading", "eq6"}, [](S& s) -> std::string& { return sections(s).sample.mass_basis; }),
       text("sample.packing",
            "a settled_grains.csv (as a run writes at the end of settling) to start the flow "

@@ -1,0 +1,150 @@
+#!/usr/bin/env bash
+# the project's generated documents, end to end:
+#   tools/reproduce.sh TARGET [--run] [--full] [RESULTS]
+#   paper         the paper's three tests and spheres against clumps (docs/paper-comparison.md)
+#   calibration   the grid over the paper's unstated parameters (docs/calibration.md)
+#   ensemble      the 8 seeds of L44-H15-a40 (docs/paper-comparison.md)
+#   campaign      the campaign's reduced corner, --full the whole (docs/paper-comparison.md)
+#   verification  talus against yade (docs/verification.md: tools/verification.sh, its flags)
+#   convergence   the time-step study (docs/convergence.md: tools/convergence.sh, its flags)
+# --run first makes (or continues) the runs that RESULTS (default results/) lacks, one core each,
+# two at a time; without it the tables are written from what is there. whether a run is made
+# again is talus' own decision (`talus run --reuse`, a sweep's own check), never the script's.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+target=${1:-}
+[ $# -gt 0 ] && shift
+case "$target" in
+  verification) exec tools/verification.sh "$@" ;;
+  convergence) exec tools/convergence.sh "$@" ;;
+  paper | calibration | ensemble | campaign) ;;
+  *)
+    echo "usage: tools/reproduce.sh {paper|calibration|ensemble|campaign|verification|convergence} [--run] [--full] [RESULTS]" >&2
+    exit 2
+    ;;
+esac
+run=0 full=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --run) run=1 ;;
+    --full) full=1 ;;
+    *) break ;;
+  esac
+  shift
+done
+results=${1:-results}
+export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
+talus=build/talus
+[ -x "$talus" ] || tools/build.sh
+mkdir -p "$results"
+
+paper() {
+  # every paper table reads the sample as the paper states it (eq. 6: the grains weigh V_t
+  # gamma_t); the scenarios' default, "grading", weighs 1.11 x that.
+  local common=(--threads 1 --reuse --set sample.mass_basis=eq6)
+  local lanes=${TALUS_LANES:-2}
+  make_run() {  # folder, then the scenario and its flags
+    local folder=$1
+    shift
+    if [ "$run" = 0 ]; then
+      [ -f "$folder/summary.json" ] || echo "reproduce: $folder missing (make it with --run)"
+      return
+    fi
+    while [ "$(jobs -rp | wc -l)" -ge "$lanes" ]; do wait -n || true; done
+    "$talus" run "$@" --out "$folder" "${common[@]}" >"$folder.log" 2>&1 &
+  }
+  make_run "$results/L44-H15-a40" scenarios/L44-H15-a40.toml
+  make_run "$results/L34-H15-a45" scenarios/L34-H15-a45.toml
+  # the force is steady after 1.5 s of flow on L44-H15-a40 (smoothed F_total 643.9 N/m over
+  # 1.5-2.0 s, 642.8 over 3.5-4.0 s): 2.5 s of flow leave a 1 s plateau for the residual.
+  make_run "$results/L44-H20-a40" scenarios/L44-H20-a40.toml --set run.flow_time=2.5
+  make_run "$results/L44-H15-a40-spheres" scenarios/L44-H15-a40.toml --set grain.shape=sphere
+  wait
+  # a run made before the scenario carried report.smoothing_lambda gets the paper scenarios'
+  # value on the command line, so that every table smooths alike.
+  local lambda
+  lambda=$(sed -n 's/^smoothing_lambda *= *\([0-9.e+-]*\).*/\1/p' scenarios/L44-H15-a40.toml)
+  report() {  # folder [talus report flags]
+    local folder=$1
+    shift
+    [ -f "$folder/run.json" ] || return 0
+    if grep -q '"smoothing_lambda"' "$folder/run.json"; then
+      "$talus" report "$folder" "$@" >/dev/null
+    else
+      "$talus" report "$folder" --lambda "$lambda" "$@" >/dev/null
+    fi
+  }
+  for test in L34-H15-a45 L44-H20-a40 L44-H15-a40-spheres; do report "$results/$test"; done
+  local main="$results/L44-H15-a40"
+  report "$main"
+  if [ -f "$main/figures/segment_forces.png" ]; then
+    cp "$main/figures/segment_forces.png" docs/images/L44-H15-a40-segment-forces.png
+    cp "$main/figures/total_force_moment.png" docs/images/L44-H15-a40-total-force-moment.png
+  fi
+  if [ -f "$results/L44-H15-a40-spheres/run.json" ]; then
+    report "$main" --compare "$results/L44-H15-a40-spheres"
+    cp "$main/figures/energy_ratio.png" docs/images/L44-H15-a40-spheres-vs-clumps-energy.png
+  fi
+  "$TALUS_PYTHON" tools/paper_tables.py "$results" --readme docs/paper-comparison.md \
+    --out "$results/paper-tables.md"
+  echo "reproduce: docs/paper-comparison.md and $results/paper-tables.md written"
+}
+
+calibration() {
+  # the spread in z is pooled over the grid's seeds: at 2 seeds a point, a point's own two
+  # runs that agree by chance give a z of hundreds (docs/calibration.md).
+  local folder="$results/calibration-L44-H15-a40"
+  local calibrate=("$talus" calibrate scenarios/calibration-L44-H15-a40.toml --out "$folder"
+                   --targets data/paper-values.json --spread pooled --threads 1)
+  if [ "$run" = 1 ]; then
+    "${calibrate[@]}" --jobs 2
+  else
+    "${calibrate[@]}" --tables-only >/dev/null
+  fi
+  for figure in misfit metrics; do
+    cp "$folder/figures/calibration-$figure.png" "docs/images/L44-H15-a40-calibration-$figure.png"
+  done
+  # beside the best: today's defaults, phi_grain 30 degrees (above every wall's angle, so
+  # "min" gives each wall its own, as "own" does), epsilon 0.3, body damping mass.
+  local defaults="contact.restitution=0.3,contact.damping_mass='body',grain.friction_deg=30"
+  "$TALUS_PYTHON" tools/calibration_tables.py "$folder" --readme docs/calibration.md \
+    --out "$folder/tables.md" --against "$defaults" --against-name "today's defaults"
+  echo "reproduce: docs/calibration.md written"
+}
+
+ensemble() {
+  local folder="$results/L44-H15-a40-ensemble"
+  local make=("$talus" ensemble scenarios/L44-H15-a40.toml --seeds 8 --out "$folder" --jobs 2
+              --threads 1)
+  if [ "$run" = 1 ]; then "${make[@]}"; fi
+  if [ -f "$folder/sweep.json" ]; then
+    # every case analysed by this build (a case finished by an older one lacks what it
+    # added), then the tables again: the finished cases are skipped.
+    for case in $(find "$folder/cases" -name summary.json | sort); do
+      "$talus" report "$(dirname "$case")" >/dev/null
+    done
+    "${make[@]}" >/dev/null
+  fi
+  if [ -f "$folder/figures/ensemble.png" ]; then
+    cp "$folder/figures/ensemble.png" docs/images/L44-H15-a40-ensemble.png
+  fi
+  "$TALUS_PYTHON" tools/ensemble_tables.py "$folder" --readme docs/paper-comparison.md \
+    --out "$folder/tables.md"
+  echo "reproduce: docs/paper-comparison.md and $folder/tables.md written"
+}
+
+campaign() {
+  # the whole campaign (112 points) is days on a 2-core machine, hours on a cluster under
+  # mpirun; the reduced corner is 8 points of 2 s of flow.
+  local sweep=campaign-reduced
+  [ "$full" = 1 ] && sweep=campaign
+  local folder="$results/$sweep"
+  if [ "$run" = 1 ]; then
+    "$talus" sweep "scenarios/$sweep.toml" --out "$folder" --jobs 2 --threads 1
+  fi
+  "$TALUS_PYTHON" tools/campaign_tables.py "$folder" --readme docs/paper-comparison.md \
+    --out "$folder/tables.md" --figure docs/images/campaign-design-coefficients.png
+  echo "reproduce: docs/paper-comparison.md and $folder/tables.md written"
+}
+
+"$target"
