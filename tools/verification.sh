@@ -8,24 +8,32 @@
 #              for all eight on the 2-core machine, one core each, two at a time);
 #   --install  installs yade (debian package) when it is missing; without it a missing yade
 #              leaves its columns empty. the default tests never need yade.
+#   --sweep NAME  the flume tests of scenarios/NAME.toml (default verification-yade) into
+#              RESULTS/NAME and the doc's block NAME (verification-yade: flume-cases), e.g.
+#              verification-yade-min, yade's friction rule at the calibrated grain angle.
 # then reports every flume run, talus' and yade's alike (`talus report`, the final force over
 # the last 0.2 s), and writes the tables into docs/verification.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-run=0 install=0
-for a in "$@"; do
-  case "$a" in
+run=0 install=0 sweep=verification-yade
+while [ $# -gt 0 ]; do
+  case "$1" in
     --run) run=1 ;;
     --install) install=1 ;;
-    *) echo "usage: tools/verification.sh [--run] [--install]" >&2; exit 2 ;;
+    --sweep) sweep=${2:?--sweep takes a name}; shift ;;
+    *) echo "usage: tools/verification.sh [--run] [--install] [--sweep NAME]" >&2; exit 2 ;;
   esac
+  shift
 done
+[ -f "scenarios/$sweep.toml" ] || { echo "verification: no scenarios/$sweep.toml" >&2; exit 2; }
+block=$sweep
+[ "$sweep" = verification-yade ] && block=flume-cases
 export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
 export OMP_NUM_THREADS=1
 [ -x build/talus ] && [ -x build/verification/contact_cases ] || tools/build.sh
 results=results
 contacts=$results/verification-contacts
-flume=$results/verification-yade
+flume=$results/$sweep
 mkdir -p "$contacts"
 
 if ! command -v yade >/dev/null && [ "$install" = 1 ]; then
@@ -47,12 +55,12 @@ if [ "$have_yade" = 1 ]; then
 fi
 
 if [ "$run" = 1 ]; then
-  build/talus sweep scenarios/verification-yade.toml --out "$flume" --jobs 2 --threads 1
+  build/talus sweep "scenarios/$sweep.toml" --out "$flume" --jobs 2 --threads 1
   # talus again from each settled sample, as yade starts: no settling, no springs. the keys are
   # the sweep file's [set] table and the case's grid point (its folder name).
   sets=()
   while read -r line; do sets+=(--set "$line"); done < <(
-    sed -n '/^\[set\]/,/^\[/{s/ *#.*//;s/ *= */=/p}' scenarios/verification-yade.toml | grep =)
+    sed -n '/^\[set\]/,/^\[/{s/ *#.*//;s/ *= */=/p}' "scenarios/$sweep.toml" | grep =)
   for case in $(find "$flume/cases" -name settled_grains.csv | sort); do
     dir=$(dirname "$case")
     point=$(basename "$(dirname "$dir")")
@@ -82,5 +90,5 @@ for done_file in $(find "$flume/cases" "$flume/talus-packing" -name summary.json
 done
 
 "$TALUS_PYTHON" tools/verification_tables.py --contacts "$contacts/talus.json" \
-  "${yade_contacts[@]}" --flume "$flume" --doc docs/verification.md
+  "${yade_contacts[@]}" --flume "$flume" --flume-block "$block" --doc docs/verification.md
 echo "verification: docs/verification.md written"

@@ -182,8 +182,8 @@ def mean(values):
     return sum(values) / len(values) if values else None
 
 
-def flume_block(flume_dir):
-    lines = [FLUME_BEGIN, "<!-- written by tools/verification.sh: do not edit by hand -->", ""]
+def flume_block(flume_dir, begin=FLUME_BEGIN, end=FLUME_END):
+    lines = [begin, "<!-- written by tools/verification.sh: do not edit by hand -->", ""]
     cases = flume_cases(flume_dir)
     if not cases:
         lines += [f"No flume runs in `{flume_dir}` (make them with `tools/verification.sh --run`).",
@@ -230,7 +230,7 @@ def flume_block(flume_dir):
                   "final force, or within yade's sample-to-sample spread where larger):", ""]
         lines += [f"- {v}" for v in verdicts]
         lines.append("")
-    lines.append(FLUME_END)
+    lines.append(end)
     return "\n".join(lines) + "\n"
 
 
@@ -239,20 +239,22 @@ def main():
     parser.add_argument("--contacts", required=True)
     parser.add_argument("--yade-contacts")
     parser.add_argument("--flume")
+    parser.add_argument("--flume-block", default="flume-cases",
+                        help="the name of the doc's block the flume table goes to")
     parser.add_argument("--doc")
     parser.add_argument("--out")
     args = parser.parse_args()
     cases = load(args.contacts)["cases"]
     yade = load(args.yade_contacts) if args.yade_contacts else None
     text = contact_block(cases, yade)
-    flume = flume_block(args.flume) if args.flume else ""
+    begin, end = f"<!-- {args.flume_block}:begin -->", f"<!-- {args.flume_block}:end -->"
+    flume = flume_block(args.flume, begin, end) if args.flume else ""
     if args.doc:
         write_block(text, CONTACT_BEGIN, CONTACT_END, args.doc, None, "verification_tables.py")
         if flume:
-            write_block(flume, FLUME_BEGIN, FLUME_END, args.doc, None, "verification_tables.py")
+            write_block(flume, begin, end, args.doc, None, "verification_tables.py")
     if args.out or not args.doc:
-        write_block(text + flume, CONTACT_BEGIN, FLUME_END, None, args.out,
-                    "verification_tables.py")
+        write_block(text + flume, CONTACT_BEGIN, end, None, args.out, "verification_tables.py")
 
 if __name__ == "__main__":
     main()
