@@ -66,6 +66,7 @@ if [ "$run" = 1 ]; then
     point=$(basename "$(dirname "$dir")")
     mine=$flume/talus-packing/${dir#"$flume/cases/"}
     [ -f "$mine/summary.json" ] && continue
+    mkdir -p "$(dirname "$mine")"  # for its log beside it
     grid=()
     for kv in ${point//,/ }; do grid+=(--set "$kv"); done
     build/talus run scenarios/L44-H15-a40.toml --out "$mine" --force --threads 1 "${sets[@]}" \
