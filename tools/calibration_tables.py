@@ -2,7 +2,7 @@
 """the calibration tables of docs/calibration.md, from a talus calibrate folder.
 
 usage: calibration_tables.py DIR [--readme docs/calibration.md] [--out FILE.md]
-                            [--against POINT_LABEL [--against-name NAME]]
+                            [--against POINT_LABEL [--against-name NAME]] [--block NAME]
 
 reads DIR/calibration.json (the targets, every point's fits, misfit and rank, the best set) and
 writes the ranking, the best set and the best point against every target, between the page's
@@ -34,7 +34,9 @@ def interval(m):
     return f"{fmt(m['mean'])} ± {fmt((high - low) / 2, 2)}"
 
 
-def table(folder, against=None, against_name="the other point"):
+def table(folder, against=None, against_name="the other point", block="calibration-tables"):
+    global BEGIN, END
+    BEGIN, END = f"<!-- {block}:begin -->", f"<!-- {block}:end -->"
     path = os.path.join(folder, "calibration.json")
     if not os.path.exists(path):
         return (f"{BEGIN}\n(no calibration in {folder}: tools/reproduce.sh calibration --run makes "
@@ -97,9 +99,11 @@ def main():
     parser.add_argument("--out")
     parser.add_argument("--against", help="a point's label to set beside the best")
     parser.add_argument("--against-name", default="the other point")
+    parser.add_argument("--block", default="calibration-tables",
+                        help="the name of the page's block the tables go to")
     a = parser.parse_args()
-    write_block(table(a.folder, a.against, a.against_name), BEGIN, END, a.readme, a.out,
-                "calibration_tables")
+    text = table(a.folder, a.against, a.against_name, a.block)
+    write_block(text, BEGIN, END, a.readme, a.out, "calibration_tables")
 
 
 if __name__ == "__main__":

@@ -109,6 +109,18 @@ calibration() {
   local defaults="contact.restitution=0.3,contact.damping_mass='body',grain.friction_deg=30"
   "$TALUS_PYTHON" tools/calibration_tables.py "$folder" --readme docs/calibration.md \
     --out "$folder/tables.md" --against "$defaults" --against-name "today's defaults"
+  # the best point so far against the defaults on the two tests the calibration did not see.
+  local test
+  for test in L34-H15-a45 L44-H20-a40; do
+    local check="$results/validation-$test"
+    local validate=("$talus" calibrate "scenarios/validation-$test.toml" --out "$check"
+                    --targets data/paper-values.json --spread pooled --threads 1)
+    if [ "$run" = 1 ]; then "${validate[@]}" --jobs 2; fi
+    [ -f "$check/sweep.json" ] || continue
+    "${validate[@]}" --tables-only >/dev/null
+    "$TALUS_PYTHON" tools/calibration_tables.py "$check" --readme docs/calibration.md \
+      --block "validation-$test" --against "grain.friction_deg=30" --against-name "today's defaults"
+  done
   echo "reproduce: docs/calibration.md written"
 }
 
