@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "campaign/misfit.h"
 #include "flume/paper_comparison.h"
