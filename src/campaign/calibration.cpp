@@ -189,10 +189,12 @@ CalibrationResult fit_points(const Plan& plan, const std::vector<PointTable>& ta
     std::vector<double> z;
     for (std::size_t m = 0; m < targets.size(); ++m) {
       const Statistics& s = stats[p][m];
-      // a point of one seed has no spread of its own, nor a pooled one: an unranked point.
-      spreads.push_back(spread == SpreadKind::pooled && s.n >= 2 ? pooled[m]
-                        : spread == SpreadKind::pooled           ? Spread{nan, 0}
-                                                                 : own_spread(s));
+      // a point of one seed has no spread of its own, nor a share of the pooled one: it is
+      // not ranked.
+      if (spread == SpreadKind::own)
+        spreads.push_back(own_spread(s));
+      else
+        spreads.push_back(s.n >= 2 ? pooled[m] : Spread{nan, 0});
       z.push_back(z_score(s.mean, spreads.back(), targets[m].value));
       point.fits.push_back({targets[m].metric, targets[m].value, s, spreads.back().sd, z.back()});
     }

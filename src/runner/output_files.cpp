@@ -11,12 +11,17 @@ namespace talus::runner {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// whether the folder holds nothing but its lock file (an empty folder, to a new run).
 bool holds_only_its_lock(const fs::path& folder) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(folder, ec))
     if (entry.path().filename() != lock_file) return false;
   return true;
 }
+
+}  // namespace
 
 void remove_all_but_lock(const fs::path& folder, std::error_code& ec) {
   for (const auto& entry : fs::directory_iterator(folder, ec)) {

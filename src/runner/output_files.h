@@ -30,9 +30,6 @@ inline constexpr const char* lock_file = ".talus-lock";
 // talus run; replaces a talus run only with `force`. the caller holds the folder's lock.
 void prepare_output_folder(const std::filesystem::path& folder, bool force);
 
-// whether the folder holds nothing but its lock file.
-bool holds_only_its_lock(const std::filesystem::path& folder);
-
 // removes everything in the folder but its lock file.
 void remove_all_but_lock(const std::filesystem::path& folder, std::error_code& ec);
 
