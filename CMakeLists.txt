@@ -108,6 +108,9 @@ target_link_libraries(talus_analysis PUBLIC talus_flume_report talus_io fmt::fmt
 add_library(talus_runner
   src/runner/checkpoint.cpp
   src/runner/run_driver.cpp
+  src/runner/run_checkpoint.cpp
+  src/runner/run_timing.cpp
+  src/runner/stop_request.cpp
   src/runner/output_files.cpp
   src/runner/folder_lock.cpp
   src/runner/progress.cpp

@@ -25,6 +25,7 @@
 #include "runner/folder_lock.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
+#include "runner/stop_request.h"
 #include "scenario/key_rules.h"
 #include "scenario/keys.h"
 #include "scenario/scenario_file.h"

@@ -44,7 +44,8 @@ talus_test(wall_types_tests engine/wall_types_test.cpp)
 
 set(TALUS_TEST_LIBS talus_runner)
 talus_test(thread_governor_tests runner/thread_governor_test.cpp)
-talus_test(run_driver_tests runner/run_driver_test.cpp runner/output_files_test.cpp)
+talus_test(run_driver_tests runner/run_driver_test.cpp runner/run_checkpoint_test.cpp
+           runner/output_files_test.cpp)
 
 # the flume's tests, and the runs of flume scenarios: the kinds added first, as talus's main does.
 set(TALUS_TEST_LIBS talus_kinds)

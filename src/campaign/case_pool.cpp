@@ -13,6 +13,7 @@
 #include "runner/folder_lock.h"
 #include "runner/output_files.h"
 #include "runner/run_driver.h"
+#include "runner/stop_request.h"
 #include "scenario/keys.h"
 
 namespace talus::campaign {

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,7 +16,10 @@
 #include "runner/folder_lock.h"
 #include "runner/output_files.h"
 #include "runner/progress.h"
+#include "runner/run_checkpoint.h"
+#include "runner/run_timing.h"
 #include "runner/scenario_kind.h"
+#include "runner/stop_request.h"
 #include "runner/thread_governor.h"
 #include "runner/vtk_output.h"
 #include "scenario/keys.h"
@@ -28,11 +30,6 @@ namespace {
 using scenario::ScenarioSpec;
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
-
-volatile std::sig_atomic_t pending_signal = 0;
-extern "C" void remember_signal(int signal_number) {
-  pending_signal = signal_number;
-}
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -70,7 +67,8 @@ class RunDriver {
     const auto began = Clock::now();
     p_.basics = kind_->build(world_, options_.log);
     // a signal while the bodies were built: nothing written yet, so nothing to resume.
-    if (pending_signal != 0) throw Interrupted(pending_signal, false);
+    if (const int signal_number = stop_signal(); signal_number != 0)
+      throw Interrupted(signal_number, false);
     // bad input has left nothing behind; a folder another process writes is refused untouched.
     lock_.emplace(options_.out);
     prepare_output_folder(options_.out, options_.force);
@@ -96,7 +94,8 @@ class RunDriver {
                                         spec_.scenario.kind));
     configure_phase();
     world_.restore_state(std::move(checkpoint.state));
-    restore_sensor_sums(checkpoint);
+    restore_sensor_sums(world_, checkpoint, options_.out / "checkpoint.bin",
+                        phases_[p_.phase].name);
     resumed_at_ = (interval() + static_cast<double>(p_.steps_in_interval) / steps_per_interval()) *
                   spec_.run.sampling_interval;
     open_parts(checkpoint.part_lengths);
@@ -123,18 +122,7 @@ class RunDriver {
       }
       return finish(phase_seconds, seconds_since(began));
     } catch (const WriteError& e) {
-      std::error_code ec;
-      const fs::path checkpoint = options_.out / "checkpoint.bin";
-      if (!fs::exists(options_.out, ec))
-        throw WriteError(fmt::format("{}; its checkpoint went with it: run again", e.what()));
-      throw WriteError(
-          fs::exists(checkpoint, ec)
-              ? fmt::format("{}; the last checkpoint, {}, is whole: make room (or the folder "
-                            "writable), then `talus resume {}`",
-                            e.what(), checkpoint.string(), options_.out.string())
-              : fmt::format("{}; no checkpoint was written (--checkpoint-every makes them): make "
-                            "room (or the folder writable) and run again",
-                            e.what()));
+      throw WriteError(write_failure_message(e.what(), options_.out));
     }
   }
 
@@ -225,7 +213,7 @@ class RunDriver {
       world_.step();
       ++p_.steps_in_interval;
       governor_->check();
-      if (const int signal_number = pending_signal; signal_number != 0) {
+      if (const int signal_number = stop_signal(); signal_number != 0) {
         save_checkpoint(options_.out / "checkpoint.bin");
         throw Interrupted(signal_number);
       }
@@ -243,21 +231,6 @@ class RunDriver {
                                    options_.out.string(), run_marker));
   }
 
-  void restore_sensor_sums(const Checkpoint& c) {
-    SensorSums& sums = world_.sensors();
-    bool same = c.sensor_reading.size() == sums.reading.size() &&
-                c.wall_force.size() == sums.wall_force.size();
-    for (size_t i = 0; same && i < sums.reading.size(); ++i)
-      same = c.sensor_reading[i].bin_load.size() == sums.reading[i].bin_load.size();
-    if (!same)
-      throw CheckpointError(fmt::format("{}: its sensors are not those of this scenario's {}",
-                                        (options_.out / "checkpoint.bin").string(),
-                                        phases_[p_.phase].name));
-    sums.reading = c.sensor_reading;
-    sums.wall_force = c.wall_force;
-    sums.steps = c.sensor_steps;
-  }
-
   // once per interval: the divergence guard, then a checkpoint when due or asked for.
   void after_interval(const std::string& when) {
     const Divergence d = check_divergence(world_.state());
@@ -273,7 +246,7 @@ class RunDriver {
     const double every = options_.checkpoint_every;
     const long long every_intervals =
         every > 0 ? std::max(1LL, std::llround(every / spec_.run.sampling_interval)) : 0;
-    const int signal_number = pending_signal;
+    const int signal_number = stop_signal();
     if (signal_number != 0 || (every_intervals > 0 && interval() % every_intervals == 0)) {
       save_checkpoint(options_.out / "checkpoint.bin");
     }
@@ -281,35 +254,17 @@ class RunDriver {
   }
 
   void save_checkpoint(const fs::path& file) {
-    Checkpoint c;
-    c.scenario_json = scenario::resolved_json(spec_).dump();
-    c.progress_json = nlohmann::json{{"driver", p_}, {"kind", kind_->progress_json()}}.dump();
-    for (auto& part : parts_) c.part_lengths.push_back(part->length());
-    c.state = world_.state();
-    const SensorSums& sums = world_.sensors();
-    c.sensor_reading = sums.reading;
-    c.wall_force = sums.wall_force;
-    c.sensor_steps = sums.steps;
-    write_checkpoint(file, c);
+    std::vector<std::uint64_t> lengths;
+    for (auto& part : parts_) lengths.push_back(part->length());
+    const nlohmann::json progress = {{"driver", p_}, {"kind", kind_->progress_json()}};
+    write_checkpoint(file, checkpoint_of(spec_, progress.dump(), std::move(lengths), world_));
   }
 
-  // a paraview frame: particles and walls, and both time series rewritten to include it.
   void write_frame(double t, const WallPatchLoads& loads) {
-    const std::string stem = fmt::format("{:06d}", p_.vtk_frames.size());
-    fs::create_directories(options_.out / "vtk");
-    write_particles_vtu(options_.out / "vtk" / ("particles_" + stem + ".vtu"), world_.state());
-    write_walls_vtu(options_.out / "vtk" / ("walls_" + stem + ".vtu"), world_.state(), loads);
-    p_.vtk_frames.emplace_back(t, stem);
-    for (const char* kind : {"particles", "walls"}) {
-      std::vector<std::pair<double, std::string>> frames;
-      for (const auto& [time, name] : p_.vtk_frames)
-        frames.emplace_back(time, fmt::format("vtk/{}_{}.vtu", kind, name));
-      write_pvd(options_.out / (std::string(kind) + ".pvd"), frames);
-    }
+    write_vtk_frame(options_.out, t, world_.state(), loads, p_.vtk_frames);
   }
 
   RunResult finish(const std::vector<double>& phase_seconds, double total_seconds) {
-    const State& state = world_.state();
     RunResult result;
     result.test_name = kind_->test_name();
     result.grains = p_.basics.at("grains");
@@ -327,29 +282,14 @@ class RunDriver {
     run["scenario"] = scenario::resolved_json(spec_);
     kind_->finish(world_, run, result);
     write_file(options_.out / "run.json", run.dump(2) + "\n");
-    nlohmann::json stages = nlohmann::json::object();
-    for (size_t s = 0; s < stage_names.size(); ++s)
-      stages[std::string(stage_names[s])] = world_.stage_seconds()[s];
-    double stepped = 0;
-    nlohmann::json wall_seconds = {{"setup", setup_seconds_},
-                                   {"total", setup_seconds_ + total_seconds}};
-    for (size_t i = 0; i < phases_.size(); ++i) {
-      wall_seconds[phases_[i].name] = phase_seconds[i];
-      stepped += phase_seconds[i];
-    }
-    const double sphere_steps = static_cast<double>(state.step - steps_at_start_) * result.spheres;
-    const nlohmann::json governor = governor_->summary();
-    nlohmann::json timing = {
-        {"threads", governor.at("threads")},
-        {"thread_governor", governor},
-        {"resumed_at_s", resumed_at_},
-        {"wall_seconds", wall_seconds},
-        {"engine_stage_seconds", stages},
-        {"steps", state.step},
-        {"steps_per_second", stepped > 0 ? (state.step - steps_at_start_) / stepped : 0.0},
-        {"ns_per_sphere_step", stepped > 0 ? 1e9 * stepped / sphere_steps : 0.0},
-        {"neighbour_builds", state.neighbour_builds},
-    };
+    RunClock clock{.setup_s = setup_seconds_,
+                   .phase_s = {},
+                   .stepping_s = total_seconds,
+                   .steps_at_start = steps_at_start_,
+                   .resumed_at_s = resumed_at_};
+    for (size_t i = 0; i < phases_.size(); ++i)
+      clock.phase_s.emplace_back(phases_[i].name, phase_seconds[i]);
+    const nlohmann::json timing = timing_json(world_, clock, result.spheres, governor_->summary());
     write_file(options_.out / "timing.json", timing.dump(2) + "\n");
     std::error_code ignore;
     fs::remove(options_.out / "checkpoint.bin", ignore);  // the run is whole: nothing to resume
@@ -365,18 +305,6 @@ class RunDriver {
 };
 
 }  // namespace
-
-void install_signal_handlers() {
-  std::signal(SIGINT, remember_signal);
-  std::signal(SIGTERM, remember_signal);
-  // a file-size limit (ulimit -f) then fails the write, which stops the run with its message
-  // and exit code 4, instead of killing the process mid-write.
-  std::signal(SIGXFSZ, SIG_IGN);
-}
-
-int stop_signal() {
-  return pending_signal;
-}
 
 RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const ScenarioSpec& spec,
                    const RunOptions& options) {

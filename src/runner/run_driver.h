@@ -51,11 +51,4 @@ RunResult run_kind(std::unique_ptr<ScenarioKind> kind, const scenario::ScenarioS
 using KindMaker = std::function<std::unique_ptr<ScenarioKind>(const scenario::ScenarioSpec&)>;
 RunResult resume_run(const RunOptions& options, const KindMaker& make_kind);
 
-// SIGINT and SIGTERM make a running run checkpoint and stop after the step under way.
-// the request stays until cleared: every run of the process (a sweep's cases) stops on it.
-void install_signal_handlers();
-
-// the signal a stop was asked for with (0: none): a sweep hands out no case after one.
-int stop_signal();
-
 }  // namespace talus::runner

@@ -204,4 +204,20 @@ void write_pvd(const std::filesystem::path& file,
   write_file(file, out);
 }
 
+void write_vtk_frame(const std::filesystem::path& out, double t, const State& state,
+                     const WallPatchLoads& loads,
+                     std::vector<std::pair<double, std::string>>& frames) {
+  const std::string stem = fmt::format("{:06d}", frames.size());
+  std::filesystem::create_directories(out / "vtk");
+  write_particles_vtu(out / "vtk" / ("particles_" + stem + ".vtu"), state);
+  write_walls_vtu(out / "vtk" / ("walls_" + stem + ".vtu"), state, loads);
+  frames.emplace_back(t, stem);
+  for (const char* kind : {"particles", "walls"}) {
+    std::vector<std::pair<double, std::string>> files;
+    for (const auto& [time, name] : frames)
+      files.emplace_back(time, fmt::format("vtk/{}_{}.vtu", kind, name));
+    write_pvd(out / (std::string(kind) + ".pvd"), files);
+  }
+}
+
 }  // namespace talus::runner

@@ -30,4 +30,11 @@ void write_walls_vtu(const std::filesystem::path& file, const State& state,
 void write_pvd(const std::filesystem::path& file,
                const std::vector<std::pair<double, std::string>>& frames);
 
+// one frame of a run: out/vtk/particles_NNNNNN.vtu and walls_NNNNNN.vtu, NNNNNN the frame's
+// number, appended to `frames` (time, stem), and particles.pvd and walls.pvd rewritten to list
+// every frame so far (a run stopped between frames leaves series that open).
+void write_vtk_frame(const std::filesystem::path& out, double t, const State& state,
+                     const WallPatchLoads& loads,
+                     std::vector<std::pair<double, std::string>>& frames);
+
 }  // namespace talus::runner
