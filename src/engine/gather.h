@@ -10,6 +10,11 @@ namespace talus {
 
 void gather_forces(State& state, const Vec3& gravity);
 
+// part of each neighbour build: every sphere's slots in ContactLoads, in the gather's order
+// (pairs where it is b, then where it is a, then walls, each by the partner's id), the
+// sensors' order of the wall pairs, and every slot zeroed (a pair apart stores none).
+void assign_load_slots(State& state);
+
 // sphere k's contact force and torque (about its centre) from the last contact pass: its slots
 // summed in the gather's order, the bits the gather adds to its body. for outputs and tests:
 // the step keeps no per-sphere sums (storing them took a fifth of the gather).

@@ -8,6 +8,7 @@
 #include <ranges>
 
 #include "engine/counting_sort.h"
+#include "engine/gather.h"
 #include "engine/spatial_sort.h"
 
 namespace talus {
@@ -401,64 +402,6 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
   if (!fresh.by_type[static_cast<int>(WallType::triangle)].empty())
     fresh.seam_spheres = seam_spheres(fresh);
   state.wall_pairs = std::move(fresh);
-}
-
-// pairs from..to of `list` by the stable id of their other sphere: the gather's order. after a
-// spatial sort, storage order and id order differ.
-void sort_by_partner_id(std::vector<Index>& list, size_t from, size_t to,
-                        const std::vector<Index>& partner, const std::vector<Index>& id) {
-  std::sort(list.begin() + from, list.begin() + to,
-            [&](Index x, Index y) { return id[partner[x]] < id[partner[y]]; });
-}
-
-// each sphere's slots in ContactLoads, in the gather's order: incoming pairs, outgoing, walls,
-// each by the partner's id.
-void assign_load_slots(State& state) {
-  const Index n = static_cast<Index>(state.spheres.size());
-  const std::vector<Index>& id = state.spheres.id;
-  SpherePairs& p = state.pairs;
-  WallPairs& w = state.wall_pairs;
-  ContactLoads& loads = state.loads;
-  loads.begin.assign(n + 1, 0);
-  for (Index s = 0; s < n; ++s) {
-    loads.begin[s + 1] = loads.begin[s] + (p.incoming_begin[s + 1] - p.incoming_begin[s]) +
-                         (p.outgoing_begin[s + 1] - p.outgoing_begin[s]) +
-                         (w.sphere_begin[s + 1] - w.sphere_begin[s]);
-  }
-  p.slot_a.resize(p.size());
-  p.slot_b.resize(p.size());
-  w.slot.resize(w.size());
-  // each sphere's slots and lists are its own: spheres in parallel.
-  std::vector<Index> outgoing;
-#pragma omp parallel for schedule(static) firstprivate(outgoing)
-  for (Index s = 0; s < n; ++s) {
-    Index next = loads.begin[s];
-    sort_by_partner_id(p.incoming, p.incoming_begin[s], p.incoming_begin[s + 1], p.a, id);
-    for (Index q = p.incoming_begin[s]; q < p.incoming_begin[s + 1]; ++q)
-      p.slot_b[p.incoming[q]] = next++;
-    outgoing.resize(p.outgoing_begin[s + 1] - p.outgoing_begin[s]);
-    std::iota(outgoing.begin(), outgoing.end(), p.outgoing_begin[s]);
-    sort_by_partner_id(outgoing, 0, outgoing.size(), p.b, id);
-    for (Index k : outgoing) p.slot_a[k] = next++;
-    for (Index k = w.sphere_begin[s]; k < w.sphere_begin[s + 1]; ++k) w.slot[k] = next++;
-  }
-  // the sensors' order, (sphere id, wall): spheres by id, each one's pairs already by wall.
-  // ids are a permutation of the storage indices, so no sort.
-  w.rank.resize(w.size());
-  w.ranked_wall.resize(w.size());
-  Index r = 0;
-  for (const Index s : index_by_id(id)) {
-    for (Index k = w.sphere_begin[s]; k < w.sphere_begin[s + 1]; ++k, ++r) {
-      w.rank[k] = r;
-      w.ranked_wall[r] = w.wall[k];
-    }
-  }
-  // zeros for every slot (a pair apart stores none), in parallel: 2.7 mb in the paper test.
-  loads.slot.resize(loads.begin[n]);
-  Load* slot = loads.slot.data();
-  const long slots = static_cast<long>(loads.slot.size());
-#pragma omp parallel for schedule(static)
-  for (long q = 0; q < slots; ++q) slot[q] = Load{Vec3::Zero(), Vec3::Zero()};
 }
 
 }  // namespace
