@@ -70,10 +70,12 @@ target_link_libraries(talus_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 add_library(talus_io
   src/io/atomic_write.cpp
   src/io/csv_table.cpp
-  src/io/python.cpp)
+  src/io/python.cpp
+  src/io/share_dir.cpp)
 target_include_directories(talus_io PUBLIC src)
 target_link_libraries(talus_io PUBLIC fmt::fmt)
-# where tools/ and data/ live for share_dir() (TALUS_SHARE_DIR overrides).
+# the source tree, the last place share_dir() looks for share/ and data/ (after
+# TALUS_SHARE_DIR and an installed tree beside the binary).
 target_compile_definitions(talus_io PUBLIC TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # scenario: toml file -> validated spec through the kind's table of keys and rules; the shared

@@ -62,7 +62,8 @@ talus_suite(determinism_tests runner/determinism_test.cpp ${TALUS_KNOWN_KINDS})
 talus_test(kinds_tests kinds/second_kind_test.cpp)
 
 set(TALUS_TEST_LIBS talus_io)
-talus_test(io_tests io/atomic_write_test.cpp io/csv_table_test.cpp io/python_test.cpp)
+talus_test(io_tests io/atomic_write_test.cpp io/csv_table_test.cpp io/python_test.cpp
+  io/share_dir_test.cpp)
 
 set(TALUS_TEST_LIBS talus_flume_report)
 talus_test(flume_report_tests flume/flow_state_test.cpp flume/paper_comparison_test.cpp)

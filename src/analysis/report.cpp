@@ -12,6 +12,7 @@
 
 #include "io/atomic_write.h"
 #include "io/python.h"
+#include "io/share_dir.h"
 
 namespace talus::analysis {
 namespace {
@@ -755,7 +756,7 @@ void write_report(const fs::path& dir, const ReportOptions& given) {
   }
 
   const fs::path paper_file =
-      options.paper_values.value_or(io::share_dir() / "data" / "paper-values.json");
+      options.paper_values ? *options.paper_values : io::share_dir().data / "paper-values.json";
   std::vector<flume::TalusHeadline> headlines{a.headline()};
   if (b) headlines.push_back(b->headline());
   const flume::PaperComparison paper =
@@ -771,12 +772,7 @@ void write_report(const fs::path& dir, const ReportOptions& given) {
   if (b) plot["runs"].push_back(plot_run_json(*b));
   io::write_atomically(figures / "plot_data.json", plot.dump() + "\n");
 
-  const fs::path script = io::share_dir() / "tools" / "plot_report.py";
-  if (!fs::exists(script))
-    throw io::PythonError(
-        fmt::format("{}: the plotting script is missing; set TALUS_SHARE_DIR to the "
-                    "talus source folder",
-                    script.string()));
+  const fs::path script = io::share_dir().scripts / "plot_report.py";
   const std::string python = io::find_python();
   io::run_python(python, script, {(figures / "plot_data.json").string(), figures.string()});
 

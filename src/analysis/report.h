@@ -25,7 +25,7 @@ struct ReportOptions {
   double flow_pool_half_window_s = 0.05;    // records pooled around that time: +-50 ms, 21 of them
   std::optional<std::filesystem::path> compare_dir;  // a second run overlaid (e.g. spheres)
   std::optional<std::filesystem::path>
-      paper_values;  // unset: io::share_dir()/data/paper-values.json
+      paper_values;  // unset: io::share_dir().data/paper-values.json
 };
 
 // rotational / total kinetic energy over time (the paper's figure 2a). the mean is over the
@@ -89,7 +89,7 @@ RunAnalysis analyse_run(const std::filesystem::path& dir, const ReportOptions& o
 //                  ratio, the comparison with the paper and, in compare mode, a "compare" block
 //   smoothed.csv   the smoothed curves, with wall_forces.csv's header
 //   figures/       plot_data.json and segment_forces.png, total_force_moment.png,
-//                  flow_state.png, energy_ratio.png (drawn by tools/plot_report.py)
+//                  flow_state.png, energy_ratio.png (drawn by share/plot_report.py)
 //   report.html    the figures and tables; every number in it carries data-key, the json
 //                  pointer of the same number in summary.json
 // each file is written as NAME.part and renamed into place. reported numbers are rounded to 6

@@ -10,6 +10,7 @@
 #include "flume/paper_comparison.h"
 #include "io/python.h"
 #include "io/quote.h"
+#include "io/share_dir.h"
 #include "kinds/kinds.h"
 #include "runner/output_files.h"
 #include "scenario/keys.h"
@@ -345,7 +346,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const MpiWorld* world) 
   std::ostream* log = o.sweep.pool.log;
   try {
     std::filesystem::create_directories(out / "figures");
-    io::run_python(io::find_python(), io::share_dir() / "tools" / "plot_calibration.py",
+    io::run_python(io::find_python(), io::share_dir().scripts / "plot_calibration.py",
                    {(out / "calibration.json").string(), (out / "figures").string()});
   } catch (const std::exception& e) {
     if (log) *log << "talus: calibration figures not drawn: " << e.what() << "\n";

@@ -10,6 +10,7 @@
 #include "io/atomic_write.h"
 #include "io/csv_table.h"
 #include "io/python.h"
+#include "io/share_dir.h"
 #include "scenario/keys.h"
 
 namespace talus::campaign {
@@ -250,9 +251,10 @@ void write_tables(const fs::path& root, const Plan& plan, const std::vector<Poin
   io::write_atomically(root / "ensemble.json", all.dump(2) + "\n");
   try {
     fs::create_directories(root / "figures");
-    io::run_python(io::find_python(), io::share_dir() / "tools" / "plot_ensemble.py",
-                   {(root / "ensemble.json").string(),
-                    (io::share_dir() / "data" / "paper-values.json").string()});
+    const io::ShareDir share = io::share_dir();
+    io::run_python(
+        io::find_python(), share.scripts / "plot_ensemble.py",
+        {(root / "ensemble.json").string(), (share.data / "paper-values.json").string()});
   } catch (const io::PythonError& e) {
     if (log) *log << "talus: ensemble figures not drawn: " << e.what() << "\n";
   }

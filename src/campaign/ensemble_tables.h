@@ -2,7 +2,7 @@
 // the tables of a sweep, read from its cases' summary.json and smoothed.csv: per point and
 // metric the statistics over the seeds (ensemble.csv, ensemble.json), the paper's question of
 // how variable segment loads are against the total (variability.csv), and the ensemble-mean
-// smoothed curves with their 95 % band (curves/<point>.csv, drawn by tools/plot_ensemble.py).
+// smoothed curves with their 95 % band (curves/<point>.csv, drawn by share/plot_ensemble.py).
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>

@@ -125,13 +125,4 @@ std::string run_python(const std::string& interpreter, const std::filesystem::pa
   return output;
 }
 
-std::filesystem::path share_dir() {
-  if (auto dir = environment("TALUS_SHARE_DIR")) return *dir;
-#ifdef TALUS_SOURCE_DIR
-  return TALUS_SOURCE_DIR;
-#else
-  throw PythonError("the project's folder (tools/, data/) is not known: set TALUS_SHARE_DIR to it");
-#endif
-}
-
 }  // namespace talus::io

@@ -32,11 +32,6 @@ std::string find_python(const PythonSearch& search = python_search_from_environm
 std::string run_python(const std::string& interpreter, const std::filesystem::path& script,
                        const std::vector<std::string>& args);
 
-// the folder holding the project's tools/ and data/: $TALUS_SHARE_DIR, else the source tree
-// talus was built from (TALUS_SOURCE_DIR at compile time). throws PythonError when neither is
-// known.
-std::filesystem::path share_dir();
-
 // single-quoted for /bin/sh.
 std::string shell_quoted(const std::string& text);
 

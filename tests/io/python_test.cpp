@@ -2,10 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <string>
 
 namespace talus::io {
@@ -52,17 +50,8 @@ TEST(PythonSearch, ListsEveryInterpreterTried) {
   EXPECT_EQ(find_python(search), "/usr/bin/python3");
 }
 
-TEST(PythonSearch, QuotingAndTheShareFolder) {
+TEST(ShellQuoted, ClosesEscapesAndReopensAroundAQuote) {
   EXPECT_EQ(shell_quoted("a b'c"), "'a b'\\''c'");
-  const char* saved = std::getenv("TALUS_SHARE_DIR");
-  const std::optional<std::string> before =
-      saved ? std::optional<std::string>(saved) : std::nullopt;
-  setenv("TALUS_SHARE_DIR", "/opt/talus/share", 1);
-  EXPECT_EQ(share_dir(), fs::path("/opt/talus/share"));
-  unsetenv("TALUS_SHARE_DIR");
-  EXPECT_EQ(share_dir(), fs::path(TALUS_SOURCE_DIR));  // the source tree, where the script is
-  EXPECT_TRUE(fs::exists(share_dir() / "tools" / "plot_report.py"));
-  if (before) setenv("TALUS_SHARE_DIR", before->c_str(), 1);
 }
 
 }  // namespace
