@@ -153,6 +153,13 @@ target_link_libraries(talus_campaign PUBLIC talus_kinds talus_analysis Boost::he
 add_executable(talus app/main.cpp)
 target_link_libraries(talus PRIVATE talus_campaign talus_kinds talus_analysis CLI11::CLI11)
 
+# <prefix>/bin/talus and beside it <prefix>/share/talus, where share_dir() looks: the plotting
+# scripts and the paper's values the report reads.
+install(TARGETS talus RUNTIME DESTINATION bin)
+install(FILES share/plot_report.py share/plot_ensemble.py share/plot_calibration.py
+              data/paper-values.json
+        DESTINATION share/talus)
+
 add_subdirectory(bench)
 add_subdirectory(verification)
 

@@ -92,6 +92,12 @@ add_dependencies(folder_lock_tests talus)
 talus_suite(sweep_tests app/sweep_test.cpp)
 target_compile_definitions(sweep_tests PRIVATE TALUS_BINARY="$<TARGET_FILE:talus>")
 add_dependencies(sweep_tests talus)
+# `cmake --install` into a temporary prefix, then the installed binary's report.
+talus_test(install_tests app/install_test.cpp)
+target_compile_definitions(install_tests PRIVATE TALUS_CMAKE="${CMAKE_COMMAND}"
+                           TALUS_BUILD_DIR="${PROJECT_BINARY_DIR}"
+                           TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(install_tests talus)
 talus_test(vtk_output_tests app/vtk_output_test.cpp)
 target_link_libraries(vtk_output_tests PRIVATE nlohmann_json::nlohmann_json talus_runner)
 target_compile_definitions(vtk_output_tests PRIVATE TALUS_BINARY="$<TARGET_FILE:talus>"
