@@ -2,6 +2,6 @@ find_package(benchmark REQUIRED)
 add_executable(stages_bench stages_bench.cpp)
 target_link_libraries(stages_bench PRIVATE talus_flume benchmark::benchmark)
 
-# the whole-workload comparison with yade and lammps: tools/bench-workloads.sh.
+# the whole-workload comparison with yade and lammps: bench/workloads.py.
 add_executable(box_workload box_workload.cpp)
 target_link_libraries(box_workload PRIVATE talus_engine CLI11::CLI11)

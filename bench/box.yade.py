@@ -1,4 +1,4 @@
-# yade's run of the box workload (tools/bench-workloads.sh): the state settled by talus
+# yade's run of the box workload (bench/workloads.py): the state settled by talus
 # (build/bench/box_workload settle), timed for a fixed number of steps from rest with talus' dt.
 #   yade -j THREADS -n -x bench/box.yade.py SETTLED_FILE STEPS
 #
@@ -87,6 +87,6 @@ ke = sum(0.5 * b.state.mass * b.state.vel.squaredNorm() for b in O.bodies
 print("yade box: %d spheres, %d steps of %.6e s, %d threads; real interactions %d"
       % (len(spheres), steps, dt, O.numThreads, touching))
 print("  wall %.4f s, %.2f ns per sphere-step" % (wall_s, wall_s * 1e9 / (len(spheres) * steps)))
-# the line tools/bench-workloads.sh reads.
+# the line bench/workloads.py reads.
 print("BENCH code=yade threads=%d spheres=%d steps=%d dt_s=%.9e wall_s=%.6f ke_j=%.4e"
       % (O.numThreads, len(spheres), steps, dt, wall_s, ke))

@@ -1,4 +1,4 @@
-// the "box" workload of tools/bench-workloads.sh: spheres of 10-20 mm settled in a closed
+// the "box" workload of bench/workloads.py: spheres of 10-20 mm settled in a closed
 // 1.0 x 0.3 x 0.6 m box, then a fixed number of steps from rest, timed. yade (bench/box.yade.py)
 // and lammps (bench/box.lammps) run the same settled file with the same dt and steps.
 //   box_workload settle --spheres 10000 --out build/bench/box-settled.txt
@@ -357,7 +357,7 @@ int time_steps(const std::string& in, long steps, int threads, int tiles, long l
   for (size_t s = 0; s < stage_names.size(); ++s)
     std::printf(" %s %.3f", std::string(stage_names[s]).c_str(), w.stage_seconds()[s]);
   std::printf("\n  wall %.4f s, %.2f ns per sphere-step\n", wall, wall * 1e9 / (n * steps));
-  // the line tools/bench-workloads.sh reads.
+  // the line bench/workloads.py reads.
   std::printf(
       "BENCH code=talus threads=%d spheres=%zu steps=%ld dt_s=%.9e wall_s=%.6f ke_j=%.4e "
       "rss_kb=%ld\n",
