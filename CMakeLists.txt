@@ -70,10 +70,12 @@ target_link_libraries(talus_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 add_library(talus_io
   src/io/atomic_write.cpp
   src/io/csv_table.cpp
-  src/io/python.cpp)
+  src/io/python.cpp
+  src/io/share_dir.cpp)
 target_include_directories(talus_io PUBLIC src)
 target_link_libraries(talus_io PUBLIC fmt::fmt)
-# where tools/ and data/ live for share_dir() (TALUS_SHARE_DIR overrides).
+# the source tree, the last place share_dir() looks for share/ and data/ (after
+# TALUS_SHARE_DIR and an installed tree beside the binary).
 target_compile_definitions(talus_io PUBLIC TALUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # scenario: toml file -> validated spec through the kind's table of keys and rules; the shared
@@ -153,6 +155,13 @@ target_link_libraries(talus_campaign PUBLIC talus_kinds talus_analysis Boost::he
 
 add_executable(talus app/main.cpp)
 target_link_libraries(talus PRIVATE talus_campaign talus_kinds talus_analysis CLI11::CLI11)
+
+# <prefix>/bin/talus and beside it <prefix>/share/talus, where share_dir() looks: the plotting
+# scripts and the paper's values the report reads.
+install(TARGETS talus RUNTIME DESTINATION bin)
+install(FILES share/plot_report.py share/plot_ensemble.py share/plot_calibration.py
+              data/paper-values.json
+        DESTINATION share/talus)
 
 add_subdirectory(bench)
 add_subdirectory(verification)
