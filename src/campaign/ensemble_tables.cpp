@@ -47,8 +47,13 @@ std::string file_stem(const PointTable& t) {
 // when the cases' records do not line up (then the point has no curve file).
 std::string mean_curves(const fs::path& root, const PointTable& t, std::string& why_not) {
   std::vector<io::CsvTable> runs;
-  for (const std::string& name : t.cases)
+  for (const std::string& name : t.cases) {
+    // a case kept as a record (its json files alone) counts in the statistics, not here.
+    std::error_code ec;
+    if (!fs::exists(root / name / "smoothed.csv", ec))
+      return why_not = fmt::format("{}: no smoothed.csv", name), "";
     runs.push_back(io::read_csv(root / name / "smoothed.csv"));
+  }
   if (runs.empty()) return why_not = "no finished case", "";
   const io::CsvTable& first = runs.front();
   for (const io::CsvTable& r : runs)
@@ -204,6 +209,17 @@ void write_tables(const fs::path& root, const Plan& plan, const std::vector<Poin
           {"min", json_number(s.min)},
           {"max", json_number(s.max)},
           {"values", values}};
+      // a grid's first point is the reference of the others (e.g. the finest step): the
+      // difference of the means with welch's interval, so no reader reckons it again.
+      if (p > 0)
+        for (std::size_t j = 0; j < tables[0].metrics.size(); ++j)
+          if (tables[0].metrics[j].name == m.name) {
+            const Difference d = welch(s, tables[0].stats[j]);
+            metrics[m.name]["minus_first_point"] = {
+                {"difference", json_number(d.difference)},
+                {"welch95", {json_number(d.low), json_number(d.high)}},
+                {"dof", json_number(d.dof)}};
+          }
     }
     // the paper's question: how much more a segment's load varies than the total's.
     ordered_json table = ordered_json::array();

@@ -1,6 +1,7 @@
 #pragma once
 // the tables of a sweep, read from its cases' summary.json and smoothed.csv: per point and
-// metric the statistics over the seeds (ensemble.csv, ensemble.json), the paper's question of
+// metric the statistics over the seeds (ensemble.csv, ensemble.json; there also each point's
+// mean minus the first point's, with welch's interval), the paper's question of
 // how variable segment loads are against the total (variability.csv), and the ensemble-mean
 // smoothed curves with their 95 % band (curves/<point>.csv, drawn by tools/plot_ensemble.py).
 #include <filesystem>
@@ -42,8 +43,9 @@ struct PointTable {
 std::vector<PointTable> point_tables(const std::filesystem::path& root, const Plan& plan,
                                      const std::vector<CaseOutcome>& outcomes);
 
-// writes ensemble.csv, ensemble.json, variability.csv and curves/*.csv into root; then the
-// figures (figures/*.png) where a plotting interpreter is found (else says so on `log`).
+// writes ensemble.csv, ensemble.json, variability.csv and curves/*.csv into root (no curve
+// file for a point with a case kept without its smoothed.csv); then the figures
+// (figures/*.png) where a plotting interpreter is found (else says so on `log`).
 void write_tables(const std::filesystem::path& root, const Plan& plan,
                   const std::vector<PointTable>& tables, std::ostream* log);
 

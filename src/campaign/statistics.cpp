@@ -37,4 +37,18 @@ Statistics describe(const std::vector<double>& values) {
   return s;
 }
 
+Difference welch(const Statistics& a, const Statistics& b) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const double d = a.mean - b.mean;
+  if (a.n < 2 || b.n < 2) return {d, nan, nan, nan};
+  const double va = a.sd * a.sd / static_cast<double>(a.n);
+  const double vb = b.sd * b.sd / static_cast<double>(b.n);
+  if (va + vb == 0) return {d, d, d, nan};
+  const double dof =
+      (va + vb) * (va + vb) /
+      (va * va / static_cast<double>(a.n - 1) + vb * vb / static_cast<double>(b.n - 1));
+  const double half = t95(std::max(1.0, std::floor(dof))) * std::sqrt(va + vb);
+  return {d, d - half, d + half, dof};
+}
+
 }  // namespace talus::campaign

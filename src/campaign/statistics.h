@@ -20,8 +20,18 @@ struct Statistics {
 // left: n = 0 and every field NaN.
 Statistics describe(const std::vector<double>& values);
 
+// the difference of two ensembles' means, a.mean - b.mean, and its welch 95 % interval: the
+// t of the welch-satterthwaite degrees of freedom rounded down to a whole number, so the
+// interval is never narrower than welch's. both spreads zero: the interval is the difference.
+struct Difference {
+  double difference = 0;
+  double low = 0, high = 0;  // NaN when either ensemble has fewer than 2 values
+  double dof = 0;            // welch's, before the rounding; NaN likewise or when both sd are 0
+};
+Difference welch(const Statistics& a, const Statistics& b);
+
 // t such that P(|T| < t) = 0.95 for student's t with `dof` degrees of freedom (dof > 0; not
-// a whole number for welch's interval).
+// a whole number).
 double t95(double dof);
 
 }  // namespace talus::campaign

@@ -1,10 +1,13 @@
 // the metrics an ensemble reads from a summary.json: the paper's lags and the design
-// coefficients derived from it, and what a missing number becomes.
+// coefficients derived from it, and what a missing number becomes; the tables' json: each
+// point against the first, and cases kept without their curves.
 #include "campaign/ensemble_tables.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 
 namespace talus::campaign {
 namespace {
@@ -46,6 +49,45 @@ TEST(EnsembleMetrics, EveryCurveGivesItsFourNumbersAndALag) {
   EXPECT_NE(std::find(names.begin(), names.end(), "curves.F3.peak_lag_ms"), names.end());
   EXPECT_EQ(std::find(names.begin(), names.end(), "curves.F_total.peak_lag_ms"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "design.alpha_d"), names.end());
+}
+
+PointTable point(const std::string& label, const std::vector<double>& peaks) {
+  PointTable t;
+  t.label = label;
+  for (std::size_t i = 0; i < peaks.size(); ++i)
+    t.cases.push_back("cases/" + label + "/seed" + std::to_string(i + 1));
+  t.metrics = {{"curves.F_total.peak", "N/m"}};
+  t.stats = {describe(peaks)};
+  t.values = {peaks};
+  return t;
+}
+
+TEST(EnsembleTables, EachPointAfterTheFirstCarriesItsWelchDifferenceFromIt) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / "talus-ensemble-tables-welch";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  ::setenv("TALUS_PYTHON", (root / "no-python").c_str(), 1);  // no figures: not what is tested
+  Plan plan;
+  plan.scenario = root / "small.toml";
+  plan.points = {{{{"run.dt_factor", "0.1"}}, "run.dt_factor=0.1"},
+                 {{{"run.dt_factor", "0.3"}}, "run.dt_factor=0.3"}};
+  // the cases are records: no smoothed.csv, so no mean curves, but their statistics.
+  write_tables(root, plan,
+               {point("run.dt_factor=0.1", {2, 4, 6}), point("run.dt_factor=0.3", {1, 2, 3, 4})},
+               nullptr);
+  std::ifstream in(root / "ensemble.json");
+  const auto all = nlohmann::ordered_json::parse(in);
+  const auto& first = all["points"][0]["metrics"]["curves.F_total.peak"];
+  EXPECT_FALSE(first.contains("minus_first_point"));
+  const auto& d = all["points"][1]["metrics"]["curves.F_total.peak"]["minus_first_point"];
+  EXPECT_DOUBLE_EQ(d["difference"].get<double>(), -1.5);  // 2.5 - 4
+  EXPECT_NEAR(d["dof"].get<double>(), 3.2347, 1e-4);
+  EXPECT_NEAR(d["welch95"][1].get<double>(), -1.5 + 3.18245 * std::sqrt(1.75), 1e-4);
+  EXPECT_EQ(all["points"][0]["curves"], nullptr);
+  EXPECT_EQ(all["points"][0]["curves_missing"], "cases/run.dt_factor=0.1/seed1: no smoothed.csv");
+  ::unsetenv("TALUS_PYTHON");
+  fs::remove_all(root);
 }
 
 }  // namespace

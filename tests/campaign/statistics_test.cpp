@@ -1,5 +1,5 @@
-// the ensemble statistics: textbook values, and a 95 % interval that holds the true mean in
-// 95 % of drawn ensembles.
+// the ensemble statistics: textbook values, a 95 % interval that holds the true mean in 95 %
+// of drawn ensembles, and welch's interval of the difference of two ensembles' means.
 #include "campaign/statistics.h"
 
 #include <gtest/gtest.h>
@@ -55,6 +55,43 @@ TEST(Statistics, TheIntervalCoversTheTrueMeanNineteenTimesInTwenty) {
     covered += std::abs(s.mean - 10) <= s.ci95_half ? 1 : 0;
   }
   EXPECT_NEAR(static_cast<double>(covered) / trials, 0.95, 0.012);
+}
+
+TEST(Statistics, WelchsIntervalTakesTheDegreesOfFreedomRoundedDown) {
+  // variances of the means 5/12 and 4/3: welch's dof 3.23, so t with 3 dof (3.1824).
+  const Difference d = welch(describe({1, 2, 3, 4}), describe({2, 4, 6}));
+  EXPECT_DOUBLE_EQ(d.difference, -1.5);
+  EXPECT_NEAR(d.dof, 3.2347, 1e-4);
+  EXPECT_NEAR(d.high - d.difference, 3.18245 * std::sqrt(1.75), 1e-4);
+  EXPECT_NEAR(d.difference - d.low, d.high - d.difference, 1e-12);
+}
+
+TEST(Statistics, WelchWithoutASpreadIsTheDifferenceAloneOrUnknown) {
+  const Difference flat = welch(describe({3, 3}), describe({1, 1, 1}));
+  EXPECT_EQ(flat.low, 2.0);
+  EXPECT_EQ(flat.high, 2.0);
+  EXPECT_TRUE(std::isnan(flat.dof));
+  const Difference single = welch(describe({3}), describe({1, 2}));
+  EXPECT_DOUBLE_EQ(single.difference, 1.5);
+  EXPECT_TRUE(std::isnan(single.low) && std::isnan(single.high));
+}
+
+TEST(Statistics, WelchsIntervalCoversTheTrueDifferenceAtLeastNineteenTimesInTwenty) {
+  // 4000 pairs of ensembles, 3 draws of sd 1 against 6 of sd 4, the same mean: the rounded
+  // down dof make the interval wider than welch's, so it holds 0 in at least 95 % of them
+  // (the binomial standard error of the rate is 0.34 %).
+  talus::testing::Gaussian g(20261221);
+  int covered = 0;
+  const int trials = 4000;
+  for (int k = 0; k < trials; ++k) {
+    std::vector<double> a, b;
+    for (int i = 0; i < 3; ++i) a.push_back(g());
+    for (int i = 0; i < 6; ++i) b.push_back(4 * g());
+    const Difference d = welch(describe(a), describe(b));
+    covered += d.low <= 0 && 0 <= d.high ? 1 : 0;
+  }
+  EXPECT_GE(static_cast<double>(covered) / trials, 0.945);
+  EXPECT_LE(static_cast<double>(covered) / trials, 0.99);
 }
 
 }  // namespace
