@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # the project's generated documents, end to end:
-#   tools/reproduce.sh TARGET [--run] [--full] [RESULTS]
+#   tools/reproduce.sh TARGET [--run] [--full] [--seeds-only] [RESULTS]
 #   paper         the paper's three tests and spheres against clumps (docs/paper-comparison.md)
 #   calibration   the grid over the paper's unstated parameters (docs/calibration.md)
 #   ensemble      the 8 seeds of L44-H15-a40 (docs/paper-comparison.md)
 #   campaign      the campaign's reduced corner, --full the whole (docs/paper-comparison.md)
 #   verification  talus against yade (docs/verification.md: tools/verification.sh, its flags)
-#   convergence   the time-step study (docs/convergence.md: tools/convergence.sh, its flags)
+#   convergence   the time-step study (docs/convergence.md), --seeds-only without its one-packing
+#                 series
 # --run first makes (or continues) the runs that RESULTS (default results/) lacks, one core each,
 # two at a time; without it the tables are written from what is there. whether a run is made
 # again is talus' own decision (`talus run --reuse`, a sweep's own check), never the script's.
@@ -16,18 +17,18 @@ target=${1:-}
 [ $# -gt 0 ] && shift
 case "$target" in
   verification) exec tools/verification.sh "$@" ;;
-  convergence) exec tools/convergence.sh "$@" ;;
-  paper | calibration | ensemble | campaign) ;;
+  paper | calibration | ensemble | campaign | convergence) ;;
   *)
-    echo "usage: tools/reproduce.sh {paper|calibration|ensemble|campaign|verification|convergence} [--run] [--full] [RESULTS]" >&2
+    echo "usage: tools/reproduce.sh {paper|calibration|ensemble|campaign|verification|convergence} [--run] [--full] [--seeds-only] [RESULTS]" >&2
     exit 2
     ;;
 esac
-run=0 full=0
+run=0 full=0 seeds_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --run) run=1 ;;
     --full) full=1 ;;
+    --seeds-only) seeds_only=1 ;;
     *) break ;;
   esac
   shift
@@ -157,6 +158,52 @@ campaign() {
   "$TALUS_PYTHON" tools/campaign_tables.py "$folder" --readme docs/paper-comparison.md \
     --out "$folder/tables.md" --figure docs/images/campaign-design-coefficients.png
   echo "reproduce: docs/paper-comparison.md and $folder/tables.md written"
+}
+
+convergence() {
+  # the time-step study: its seeds (scenarios/convergence-seeds.toml), then seed 1's packing at
+  # 0.1 flowing at each step (scenarios/convergence-packing.toml). each sweep's tables and every
+  # finished case's summary, run and timing json are kept in data/convergence/<sweep> (the
+  # record the doc is made from, a few kB a case); a case kept there is put back into RESULTS
+  # before its sweep, which counts it as finished: a study split over machines or sessions adds
+  # seeds to the ones before.
+  local record=data/convergence sweep kept dest copy
+  for sweep in seeds packing; do
+    local folder="$results/convergence-$sweep"
+    local flags=(--out "$folder" --jobs 2 --threads 1)
+    if [ "$sweep" = packing ]; then
+      [ "$seeds_only" = 0 ] || break
+      # the sweep file names the packing under results/; another RESULTS names its own.
+      local packing="$results/convergence-seeds/cases/run.dt_factor=0.1/seed1/settled_grains.csv"
+      [ "$results" = results ] || flags+=(--set "sample.packing=$packing")
+      if [ "$run" = 1 ] && [ ! -f "$packing" ]; then
+        echo "reproduce: no $packing (seed 1 made in $results/convergence-seeds makes it): the" \
+          "one-packing series is not run"
+        break
+      fi
+    fi
+    if [ "$run" = 1 ]; then
+      for kept in "$record/$sweep"/cases/*/seed*/; do
+        [ -f "$kept/summary.json" ] || continue
+        dest="$folder/${kept#"$record/$sweep/"}"
+        [ -e "$dest" ] || { mkdir -p "$dest" && cp "$kept"/*.json "$dest"; }
+      done
+      "$talus" sweep "scenarios/convergence-$sweep.toml" "${flags[@]}"
+    fi
+    [ -f "$folder/ensemble.json" ] || continue
+    mkdir -p "$record/$sweep"
+    cp "$folder/ensemble.json" "$record/$sweep/"
+    for kept in "$folder"/cases/*/seed*/; do
+      [ -f "$kept/summary.json" ] || continue
+      copy="$record/$sweep/${kept#"$folder/"}"
+      mkdir -p "$copy"
+      cp "$kept"/{summary,run,timing}.json "$copy"
+    done
+  done
+  "$TALUS_PYTHON" tools/convergence_tables.py "$record/seeds" --packing "$record/packing" \
+    --doc docs/convergence.md --figure docs/images/convergence.png \
+    --seeds-figure docs/images/convergence-seeds.png
+  echo "reproduce: docs/convergence.md and its figures written"
 }
 
 "$target"
