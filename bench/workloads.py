@@ -69,7 +69,7 @@ class Failed(Exception):
 
 
 def note(text):
-    print(f"bench-workloads: {text}", file=sys.stderr, flush=True)
+    print(f"workloads: {text}", file=sys.stderr, flush=True)
 
 
 def cores():
@@ -80,7 +80,7 @@ def cores():
 
 class Parser(argparse.ArgumentParser):
     def error(self, message):
-        print(f"bench-workloads: {message} (see --help)", file=sys.stderr)
+        print(f"workloads: {message} (see --help)", file=sys.stderr)
         sys.exit(2)
 
 
@@ -110,7 +110,7 @@ def parse_options(argv):
     if unknown:
         p.error(f"unknown option {unknown[0]}")
     if not re.fullmatch(r"[0-9]+", o.repeat) or int(o.repeat) == 0:
-        print(f"bench-workloads: --repeat {o.repeat}: expected a whole number >= 1",
+        print(f"workloads: --repeat {o.repeat}: expected a whole number >= 1",
               file=sys.stderr)
         sys.exit(2)
     o.repeat_text, o.repeat = o.repeat, int(o.repeat)
