@@ -68,7 +68,7 @@ void BM_neighbour_rebuild(benchmark::State& state) {
   World& world = settled_heap();
   for (auto _ : state) {
     refresh_neighbours(world.state(), world.model());
-    set_pair_constants<ViscoElasticLaw>(world.state(), world.law());
+    set_pair_constants<ViscoElasticLaw>(world.state(), world.law<ViscoElasticLaw>());
   }
   per_sphere(state, world);
 }
@@ -86,12 +86,14 @@ void BM_refresh_check(benchmark::State& state) {
 }
 void BM_sphere_sphere(benchmark::State& state) {
   World& world = settled_heap();
-  for (auto _ : state) sphere_sphere_forces<ViscoElasticLaw>(world.state(), world.law(), 0.0);
+  for (auto _ : state)
+    sphere_sphere_forces<ViscoElasticLaw>(world.state(), world.law<ViscoElasticLaw>(), 0.0);
   per_sphere(state, world);
 }
 void BM_sphere_wall(benchmark::State& state) {
   World& world = settled_heap();
-  for (auto _ : state) sphere_wall_forces<ViscoElasticLaw>(world.state(), world.law(), 0.0);
+  for (auto _ : state)
+    sphere_wall_forces<ViscoElasticLaw>(world.state(), world.law<ViscoElasticLaw>(), 0.0);
   per_sphere(state, world);
 }
 void BM_gather(benchmark::State& state) {

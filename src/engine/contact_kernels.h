@@ -13,7 +13,7 @@
 namespace talus {
 
 template <class Law>
-void set_pair_constants(State& state, const LawConstants& law) {
+void set_pair_constants(State& state, const typename Law::Constants& law) {
   const SphereArrays& s = state.spheres;
   SpherePairs& p = state.pairs;
   constexpr size_t n = pair_doubles<Law>;
@@ -62,8 +62,8 @@ constexpr int pair_block = 16;
 // in the vector loop: a Pair of doubles is scalars to the compiler, so the loop reads lanes.
 template <class Law>
 void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, SpherePairs& p,
-                         ContactLoads& loads, const LawConstants& law, double dt, const long* pairs,
-                         int count) {
+                         ContactLoads& loads, const typename Law::Constants& law, double dt,
+                         const long* pairs, int count) {
   constexpr int B = pair_block, n = pair_doubles<Law>;
   alignas(64) double xa[3][B], xb[3][B], va[3][B], vb[3][B], wa[3][B], wb[3][B];
   alignas(64) double ra[B], rb[B], constants[n][B], spring[3][B];
@@ -167,7 +167,7 @@ inline void forget(SpherePairs& p, ContactLoads& loads, long k) {
 // flow most candidate pairs are apart, and the law's vector loop then runs on full blocks. the
 // ranges follow the threads' times (thread_split.h).
 template <class Law>
-void sphere_sphere_forces(State& state, const LawConstants& law, double dt) {
+void sphere_sphere_forces(State& state, const typename Law::Constants& law, double dt) {
   using namespace contact_detail;
   SpherePairs& p = state.pairs;
   split_for(state.splits.pairs, static_cast<long>(p.size()), [&](long begin, long end) {
@@ -211,7 +211,7 @@ namespace contact_detail {
 // and wall w is frames[w]: the loop then reads neither list, as before there were types.
 template <class Law, class Frame, bool every_pair = false>
 void wall_kernel(State& state, const std::vector<Frame>& frames, const std::vector<Index>& list,
-                 const LawConstants& law, double dt, ThreadSplit& split) {
+                 const typename Law::Constants& law, double dt, ThreadSplit& split) {
   const SphereArrays& s = state.spheres;
   const std::vector<Vec3>& omega = state.bodies.angular_velocity;
   WallPairs& p = state.wall_pairs;
@@ -282,7 +282,7 @@ void drop_seam_duplicates(State& state);
 
 // each type's pairs through its own kernel, then the seam rule over the triangles' pairs.
 template <class Law>
-void sphere_wall_forces(State& state, const LawConstants& law, double dt) {
+void sphere_wall_forces(State& state, const typename Law::Constants& law, double dt) {
   using namespace contact_detail;
   WallPairs& p = state.wall_pairs;
   const WallFrames& f = p.frames;

@@ -12,17 +12,6 @@
 
 namespace talus {
 
-LawConstants law_constants(const Model& model) {
-  const double eps = model.contact.restitution;
-  const bool stepped = model.contact.dashpot == DashpotStep::stepped;
-  return {damping_ratio_for_restitution(eps),
-          model.contact.tangential_ratio,
-          std::tan(model.grain.friction_deg * std::numbers::pi / 180),
-          model.grain.young_modulus,
-          damping_table(eps, stepped),
-          stepped};
-}
-
 namespace contact_detail {
 
 // the seam rule for triangle meshes. a sphere on the line where two facets of one mesh meet
@@ -93,8 +82,11 @@ void drop_seam_duplicates(State& state) {
 }  // namespace contact_detail
 
 // the kernels of every law of ContactLawKind.
-template void set_pair_constants<ViscoElasticLaw>(State&, const LawConstants&);
-template void sphere_sphere_forces<ViscoElasticLaw>(State&, const LawConstants&, double);
-template void sphere_wall_forces<ViscoElasticLaw>(State&, const LawConstants&, double);
+#define TALUS_LAW_KERNELS(kind, Law)                                              \
+  template void set_pair_constants<Law>(State&, const Law::Constants&);           \
+  template void sphere_sphere_forces<Law>(State&, const Law::Constants&, double); \
+  template void sphere_wall_forces<Law>(State&, const Law::Constants&, double);
+TALUS_LAWS(TALUS_LAW_KERNELS)
+#undef TALUS_LAW_KERNELS
 
 }  // namespace talus

@@ -1,13 +1,16 @@
 #pragma once
 // what a contact law is to the kernels (contact_kernels.h): an evaluator type, as hoomd-blue's
-// pair evaluators, that the kernels are templates on. a new law is a new header with such a
-// type, a value of ContactLawKind (model.h) and a line in with_law (contacts.h); the kernels
-// keep their geometry and only call the law's two static functions:
+// pair evaluators, that the kernels are templates on. a law is one unit: its header holds the
+// type, and laws.h lists it (one line) with its ContactLawKind (model.h); the kernels keep their
+// geometry and only call the law's three static functions:
+//   struct Constants;  // per-run: the law's own parameters, made once a world from the model;
+//                      // with the two every kernel reads (LawShared): tan(phi_grain) and dt
+//   static Constants constants(const Model&);
 //   struct Pair;  // per-pair constants, set at each neighbour build: an aggregate of doubles
 //                 // (lane_pair builds it from its fields in order)
-//   static Pair pair(double k_a, double k_b, double effective_mass, const LawConstants&);
+//   static Pair pair(double k_a, double k_b, double effective_mass, const Constants&);
 //   static void force(const double n[3], double overlap, const double u[3], const Pair&,
-//                     const LawConstants&, double friction, double dt, double spring[3],
+//                     const Constants&, double friction, double dt, double spring[3],
 //                     double force[3]);
 // force runs inside the vectorised loop over a block of pairs: no branches, only selects.
 #include <concepts>
@@ -15,31 +18,25 @@
 #include <type_traits>
 #include <utility>
 
-#include "engine/restitution.h"
+#include "engine/model.h"
 
 namespace talus {
 
-// per-run constants of the law, derived once from the model (law_constants, contacts.h).
-struct LawConstants {
-  double damping_ratio;     // zeta solved from the restitution (clamped law)
-  double tangential_ratio;  // k_t / k_n
-  double grain_friction;    // tan(phi_grain)
-  double grain_modulus;     // unit: Pa
-  // a pair's zeta by h = omega0 dt (restitution.h): the stepped collision's, or the clamped
-  // one's at every h; and whether the dashpot is weighted on a touch's first step. both
-  // "stepped" under contact.dashpot = "stepped" (model.h).
-  DampingTable damping;
-  bool weighted_entry = false;
-  double dt = 0;  // unit: s, the run's step (the world's), for h; 0 before it is set
+// what every law's constants hold besides its own: the kernels read them.
+struct LawShared {
+  double grain_friction = 0;  // tan(phi_grain), of sphere-sphere contacts
+  double dt = 0;              // unit: s, the run's step (the world's); 0 before it is set
 };
 
 template <class L>
-concept ContactLawType = std::is_trivially_copyable_v<typename L::Pair> &&
+concept ContactLawType = std::is_base_of_v<LawShared, typename L::Constants> &&
+                                 std::is_trivially_copyable_v<typename L::Pair> &&
                                  std::is_aggregate_v<typename L::Pair> && sizeof(typename L::Pair) %
                                  sizeof(double) ==
                              0 &&
-                         requires(const double* v, double* out, const typename L::Pair& c,
-                                  const LawConstants& law) {
+                         requires(const Model& model, const double* v, double* out,
+                                  const typename L::Pair& c, const typename L::Constants& law) {
+  { L::constants(model) } -> std::same_as<typename L::Constants>;
   { L::pair(1.0, 1.0, 1.0, law) } -> std::same_as<typename L::Pair>;
   L::force(v, 1.0, v, c, law, 1.0, 1.0, out, out);
 };

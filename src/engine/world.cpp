@@ -36,7 +36,7 @@ void append(std::vector<T>& v, const T& x) {
 }  // namespace
 
 World::World(Model model) : model_(std::move(model)), law_(law_constants(model_)) {
-  law_.dt = dt_;
+  std::visit([this](LawShared& law) { law.dt = dt_; }, law_);
   sensors_.configure(0, {});
 }
 
@@ -133,13 +133,13 @@ void World::compute_forces_with() {
   if (refresh || pair_constants_stale_) {
     StageTimer timer(stage_seconds_, Stage::neighbours);
     if (refresh) refresh_neighbours(state_, model_);
-    set_pair_constants<Law>(state_, law_);
+    set_pair_constants<Law>(state_, law<Law>());
     pair_constants_stale_ = false;
   }
   {
     StageTimer timer(stage_seconds_, Stage::contacts);
-    sphere_sphere_forces<Law>(state_, law_, dt_);
-    sphere_wall_forces<Law>(state_, law_, dt_);
+    sphere_sphere_forces<Law>(state_, law<Law>(), dt_);
+    sphere_wall_forces<Law>(state_, law<Law>(), dt_);
   }
   {
     StageTimer timer(stage_seconds_, Stage::gather);

@@ -10,8 +10,10 @@
 // they are. output triggers belong to the caller (the runner), which steps the world.
 #include <array>
 #include <string_view>
+#include <variant>
 
 #include "engine/contacts.h"
+#include "engine/laws.h"
 #include "engine/model.h"
 #include "engine/sensors.h"
 #include "engine/state.h"
@@ -43,7 +45,7 @@ class World {
   void set_time_step(double dt) {
     complete_step();
     dt_ = dt;
-    law_.dt = dt;
+    std::visit([dt](LawShared& law) { law.dt = dt; }, law_);
     pair_constants_stale_ = true;
   }
   void set_numerical_damping(double damping) {
@@ -70,13 +72,17 @@ class World {
   SensorSums& sensors() { return sensors_; }
   const SensorSums& sensors() const { return sensors_; }
   double time_step() const { return dt_; }
-  const LawConstants& law() const { return law_; }
+  // the constants of the model's law (laws.h): std::bad_variant_access for another law.
+  template <class Law>
+  const typename Law::Constants& law() const {
+    return std::get<typename Law::Constants>(law_);
+  }
   // wall-clock seconds spent in each stage since construction.
   const std::array<double, stage_names.size()>& stage_seconds() const { return stage_seconds_; }
 
  private:
   Model model_;
-  LawConstants law_;
+  AnyLawConstants law_;
   // mutable: a const look at the state completes the owed half step first (complete_step).
   mutable State state_;
   SensorSums sensors_;

@@ -48,13 +48,15 @@ template <class Law>
 void law_step(World& world) {
   State& s = world.state();
   const double dt = world.time_step();
+  typename Law::Constants law = Law::constants(world.model());  // as a world makes its own
+  law.dt = dt;
   integrate_first_half(s, dt, 0);
   if (neighbours_need_refresh(s, world.model())) {
     refresh_neighbours(s, world.model());
-    set_pair_constants<Law>(s, world.law());
+    set_pair_constants<Law>(s, law);
   }
-  sphere_sphere_forces<Law>(s, world.law(), dt);
-  sphere_wall_forces<Law>(s, world.law(), dt);
+  sphere_sphere_forces<Law>(s, law, dt);
+  sphere_wall_forces<Law>(s, law, dt);
   gather_forces(s, world.model().gravity);
   integrate_second_half(s, dt, 0);
   ++s.step;
@@ -179,14 +181,16 @@ TEST(DyadImpact, MemberDampingMassReboundsHigherAsInYade) {
 // a law of the test's own (law.h): a linear spring, no dashpot, no tangential spring, no
 // friction. elastic, so a head-on collision rebounds at 1 whatever the model's restitution.
 struct ElasticLaw {
+  struct Constants : LawShared {};
+  static Constants constants(const Model&) { return {}; }
   struct Pair {
     double normal_stiffness;  // unit: N/m
   };
-  static Pair pair(double k_a, double k_b, double, const LawConstants&) {
+  static Pair pair(double k_a, double k_b, double, const Constants&) {
     return {series_stiffness(k_a, k_b)};
   }
   static void force(const double n[3], double overlap, const double[3], const Pair& pair,
-                    const LawConstants&, double, double, double spring[3], double force[3]) {
+                    const Constants&, double, double, double spring[3], double force[3]) {
     const double fn = std::max(0.0, pair.normal_stiffness * overlap);
     for (int c = 0; c < 3; ++c) {
       spring[c] = 0;
