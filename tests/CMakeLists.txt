@@ -71,6 +71,7 @@ set(TALUS_TEST_LIBS talus_analysis)
 talus_test(analysis_tests
   analysis/smoothing_spline_test.cpp
   analysis/impact_metrics_test.cpp
+  analysis/run_record_test.cpp
   analysis/report_test.cpp)
 
 # the command line, through the real binary.

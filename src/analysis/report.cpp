@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <system_error>
@@ -23,36 +22,6 @@ using nlohmann::ordered_json;  // keys stay in the order written: F1..F10, not F
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 // ---- files ----
-
-json read_run_json(const fs::path& dir) {
-  const fs::path file = dir / "run.json";
-  std::ifstream in(file);
-  if (!in)
-    throw io::InputError(fmt::format("{}: cannot be opened (is {} a talus results folder?)",
-                                     file.string(), dir.string()));
-  json run = json::parse(in, nullptr, false);
-  if (run.is_discarded() || !run.is_object())
-    throw io::InputError(fmt::format("{}: not a json object", file.string()));
-  return run;
-}
-
-const json& required(const json& run, const fs::path& dir, const std::string& pointer) {
-  const json::json_pointer p(pointer);
-  if (!run.contains(p) || run.at(p).is_null())
-    throw io::InputError(fmt::format("{}: no {}", (dir / "run.json").string(), pointer));
-  return run.at(p);
-}
-
-template <typename T>
-T required_as(const json& run, const fs::path& dir, const std::string& pointer) {
-  const json& value = required(run, dir, pointer);
-  try {
-    return value.get<T>();
-  } catch (const json::exception&) {
-    throw io::InputError(fmt::format("{}: {} has the wrong type ({})", (dir / "run.json").string(),
-                                     pointer, value.dump()));
-  }
-}
 
 std::string folder_name(const fs::path& dir) {
   fs::path p = dir.lexically_normal();
@@ -157,11 +126,6 @@ ordered_json comparison_json(const flume::PaperComparison& c,
           {"runs", labels}, {"notes", c.notes},       {"rows", rows}};
 }
 
-std::string grain_shape(const RunAnalysis& a) {
-  const json::json_pointer p("/scenario/grain/shape");
-  return a.run.contains(p) && a.run.at(p).is_string() ? a.run.at(p).get<std::string>() : "";
-}
-
 // the headline of the compared run, for summary.json's "compare" block.
 ordered_json compare_json(const RunAnalysis& b) {
   ordered_json curves = ordered_json::object();
@@ -178,10 +142,10 @@ ordered_json compare_json(const RunAnalysis& b) {
             {"froude", reported(b.flow->froude)}};
   return {{"label", b.label},
           {"dir", b.dir.string()},
-          {"test", b.test},
-          {"grains", b.run.value("grains", json(nullptr))},
-          {"sample_mass_kg", reported(b.run.value("sample_mass_kg", nan))},
-          {"grain_shape", grain_shape(b)},
+          {"test", b.run.test},
+          {"grains", b.run.grains},
+          {"sample_mass_kg", reported(b.run.sample_mass_kg)},
+          {"grain_shape", b.run.grain_shape},
           {"curves", curves},
           {"impulse_N_s_per_m", reported(b.impact.total_impulse_N_s_per_m)},
           {"flow_state", flow},
@@ -191,7 +155,7 @@ ordered_json compare_json(const RunAnalysis& b) {
 // every barrier, the end wall last (its curves are /curves), with the mass past it at the end
 // of the record and its largest value.
 ordered_json barriers_json(const RunAnalysis& a) {
-  const double sample = a.run.at("sample_mass_kg").get<double>();
+  const double sample = a.run.sample_mass_kg;
   ordered_json out = ordered_json::array();
   auto passed = [&](std::size_t i, ordered_json& entry) {
     if (!a.overflow || i >= a.overflow->mass_kg.size()) return;
@@ -226,12 +190,12 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b,
                              : options.degrees_of_freedom ? "given degrees of freedom"
                                                           : "gcv per curve";
   ordered_json s = {
-      {"test", a.test},
+      {"test", a.run.test},
       {"label", a.label},
-      {"grains", a.run.at("grains")},
-      {"sample_mass_kg", reported(a.run.at("sample_mass_kg").get<double>())},
-      {"d50_m", reported(a.run.value("d50_m", nan))},
-      {"grain_shape", grain_shape(a)},
+      {"grains", a.run.grains},
+      {"sample_mass_kg", reported(a.run.sample_mass_kg)},
+      {"d50_m", reported(a.run.reported_d50_m.get())},
+      {"grain_shape", a.run.grain_shape},
       {"units",
        {{"force", "N/m"},
         {"moment", "N*m/m"},
@@ -620,16 +584,9 @@ flume::TalusHeadline RunAnalysis::headline() const {
   return h;
 }
 
-RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
-  json run = read_run_json(dir);
-  // the report of the flume kind; runs before scenario.kind existed are flume runs.
-  const json::json_pointer kind("/scenario/scenario/kind");
-  if (run.contains(kind) && run.at(kind) != "flume")
-    throw io::InputError(fmt::format("{}: a {} run; talus report reads flume runs",
-                                     (dir / "run.json").string(), run.at(kind).dump()));
-  const auto test = required_as<std::string>(run, dir, "/test");
-  required_as<long long>(run, dir, "/grains");
-  required_as<double>(run, dir, "/sample_mass_kg");
+namespace {
+
+RunAnalysis analyse_run(const fs::path& dir, RunRecord run, const ReportOptions& options) {
   io::CsvTable wall_forces = io::read_csv(dir / "wall_forces.csv");
   ImpactMetrics impact = impact_metrics(wall_forces, impact_options(options));
 
@@ -639,16 +596,11 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
     const auto records = flume::window_records(io::read_csv(dir / "flow_window.csv"));
     if (!records.empty()) {
       flume::FlowStateOptions o;
-      o.d50_m = required_as<double>(run, dir, "/d50_m");
-      o.slope_deg = required_as<double>(run, dir, "/scenario/flume/slope_deg");
-      // the window's length: run.json's (older runs: the paper's 0.40-0.50 m upstream).
-      const double window_m = run.contains("flow_window")
-                                  ? run.at("flow_window").value("upstream_far_m", 0.5) -
-                                        run.at("flow_window").value("upstream_near_m", 0.4)
-                                  : 0.1;
-      o.window_area_m2 = window_m * required_as<double>(run, dir, "/scenario/flume/width");
-      o.grain_mass_kg = required_as<double>(run, dir, "/sample_mass_kg") /
-                        static_cast<double>(required_as<long long>(run, dir, "/grains"));
+      o.d50_m = run.d50_m.get();
+      o.slope_deg = run.slope_deg.get();
+      const double window_m = run.flow_window_m.get();
+      o.window_area_m2 = window_m * run.width_m.get();
+      o.grain_mass_kg = run.sample_mass_kg / static_cast<double>(run.grains);
       const double wanted = options.flow_state_time_s.value_or(impact.curve("F_total").peak_time_s);
       try {
         flow = flume::flow_state(flume::nearest_record(records, wanted), wanted, o);
@@ -665,19 +617,18 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   // barriers upstream of the end wall: run.json lists every barrier, the end wall last.
   std::vector<BarrierAnalysis> barriers;
   std::optional<Overflow> overflow;
-  if (run.contains("barriers") && run.at("barriers").is_array() && run.at("barriers").size() > 1) {
-    const json& list = run.at("barriers");
-    for (std::size_t i = 0; i + 1 < list.size(); ++i) {
-      const std::string name = list[i].at("name").get<std::string>();
-      io::CsvTable forces = io::read_csv(dir / ("wall_forces_" + name + ".csv"));
+  if (!run.barriers.empty()) {
+    for (std::size_t i = 0; i + 1 < run.barriers.size(); ++i) {
+      const BarrierEntry& entry = run.barriers[i];
+      io::CsvTable forces = io::read_csv(dir / ("wall_forces_" + entry.name + ".csv"));
       ImpactMetrics impact = impact_metrics(forces, impact_options(options));
-      barriers.push_back({name, list[i], std::move(forces), std::move(impact)});
+      barriers.push_back({entry.name, entry.geometry, std::move(forces), std::move(impact)});
     }
     const io::CsvTable table = io::read_csv(dir / "overflow.csv");
     Overflow o;
     o.t_s = table.column("t");
-    for (const json& entry : list) {
-      o.names.push_back(entry.at("name").get<std::string>());
+    for (const BarrierEntry& entry : run.barriers) {
+      o.names.push_back(entry.name);
       o.mass_kg.push_back(table.column(o.names.back()));
     }
     overflow = std::move(o);
@@ -686,7 +637,6 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
   RunAnalysis a{dir,
                 folder_name(dir),
                 std::move(run),
-                test,
                 std::move(wall_forces),
                 std::move(impact),
                 std::move(flow),
@@ -695,27 +645,19 @@ RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
                 std::move(energy),
                 std::move(barriers),
                 std::move(overflow)};
-  const std::string shape = grain_shape(a);
-  if (!shape.empty()) a.label += " (" + shape + ")";
+  if (!a.run.grain_shape.empty()) a.label += " (" + a.run.grain_shape + ")";
   return a;
 }
 
 // the flags given, else the scenario's report keys as the run resolved them, else the
 // defaults (gcv, the impact metrics' residual window).
-ReportOptions resolved_options(ReportOptions options, const json& run) {
-  const json::json_pointer where("/scenario/report");
-  const json keys = run.contains(where) ? run.at(where) : json::object();
-  auto number = [&](const char* key) -> std::optional<double> {
-    if (keys.contains(key) && keys.at(key).is_number()) return keys.at(key).get<double>();
-    return std::nullopt;
-  };
+ReportOptions resolved_options(ReportOptions options, const ReportKeys& keys) {
   if (!options.lambda_s3 && !options.degrees_of_freedom) {
-    options.lambda_s3 = number("smoothing_lambda");
-    if (!options.lambda_s3) options.degrees_of_freedom = number("smoothing_df");
+    options.lambda_s3 = keys.smoothing_lambda;
+    if (!options.lambda_s3) options.degrees_of_freedom = keys.smoothing_df;
   }
   if (!options.residual_window_s)
-    options.residual_window_s =
-        number("residual_window").value_or(ImpactOptions{}.residual_window_s);
+    options.residual_window_s = keys.residual_window.value_or(ImpactOptions{}.residual_window_s);
   return options;
 }
 
@@ -735,9 +677,16 @@ void check_time_flags(const ReportOptions& given, const RunAnalysis& a) {
                     *given.residual_window_s, (a.dir / "wall_forces.csv").string(), flow_s));
 }
 
+}  // namespace
+
+RunAnalysis analyse_run(const fs::path& dir, const ReportOptions& options) {
+  return analyse_run(dir, read_run_record(dir), options);
+}
+
 void write_report(const fs::path& dir, const ReportOptions& given) {
-  const ReportOptions options = resolved_options(given, read_run_json(dir));
-  RunAnalysis a = analyse_run(dir, options);
+  RunRecord run = read_run_record(dir);
+  const ReportOptions options = resolved_options(given, run.report);
+  RunAnalysis a = analyse_run(dir, std::move(run), options);
   check_time_flags(given, a);
   std::optional<RunAnalysis> b;
   if (options.compare_dir) {
@@ -749,8 +698,8 @@ void write_report(const fs::path& dir, const ReportOptions& given) {
           fmt::format("--compare {}: the same folder as the report's", other.string()));
     b = analyse_run(other, options);  // its flow state at its own peak, unless a time is given
     if (b->label == a.label) {  // e.g. a/L44-H15-a40 and b/L44-H15-a40: legends need the paths
-      a.label = a.dir.lexically_normal().string() + " (" + grain_shape(a) + ")";
-      b->label = b->dir.lexically_normal().string() + " (" + grain_shape(*b) + ")";
+      a.label = a.dir.lexically_normal().string() + " (" + a.run.grain_shape + ")";
+      b->label = b->dir.lexically_normal().string() + " (" + b->run.grain_shape + ")";
     }
   }
 
@@ -759,7 +708,7 @@ void write_report(const fs::path& dir, const ReportOptions& given) {
   std::vector<flume::TalusHeadline> headlines{a.headline()};
   if (b) headlines.push_back(b->headline());
   const flume::PaperComparison paper =
-      flume::compare_with_paper(flume::load_paper_values(paper_file), a.test, headlines);
+      flume::compare_with_paper(flume::load_paper_values(paper_file), a.run.test, headlines);
   const ordered_json summary = summary_json(a, b ? &*b : nullptr, paper, options);
 
   io::write_atomically(dir / "smoothed.csv", smoothed_csv(a));
@@ -767,7 +716,7 @@ void write_report(const fs::path& dir, const ReportOptions& given) {
 
   const fs::path figures = dir / "figures";
   fs::create_directories(figures);
-  ordered_json plot = {{"test", a.test}, {"runs", ordered_json::array({plot_run_json(a)})}};
+  ordered_json plot = {{"test", a.run.test}, {"runs", ordered_json::array({plot_run_json(a)})}};
   if (b) plot["runs"].push_back(plot_run_json(*b));
   io::write_atomically(figures / "plot_data.json", plot.dump() + "\n");
 

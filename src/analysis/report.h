@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis/impact_metrics.h"
+#include "analysis/run_record.h"
 #include "flume/flow_state.h"
 #include "flume/paper_comparison.h"
 #include "io/csv_table.h"
@@ -64,8 +65,7 @@ struct Overflow {
 struct RunAnalysis {
   std::filesystem::path dir;
   std::string label;         // the folder's name and grain shape, for legends and tables
-  nlohmann::json run;        // run.json as written
-  std::string test;          // run.json "test"
+  RunRecord run;             // run.json's keys
   io::CsvTable wall_forces;  // the raw record
   ImpactMetrics impact;
   std::optional<flume::FlowState> flow;               // none without a (non-empty) flow_window.csv
