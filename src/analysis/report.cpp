@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "analysis/curve_files.h"
+#include "analysis/summary.h"
 #include "io/atomic_write.h"
 #include "io/python.h"
 
@@ -31,24 +33,6 @@ std::string folder_name(const fs::path& dir) {
 
 // ---- numbers as reported ----
 
-// 6 significant digits: what summary.json and report.html both carry.
-ordered_json reported(double value) {
-  if (!std::isfinite(value)) return nullptr;
-  const std::string text = fmt::format("{:.6g}", value);
-  double rounded = 0;
-  std::from_chars(text.data(), text.data() + text.size(), rounded);
-  return rounded;
-}
-
-ordered_json reported(const std::optional<double>& value) {
-  return value ? reported(*value) : ordered_json(nullptr);
-}
-
-ordered_json reported_percent(const std::optional<double>& fraction) {
-  if (!fraction || !std::isfinite(*fraction)) return nullptr;
-  return std::round(*fraction * 1000) / 10 + 0.0;  // 0.1 %; + 0.0 turns -0 into 0
-}
-
 // the text of a reported number: the shortest that reads back as the same double.
 std::string number_text(double value) {
   return fmt::format("{}", value);
@@ -62,265 +46,6 @@ ImpactOptions impact_options(const ReportOptions& options) {
   o.smoothing.degrees_of_freedom = options.degrees_of_freedom;
   o.residual_window_s = options.residual_window_s.value_or(ImpactOptions{}.residual_window_s);
   return o;
-}
-
-ordered_json flow_state_json(const flume::FlowState& s, bool requested) {
-  ordered_json profile = ordered_json::array();
-  for (const auto& b : s.profile)
-    profile.push_back({{"z_low_m", reported(b.z_low_m)},
-                       {"z_high_m", reported(b.z_high_m)},
-                       {"grains", b.grains},
-                       {"mean_v_x_mps", reported(b.mean_v_x_mps)}});
-  return {{"time_source", requested ? "requested" : "smoothed F_total peak"},
-          {"requested_time_s", reported(s.requested_time_s)},
-          {"record_time_s", reported(s.record_time_s)},
-          {"grains", s.grains},
-          {"quantile", reported(s.quantile)},
-          {"height_at_quantile_m", reported(s.height_at_quantile_m)},
-          {"thickness_m", reported(s.thickness_m)},
-          {"velocity_mps", reported(s.velocity_mps)},
-          {"velocity_grains", s.velocity_grains},
-          {"froude", reported(s.froude)},
-          {"profile", profile}};
-}
-
-ordered_json curves_json(const ImpactMetrics& impact) {
-  ordered_json curves = ordered_json::object();
-  for (const auto& c : impact.curves)
-    curves[c.name] = {{"unit", curve_unit(c.name)},
-                      {"peak", reported(c.peak)},
-                      {"peak_time_s", reported(c.peak_time_s)},
-                      {"first_load_time_s", reported(c.first_load_time_s)},
-                      {"residual", reported(c.residual)},
-                      {"residual_rows", c.residual_rows},
-                      {"lambda_s3", reported(c.lambda_s3)},
-                      {"degrees_of_freedom", reported(c.degrees_of_freedom)}};
-  return curves;
-}
-
-ordered_json difference_json(const std::optional<flume::Difference>& d) {
-  if (!d) return nullptr;
-  return {{"difference", reported(d->absolute)}, {"relative_pct", reported_percent(d->relative)}};
-}
-
-ordered_json comparison_json(const flume::PaperComparison& c,
-                             const std::vector<const RunAnalysis*>& runs) {
-  ordered_json labels = ordered_json::array();
-  for (const auto* r : runs) labels.push_back(r->label);
-  ordered_json rows = ordered_json::array();
-  for (const auto& row : c.rows) {
-    ordered_json cells = ordered_json::array();
-    for (const auto& cell : row.runs)
-      cells.push_back({{"talus", reported(cell.talus)},
-                       {"vs_model", difference_json(cell.vs_model)},
-                       {"vs_experiment", difference_json(cell.vs_experiment)}});
-    rows.push_back({{"key", row.key},
-                    {"label", row.label},
-                    {"unit", row.unit},
-                    {"kind", row.kind == flume::QuantityKind::lag ? "lag" : "value"},
-                    {"model", reported(row.model)},
-                    {"experiment", reported(row.experiment)},
-                    {"runs", cells}});
-  }
-  return {{"test", c.test}, {"in_paper", c.in_paper}, {"lag_reference", c.lag_reference},
-          {"runs", labels}, {"notes", c.notes},       {"rows", rows}};
-}
-
-// the headline of the compared run, for summary.json's "compare" block.
-ordered_json compare_json(const RunAnalysis& b) {
-  ordered_json curves = ordered_json::object();
-  for (const auto& c : b.impact.curves)
-    curves[c.name] = {{"unit", curve_unit(c.name)},
-                      {"peak", reported(c.peak)},
-                      {"peak_time_s", reported(c.peak_time_s)},
-                      {"first_load_time_s", reported(c.first_load_time_s)},
-                      {"residual", reported(c.residual)}};
-  ordered_json flow = nullptr;
-  if (b.flow)
-    flow = {{"thickness_m", reported(b.flow->thickness_m)},
-            {"velocity_mps", reported(b.flow->velocity_mps)},
-            {"froude", reported(b.flow->froude)}};
-  return {{"label", b.label},
-          {"dir", b.dir.string()},
-          {"test", b.run.test},
-          {"grains", b.run.grains},
-          {"sample_mass_kg", reported(b.run.sample_mass_kg)},
-          {"grain_shape", b.run.grain_shape},
-          {"curves", curves},
-          {"impulse_N_s_per_m", reported(b.impact.total_impulse_N_s_per_m)},
-          {"flow_state", flow},
-          {"energy_rotational_fraction_mean", reported(b.energy.mean)}};
-}
-
-// every barrier, the end wall last (its curves are /curves), with the mass past it at the end
-// of the record and its largest value.
-ordered_json barriers_json(const RunAnalysis& a) {
-  const double sample = a.run.sample_mass_kg;
-  ordered_json out = ordered_json::array();
-  auto passed = [&](std::size_t i, ordered_json& entry) {
-    if (!a.overflow || i >= a.overflow->mass_kg.size()) return;
-    const auto& m = a.overflow->mass_kg[i];
-    const double last = m.empty() ? 0 : m.back();
-    const double most = m.empty() ? 0 : *std::max_element(m.begin(), m.end());
-    entry["overflow_final_kg"] = reported(last);
-    entry["overflow_max_kg"] = reported(most);
-    entry["overflow_final_fraction"] = reported(last / sample);
-  };
-  for (std::size_t i = 0; i < a.barriers.size(); ++i) {
-    const BarrierAnalysis& b = a.barriers[i];
-    ordered_json entry = {{"name", b.name}};
-    for (const auto& [key, value] : b.geometry.items())
-      if (key != "name") entry[key] = value;
-    entry["curves"] = curves_json(b.impact);
-    entry["impulse_N_s_per_m"] = reported(b.impact.total_impulse_N_s_per_m);
-    passed(i, entry);
-    out.push_back(entry);
-  }
-  ordered_json end = {{"name", "end"}, {"curves", "/curves"}};
-  passed(a.barriers.size(), end);
-  out.push_back(end);
-  return out;
-}
-
-ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b,
-                          const flume::PaperComparison& paper, const ReportOptions& options) {
-  std::vector<const RunAnalysis*> runs{&a};
-  if (b) runs.push_back(b);
-  const std::string method = options.lambda_s3            ? "given lambda"
-                             : options.degrees_of_freedom ? "given degrees of freedom"
-                                                          : "gcv per curve";
-  ordered_json s = {
-      {"test", a.run.test},
-      {"label", a.label},
-      {"grains", a.run.grains},
-      {"sample_mass_kg", reported(a.run.sample_mass_kg)},
-      {"d50_m", reported(a.run.reported_d50_m.get())},
-      {"grain_shape", a.run.grain_shape},
-      {"units",
-       {{"force", "N/m"},
-        {"moment", "N*m/m"},
-        {"time", "s"},
-        {"lag", "ms"},
-        {"impulse", "N*s/m"},
-        {"lambda", "s^3"},
-        {"energy", "J"}}},
-      {"smoothing",
-       {{"method", method},
-        {"lambda_s3", reported(options.lambda_s3)},
-        {"degrees_of_freedom",
-         options.lambda_s3 ? ordered_json(nullptr) : reported(options.degrees_of_freedom)}}},
-      {"residual_window_s", reported(options.residual_window_s)},
-      {"first_load_fraction", reported(ImpactOptions{}.first_load_fraction)},
-      {"curves", curves_json(a.impact)},
-      {"impulse_N_s_per_m", reported(a.impact.total_impulse_N_s_per_m)},
-  };
-  if (a.flow) {
-    s["flow_state"] = flow_state_json(*a.flow, options.flow_state_time_s.has_value());
-    auto pooled_json = [](const flume::PooledFlowState& p) {
-      return ordered_json{
-          {"window_s",
-           {reported(p.centre_s - p.half_window_s), reported(p.centre_s + p.half_window_s)}},
-          {"records", p.records},
-          {"thickness_m", reported(p.thickness_m)},
-          {"thickness_se_m", reported(p.thickness_se_m)},
-          {"velocity_mps", reported(p.velocity_mps)},
-          {"velocity_se_mps", reported(p.velocity_se_mps)},
-          {"froude", reported(p.froude)},
-          {"density_kg_m3", reported(p.density_kg_m3)},
-          {"density_se_kg_m3", reported(p.density_se_kg_m3)}};
-    };
-    if (a.pooled_flow) s["flow_state"]["pooled"] = pooled_json(*a.pooled_flow);
-    if (a.incoming_flow) {
-      s["flow_state"]["incoming"] = pooled_json(*a.incoming_flow);
-      s["flow_state"]["incoming"]["time_s"] = reported(a.incoming_flow->centre_s);
-    }
-  } else {
-    s["flow_state"] = nullptr;
-    s["flow_state_note"] = "no flow window record";
-  }
-  s["energy"] = {{"rotational_fraction_mean", reported(a.energy.mean)},
-                 {"rows_used", a.energy.rows_used},
-                 {"in_motion_j", a.energy.in_motion_j}};
-  s["paper_comparison"] = comparison_json(paper, runs);
-  if (b) s["compare"] = compare_json(*b);
-  if (!a.barriers.empty()) s["barriers"] = barriers_json(a);
-  return s;
-}
-
-// ---- smoothed.csv and the plot data ----
-
-std::string smoothed_csv(const RunAnalysis& a) {
-  std::string out;
-  for (std::size_t c = 0; c < a.wall_forces.names().size(); ++c)
-    out += (c ? "," : "") + a.wall_forces.names()[c];
-  out += "\n";
-  const auto& t = a.impact.t_s;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    out += fmt::format("{}", t[i]);
-    for (const auto& curve : a.impact.curves) out += fmt::format(",{:.9g}", curve.smoothed[i]);
-    out += "\n";
-  }
-  return out;
-}
-
-ordered_json plot_run_json(const RunAnalysis& a) {
-  ordered_json curves = ordered_json::array();
-  ordered_json segments = ordered_json::array();
-  for (const auto& c : a.impact.curves) {
-    if (c.name != "F_total" && c.name != "M") segments.push_back(c.name);
-    curves.push_back({{"name", c.name},
-                      {"unit", curve_unit(c.name)},
-                      {"raw", a.wall_forces.column(c.name)},
-                      {"smoothed", c.smoothed},
-                      {"peak", c.peak},
-                      {"peak_time_s", c.peak_time_s}});
-  }
-  ordered_json flow = nullptr;
-  if (a.flow) {
-    ordered_json profile = ordered_json::array();
-    for (const auto& b : a.flow->profile)
-      profile.push_back({{"z_mid_m", 0.5 * (b.z_low_m + b.z_high_m)},
-                         {"grains", b.grains},
-                         {"mean_v_x_mps", b.mean_v_x_mps}});
-    flow = {{"record_time_s", a.flow->record_time_s},
-            {"heights_sorted_m", a.flow->heights_sorted_m},
-            {"cumulative_frequency", a.flow->cumulative_frequency},
-            {"quantile", a.flow->quantile},
-            {"height_at_quantile_m", a.flow->height_at_quantile_m},
-            {"thickness_m", a.flow->thickness_m},
-            {"velocity_mps", a.flow->velocity_mps},
-            {"profile", profile}};
-  }
-  ordered_json barriers = ordered_json::array();
-  for (const BarrierAnalysis& b : a.barriers)
-    barriers.push_back({{"name", b.name},
-                        {"t_s", b.impact.t_s},
-                        {"raw", b.forces.column("F_total")},
-                        {"smoothed", b.impact.curve("F_total").smoothed}});
-  barriers.push_back({{"name", "end"},
-                      {"t_s", a.impact.t_s},
-                      {"raw", a.wall_forces.column("F_total")},
-                      {"smoothed", a.impact.curve("F_total").smoothed}});
-  ordered_json overflow = nullptr;
-  if (a.overflow) {
-    overflow = {
-        {"t_s", a.overflow->t_s}, {"names", a.overflow->names}, {"mass_kg", a.overflow->mass_kg}};
-  }
-  ordered_json out = {
-      {"label", a.label},
-      {"t_s", a.impact.t_s},
-      {"segments", segments},
-      {"curves", curves},
-      {"energy",
-       {{"t_s", a.energy.t_s},
-        {"rotational_fraction", a.energy.rotational_fraction},  // NaN -> null
-        {"mean", std::isfinite(a.energy.mean) ? json(a.energy.mean) : json(nullptr)}}},
-      {"flow_state", flow}};
-  if (!a.barriers.empty()) {  // runs without barriers keep their plot data as it was
-    out["barriers"] = barriers;
-    out["overflow"] = overflow;
-  }
-  return out;
 }
 
 // ---- report.html ----
@@ -709,16 +434,15 @@ void write_report(const fs::path& dir, const ReportOptions& given) {
   if (b) headlines.push_back(b->headline());
   const flume::PaperComparison paper =
       flume::compare_with_paper(flume::load_paper_values(paper_file), a.run.test, headlines);
-  const ordered_json summary = summary_json(a, b ? &*b : nullptr, paper, options);
+  const RunAnalysis* compared = b ? &*b : nullptr;
+  const ordered_json summary = summary_json(a, compared, paper, options);
 
   io::write_atomically(dir / "smoothed.csv", smoothed_csv(a));
   io::write_atomically(dir / "summary.json", summary.dump(2) + "\n");
 
   const fs::path figures = dir / "figures";
   fs::create_directories(figures);
-  ordered_json plot = {{"test", a.run.test}, {"runs", ordered_json::array({plot_run_json(a)})}};
-  if (b) plot["runs"].push_back(plot_run_json(*b));
-  io::write_atomically(figures / "plot_data.json", plot.dump() + "\n");
+  io::write_atomically(figures / "plot_data.json", plot_data_json(a, compared).dump() + "\n");
 
   const fs::path script = io::share_dir() / "tools" / "plot_report.py";
   if (!fs::exists(script))
