@@ -103,6 +103,7 @@ add_library(talus_analysis
   src/analysis/run_record.cpp
   src/analysis/summary.cpp
   src/analysis/curve_files.cpp
+  src/analysis/report_html.cpp
   src/analysis/report.cpp)
 target_include_directories(talus_analysis PUBLIC src)
 target_link_libraries(talus_analysis PUBLIC talus_flume_report talus_io fmt::fmt nlohmann_json::nlohmann_json)

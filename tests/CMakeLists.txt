@@ -73,6 +73,7 @@ talus_test(analysis_tests
   analysis/impact_metrics_test.cpp
   analysis/run_record_test.cpp
   analysis/curve_files_test.cpp
+  analysis/report_html_test.cpp
   analysis/report_test.cpp)
 
 # the command line, through the real binary.
