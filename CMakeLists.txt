@@ -100,6 +100,7 @@ target_link_libraries(talus_flume_report PUBLIC talus_io fmt::fmt nlohmann_json:
 add_library(talus_analysis
   src/analysis/smoothing_spline.cpp
   src/analysis/impact_metrics.cpp
+  src/analysis/energy_ratio.cpp
   src/analysis/run_record.cpp
   src/analysis/summary.cpp
   src/analysis/curve_files.cpp

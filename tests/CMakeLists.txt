@@ -71,6 +71,7 @@ set(TALUS_TEST_LIBS talus_analysis)
 talus_test(analysis_tests
   analysis/smoothing_spline_test.cpp
   analysis/impact_metrics_test.cpp
+  analysis/energy_ratio_test.cpp
   analysis/run_record_test.cpp
   analysis/curve_files_test.cpp
   analysis/report_html_test.cpp

@@ -1,6 +1,6 @@
 #pragma once
 // the report of a results folder: the paper's data treatment of its records, written back into
-// the folder as summary.json, smoothed.csv, figures/*.png and report.html (issue 3).
+// the folder as summary.json, smoothed.csv, figures/*.png and report.html.
 #include <cstddef>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/energy_ratio.h"
 #include "analysis/impact_metrics.h"
 #include "analysis/run_record.h"
 #include "flume/flow_state.h"
@@ -28,22 +29,6 @@ struct ReportOptions {
   std::optional<std::filesystem::path>
       paper_values;  // unset: io::share_dir()/data/paper-values.json
 };
-
-// rotational / total kinetic energy over time (the paper's figure 2a). the mean is over the
-// flow: rows whose total is at least in_motion_fraction of the largest total. a deposit at
-// rest keeps a noise-floor energy (~1e-7 J against ~100 J in the flow) whose ratio means
-// nothing, and a mean over all rows would be mostly that.
-constexpr double in_motion_fraction = 0.01;
-struct EnergyRatio {
-  std::vector<double> t_s;
-  std::vector<double> rotational_fraction;  // NaN where the total is 0
-  double mean = 0;                          // over the rows in motion; NaN when there are none
-  std::size_t rows_used = 0;                // rows in motion
-  double in_motion_j = 0;                   // unit: J, the total a row needs to count
-};
-
-// energy.csv: t, E_translational, E_rotational (J). throws io::InputError on a missing column.
-EnergyRatio energy_ratio(const io::CsvTable& energy);
 
 // a barrier upstream of the end wall (run.json "barriers"): its record wall_forces_<name>.csv
 // measured as the end wall's, and the mass past it (overflow.csv).

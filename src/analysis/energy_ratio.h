@@ -1,0 +1,26 @@
+#pragma once
+// the share of rotation in the grains' kinetic energy, from energy.csv.
+#include <cstddef>
+#include <vector>
+
+#include "io/csv_table.h"
+
+namespace talus::analysis {
+
+// rotational / total kinetic energy over time (the paper's figure 2a). the mean is over the
+// flow: rows whose total is at least in_motion_fraction of the largest total. a deposit at
+// rest keeps a noise-floor energy (~1e-7 J against ~100 J in the flow) whose ratio means
+// nothing, and a mean over all rows would be mostly that.
+constexpr double in_motion_fraction = 0.01;
+struct EnergyRatio {
+  std::vector<double> t_s;
+  std::vector<double> rotational_fraction;  // NaN where the total is 0
+  double mean = 0;                          // over the rows in motion; NaN when there are none
+  std::size_t rows_used = 0;                // rows in motion
+  double in_motion_j = 0;                   // unit: J, the total a row needs to count
+};
+
+// energy.csv: t, E_translational, E_rotational (J). throws io::InputError on a missing column.
+EnergyRatio energy_ratio(const io::CsvTable& energy);
+
+}  // namespace talus::analysis
