@@ -28,7 +28,7 @@ class KeyValue {
   }
   const T& get() const {
     if (error_) std::rethrow_exception(error_);
-    return *value_;
+    return value_.value();  // a default one (never read) throws std::bad_optional_access
   }
 
  private:
