@@ -53,6 +53,7 @@ WallMaterial wall_material() {
 // spheres), in one box that holds them all; a tile's spheres keep clear of its old walls.
 Model box_model(int tx = 1, int ty = 1, long long sort_interval = 1000) {
   Model m;
+  m.contact.dashpot = DashpotStep::continuous;  // the plain dashpot, as lammps and yade run it
   m.gravity = Vec3(0, 0, -9.81);
   m.grain.density = density;
   m.grain.young_modulus = grain_modulus;

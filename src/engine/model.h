@@ -24,8 +24,9 @@ struct GrainMaterial {
 // continuous law's, whose stepped rebound falls short of epsilon by o(omega0 dt).
 enum class DashpotStep {
   stepped,     // zeta solved for the stepped collision at the pair's h, the entry step weighted:
-               // the head-on rebound is epsilon on average over where a touch falls in a step
-  continuous,  // zeta of the clamped collision, no weight (yade's ViscElMat), the default
+               // the head-on rebound is epsilon on average over where a touch falls in a step;
+               // the default
+  continuous,  // zeta of the clamped collision, no weight (yade's ViscElMat, lammps' dashpot)
 };
 
 // the contact law the kernels run (law.h); the world dispatches on it once a step.
@@ -37,8 +38,9 @@ struct ContactSettings {
   double restitution = 0.3;             // normal, of the clamped head-on collision
   double tangential_ratio = 2.0 / 7.0;  // k_t / k_n
   DampingMass damping_mass = DampingMass::body;
-  // continuous until the time-step study settles the default step (docs/convergence.md).
-  DashpotStep dashpot = DashpotStep::continuous;
+  // stepped: the rebound is epsilon at any C_dt up to 0.3 (docs/convergence.md). the
+  // scenario's contact.dashpot defaults to this one (a test holds them together).
+  DashpotStep dashpot = DashpotStep::stepped;
   ContactLawKind law = ContactLawKind::visco_elastic;
 };
 

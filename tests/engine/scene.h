@@ -12,6 +12,9 @@ inline Model test_model(double restitution = 0.3, DampingMass damping = DampingM
   m.gravity = Vec3::Zero();
   m.contact.restitution = restitution;
   m.contact.damping_mass = damping;
+  // the engine's tests measure the law as it is written, the plain dashpot; the stepped one
+  // has tests of its own (restitution_test, contact_cases_test).
+  m.contact.dashpot = DashpotStep::continuous;
   m.shapes = {sphere_template(), dyad_template()};
   return m;
 }

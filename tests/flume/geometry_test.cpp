@@ -37,6 +37,16 @@ double sliding_acceleration(const ScenarioSpec& spec) {
   return (world.state().bodies.velocity[0].x() - v1) / 0.2;
 }
 
+// one default for each contact setting: a scenario that names none runs the engine's own.
+TEST(Flume, TheScenariosContactDefaultsAreTheEnginesOwn) {
+  const Model m = flume_model(ScenarioSpec{});
+  const ContactSettings engine;
+  EXPECT_EQ(m.contact.dashpot, engine.dashpot);
+  EXPECT_EQ(m.contact.damping_mass, engine.damping_mass);
+  EXPECT_EQ(m.contact.restitution, engine.restitution);
+  EXPECT_EQ(m.contact.tangential_ratio, engine.tangential_ratio);
+}
+
 TEST(Flume, MinRuleGivesTheBaseTheGrainsAngleWhenItIsTheSmaller) {
   ScenarioSpec spec;
   sections(spec).flume.slope_deg = 40;
