@@ -105,7 +105,7 @@ void append(std::vector<Key>& to, std::vector<Key> keys) {
 // contact, settling, the shared run and report, then each wall surface's material.
 std::vector<Key> build_keys() {
   std::vector<Key> k = {scenario::kind_key(
-      "which scenario kind runs it (src/runner/kinds.cpp): the flume test of the paper",
+      "which scenario kind runs it (src/kinds/kinds.cpp): the flume test of the paper",
       {"flume"})};
   append(k, geometry_and_sample_keys());
   append(k, scenario::grain_keys());
