@@ -153,6 +153,7 @@ add_library(talus_campaign
   src/campaign/case_pool.cpp
   src/campaign/mpi_pool.cpp
   src/campaign/ensemble_tables.cpp
+  src/campaign/ensemble_compare.cpp
   src/campaign/sweep.cpp
   src/campaign/misfit.cpp
   src/campaign/calibration.cpp)

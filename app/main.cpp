@@ -13,6 +13,7 @@
 #include "analysis/report.h"
 #include "campaign/calibration.h"
 #include "campaign/case_plan.h"
+#include "campaign/ensemble_compare.h"
 #include "campaign/mpi_pool.h"
 #include "campaign/sweep.h"
 #include "flag_checks.h"
@@ -368,6 +369,14 @@ int main(int argc, char** argv) {
   add_pool_options(sweep_app);
 
   app.add_subcommand("keys", "print every scenario key with its default, unit and range");
+  std::vector<std::string> compared;
+  auto* compare_app = app.add_subcommand(
+      "compare",
+      "two ensembles (or sweeps) metric by metric: the difference of the means and its welch 95 % "
+      "interval; exit 1 when an interval excludes 0");
+  compare_app->add_option("A B", compared, "the two ensemble or sweep folders")
+      ->required()
+      ->expected(2);
 
   try {
     app.parse(argc, argv);
@@ -455,6 +464,15 @@ int main(int argc, char** argv) {
       return sweep_command(
           sweep_source, [&] { return talus::campaign::read_sweep(sweep_source, overrides); }, sweep,
           jobs_given, dry_run);
+    }
+    if (app.got_subcommand("compare")) {
+      int code = 0;
+      const int refused = guarded(compared[0], [&] {
+        const auto c = talus::campaign::compare_ensemble_folders(compared[0], compared[1]);
+        std::cout << talus::campaign::comparison_table(c, compared[0], compared[1]);
+        code = c.differing() > 0 ? 1 : 0;
+      });
+      return refused != 0 ? refused : code;
     }
     if (app.got_subcommand("report")) {
       if (!compare_dir.empty()) report.compare_dir = compare_dir;

@@ -111,7 +111,8 @@ add_dependencies(vtk_output_tests talus)
 
 set(TALUS_TEST_LIBS talus_campaign)
 talus_test(campaign_tests campaign/statistics_test.cpp campaign/case_plan_test.cpp
-  campaign/ensemble_tables_test.cpp campaign/case_pool_test.cpp campaign/misfit_test.cpp
+  campaign/ensemble_tables_test.cpp campaign/ensemble_compare_test.cpp campaign/case_pool_test.cpp
+  campaign/misfit_test.cpp
   ${TALUS_KNOWN_KINDS})
 talus_suite(calibration_tests campaign/calibration_test.cpp ${TALUS_KNOWN_KINDS})
 target_compile_definitions(calibration_tests PRIVATE TALUS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
