@@ -14,6 +14,7 @@
 #include "kinds/kinds.h"
 #include "runner/output_files.h"
 #include "scenario/keys.h"
+#include "scenario/scenario_file.h"
 
 namespace talus::campaign {
 namespace {
@@ -87,10 +88,11 @@ Plan calibration_plan(const std::filesystem::path& source, const std::vector<std
       axes.push_back(std::move(axis));
     }
   }
+  const std::string kind = scenario::scenario_kind_of(source, overrides);
   for (const Axis& axis : axes)
-    if (!scenario::find_key(axis.key))
+    if (!scenario::find_key(axis.key, kind))
       throw ScenarioError(fmt::format("--param {}: unknown key (did you mean '{}'?)",
-                                      io::quoted(axis.key), scenario::nearest_key(axis.key)),
+                                      io::quoted(axis.key), scenario::nearest_key(axis.key, kind)),
                           axis.key);
   return grid_plan(source, overrides, axes, seeds > 0 ? seeds : 1);
 }

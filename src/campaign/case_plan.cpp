@@ -73,14 +73,14 @@ bool is_range(const toml::table& t) {
 
 // the keys of a [set] or [grid] table, dotted, in the file's order. a table that is a range
 // ({from, to, step}) is a leaf of the grid.
-void leaves(const toml::table& table, const std::string& prefix, bool ranges,
+void leaves(const toml::table& table, const std::string& prefix, bool ranges, std::string_view kind,
             std::vector<Leaf>& out) {
   for (const auto& [name, node] : table) {
     const std::string key =
         prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
     const toml::table* sub = node.as_table();
-    if (sub && !(ranges && is_range(*sub)) && !scenario::find_key(key)) {
-      leaves(*sub, key, ranges, out);
+    if (sub && !(ranges && is_range(*sub)) && !scenario::find_key(key, kind)) {
+      leaves(*sub, key, ranges, kind, out);
       continue;
     }
     out.push_back({key, &node});
@@ -92,12 +92,14 @@ void leaves(const toml::table& table, const std::string& prefix, bool ranges,
   });
 }
 
-const scenario::Key& known_key(const std::string& key, const std::string& where) {
-  const scenario::Key* k = scenario::find_key(key);
+// a key of the base scenario's kind (its table alone: a second kind sees none of the flume's).
+const scenario::Key& known_key(const std::string& key, const std::string& where,
+                               std::string_view kind) {
+  const scenario::Key* k = scenario::find_key(key, kind);
   if (!k)
     throw ScenarioError(fmt::format("{}: unknown key '{}' (did you mean '{}'? `talus keys` lists "
                                     "them all)",
-                                    where, io::quoted(key), scenario::nearest_key(key)),
+                                    where, io::quoted(key), scenario::nearest_key(key, kind)),
                         key);
   if (key == "run.seed")
     throw ScenarioError(fmt::format("{}: run.seed is set per case: give `seeds` (the first seed "
@@ -117,9 +119,10 @@ double number(const toml::table& range, const char* field, const std::string& ke
 }
 
 // the values of one grid key, each checked against the key's type and range.
-std::vector<std::string> grid_values(const Leaf& leaf, const fs::path& file) {
+std::vector<std::string> grid_values(const Leaf& leaf, const fs::path& file,
+                                     std::string_view kind) {
   const std::string where = position(file, leaf.node->source());
-  const scenario::Key& key = known_key(leaf.key, where);
+  const scenario::Key& key = known_key(leaf.key, where, kind);
   std::vector<std::string> values;
   scenario::ScenarioSpec scratch;
   auto check = [&](const toml::node& value, const std::string& at) {
@@ -226,6 +229,7 @@ Plan grid_plan(const fs::path& scenario, const std::vector<std::string>& overrid
                                       "the cases take it and the next seeds - 1",
                                       io::quoted(o)),
                           "run.seed");
+  const std::string kind = scenario::scenario_kind_of(scenario, overrides);
   Plan plan;
   plan.scenario = scenario;
   plan.overrides = overrides;
@@ -234,7 +238,7 @@ Plan grid_plan(const fs::path& scenario, const std::vector<std::string>& overrid
   double count = seeds;
   std::string product;  // "5 values of KEY x ... x 2 seeds"
   for (const Axis& axis : axes) {
-    known_key(axis.key, "grid");
+    known_key(axis.key, "grid", kind);
     for (std::size_t i = 0; i < axis.values.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
         if (same_value(axis.values[i], axis.values[j]))
@@ -305,6 +309,7 @@ Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides)
   const fs::path scenario = fs::path(*scenario_name).is_absolute()
                                 ? fs::path(*scenario_name)
                                 : file.parent_path() / *scenario_name;
+  const std::string kind = scenario::scenario_kind_of(scenario, overrides);
   int seeds = 1;
   if (const toml::node* n = table.get("seeds")) {
     if (!n->is_integer())
@@ -317,11 +322,11 @@ Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides)
   std::vector<std::string> fixed_overrides;
   if (const toml::table* set = table["set"].as_table()) {
     std::vector<Leaf> fixed;
-    leaves(*set, "", false, fixed);
+    leaves(*set, "", false, kind, fixed);
     for (const Leaf& leaf : fixed) {
       const std::string where = position(file, leaf.node->source());
       scenario::ScenarioSpec scratch;
-      scenario::set_key(scratch, known_key(leaf.key, where), *leaf.node, where);
+      scenario::set_key(scratch, known_key(leaf.key, where, kind), *leaf.node, where);
       fixed_overrides.push_back(leaf.key + "=" + toml_text(*leaf.node));
     }
   }
@@ -330,8 +335,9 @@ Plan read_sweep(const fs::path& file, const std::vector<std::string>& overrides)
   std::vector<Axis> axes;
   if (const toml::table* grid = table["grid"].as_table()) {
     std::vector<Leaf> leaves_in_order;
-    leaves(*grid, "", true, leaves_in_order);
-    for (const Leaf& leaf : leaves_in_order) axes.push_back({leaf.key, grid_values(leaf, file)});
+    leaves(*grid, "", true, kind, leaves_in_order);
+    for (const Leaf& leaf : leaves_in_order)
+      axes.push_back({leaf.key, grid_values(leaf, file, kind)});
   }
   return grid_plan(scenario, fixed_overrides, axes, seeds);
 }

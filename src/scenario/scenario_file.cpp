@@ -108,4 +108,17 @@ ScenarioSpec load_scenario(const std::filesystem::path& file,
   return parse_scenario(text.str(), file.string(), overrides);
 }
 
+std::string scenario_kind_of(const std::filesystem::path& file,
+                             const std::vector<std::string>& overrides) {
+  toml::table table;
+  if (!io::not_a_file(file)) {
+    try {
+      table = toml::parse_file(file.string());
+    } catch (const toml::parse_error&) {
+      // the load names the error
+    }
+  }
+  return named_kind(table, overrides);
+}
+
 }  // namespace talus::scenario

@@ -22,4 +22,10 @@ ScenarioSpec load_scenario(const std::filesystem::path& file,
 ScenarioSpec parse_scenario(std::string_view text, const std::string& name,
                             const std::vector<std::string>& overrides = {});
 
+// the kind a scenario file and its overrides name, read without the rest of it (a plan's keys
+// are looked up in that kind's table before the scenario, which may be valid only with them,
+// is loaded). a file that does not read names the default kind: its load then says why.
+std::string scenario_kind_of(const std::filesystem::path& file,
+                             const std::vector<std::string>& overrides = {});
+
 }  // namespace talus::scenario

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <any>
 #include <filesystem>
 #include <fstream>
 
 #include "flume/spec.h"
 #include "scenario/keys.h"
+#include "support/drop_kind.h"
 #include "support/small_flume.h"
 
 namespace talus::campaign {
@@ -128,6 +130,36 @@ TEST_F(CasePlan, PlansAreCheckedWholeBeforeAnythingIsEnumerated) {
                                 "1000 seeds)"),
             std::string::npos)
       << error_of(wide);
+}
+
+// a sweep over another kind than the flume: its keys are looked up in that kind's table alone,
+// so its own are known and the flume's are not.
+TEST(SecondKindPlan, ASweepOfAnotherKindTakesItsKeysAndRefusesTheFlumes) {
+  scenario::add_kind_table(talus::testing::drop_table());
+  const fs::path dir = fs::temp_directory_path() / "talus-case-plan-second-kind";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "drop.toml") << "[scenario]\nkind = \"drop\"\n";
+  std::ofstream(dir / "sweep.toml") << "scenario = \"drop.toml\"\n[set]\nrun.flow_time = 0.5\n"
+                                       "[grid]\ndrop.height = [0.2, 0.3]\n";
+  const Plan plan = read_sweep(dir / "sweep.toml", {});
+  ASSERT_EQ(plan.cases.size(), 2u);
+  EXPECT_DOUBLE_EQ(std::any_cast<talus::testing::DropSections>(plan.cases[1].spec.sections).height,
+                   0.3);
+  EXPECT_DOUBLE_EQ(plan.cases[0].spec.run.flow_time, 0.5);
+  std::ofstream(dir / "flume-key.toml") << "scenario = \"drop.toml\"\n"
+                                           "[grid]\nflume.slope_deg = [30, 40]\n";
+  try {
+    read_sweep(dir / "flume-key.toml", {});
+    FAIL() << "a flume key was swept in a drop scenario";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_EQ(e.key, "flume.slope_deg");
+    EXPECT_NE(std::string(e.what()).find("unknown key 'flume.slope_deg'"), std::string::npos)
+        << e.what();
+  }
+  const Plan by_param = grid_plan(dir / "drop.toml", {}, {{"drop.height", {"0.2", "0.4"}}}, 1);
+  EXPECT_EQ(by_param.cases.size(), 2u);
+  fs::remove_all(dir);
 }
 
 }  // namespace

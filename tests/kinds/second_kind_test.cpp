@@ -11,33 +11,13 @@
 #include "scenario/keys.h"
 #include "scenario/kind_table.h"
 #include "scenario/scenario_file.h"
-#include "scenario/shared_keys.h"
+#include "support/drop_kind.h"
 
 namespace talus::scenario {
 namespace {
 
-// the kind's own section: a ball dropped from a height.
-struct DropSections {
-  double height = 0.1;  // drop.height, m
-};
-
-DropSections& drop(ScenarioSpec& s) {
-  if (!std::any_cast<DropSections>(&s.sections)) s.sections = DropSections{};
-  return *std::any_cast<DropSections>(&s.sections);
-}
-
-KindTable drop_table() {
-  std::vector<Key> keys = {
-      kind_key("a ball dropped on a plate (a test's kind)", {"drop"}),
-      key::positive("drop.height", "m, of the ball's centre above the plate",
-                    [](ScenarioSpec& s) -> double& { return drop(s).height; })};
-  for (auto block : {grain_keys, contact_keys, run_keys, report_keys})
-    for (Key& k : block()) keys.push_back(std::move(k));
-  std::vector<KeyRule> rules;
-  for (auto block : {grain_rules, run_rules, report_rules})
-    for (KeyRule& r : block()) rules.push_back(std::move(r));
-  return {"drop", std::move(keys), std::move(rules)};
-}
+using testing::drop_table;
+using testing::DropSections;
 
 bool flume_section(const std::string& key) {
   for (const char* section : {"flume.", "walls.", "sample.", "settling."})
