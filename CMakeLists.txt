@@ -158,6 +158,12 @@ add_library(talus_campaign
   src/campaign/calibration.cpp)
 target_link_libraries(talus_campaign PUBLIC talus_kinds talus_analysis Boost::headers MPI::MPI_CXX)
 
+# position-independent code in every library, so the python module (a shared object) can link
+# them; it changes no arithmetic, only how addresses are formed.
+set_target_properties(talus_engine talus_io talus_scenario talus_flume_report talus_analysis
+                      talus_runner talus_flume talus_kinds talus_campaign
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 add_executable(talus app/main.cpp)
 target_link_libraries(talus PRIVATE talus_campaign talus_kinds talus_analysis CLI11::CLI11)
 
@@ -172,6 +178,8 @@ add_subdirectory(bench)
 add_subdirectory(verification)
 
 include(CTest)
+# the python module (python/CMakeLists.txt) and its tests.
+add_subdirectory(python)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev libboost-dev libopenmpi-dev openmpi-bin
   clang libclang-rt-dev
   python3-matplotlib python3-numpy python3-vtk9
+  pybind11-dev python3-dev python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

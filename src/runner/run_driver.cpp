@@ -139,6 +139,7 @@ class RunDriver {
   double setup_seconds_ = 0;  // bodies and set-up, wall s
   std::unique_ptr<ThreadGovernor> governor_;
   std::optional<FolderLock> lock_;  // a new run's, from its folder's preparation to its end
+  bool stop_asked_ = false;         // by the on_interval hook: honoured as a signal 0
 
   long steps_per_interval() const { return p_.basics.at("steps_per_interval"); }
   long long interval() const {
@@ -191,11 +192,14 @@ class RunDriver {
       const long long k = ++done;
       const double t = k * dt_sample;
       const bool frame = vtk_every > 0 && k % vtk_every == 0;
+      const bool hook = static_cast<bool>(options_.on_interval);
       WallPatchLoads loads;
-      if (frame) loads = kind_->frame_loads(world_);  // before the kind resets its sums
+      if (frame || hook) loads = kind_->frame_loads(world_);  // before the kind resets its sums
       const bool over = kind_->record(world_, phase, k, parts_);
       check_output();
       if (frame) write_frame(t, loads);
+      if (hook && !options_.on_interval(IntervalView{world_, phase, k, t, loads}))
+        stop_asked_ = true;
       progress.update(t, state.step - phase_began);
       if (over) break;  // the phase ends on this interval: no guard, as before a next phase
       // a recorded phase's time is the records' own (the flow's: from gate removal).
@@ -247,10 +251,11 @@ class RunDriver {
     const long long every_intervals =
         every > 0 ? std::max(1LL, std::llround(every / spec_.run.sampling_interval)) : 0;
     const int signal_number = stop_signal();
-    if (signal_number != 0 || (every_intervals > 0 && interval() % every_intervals == 0)) {
+    const bool stop = signal_number != 0 || stop_asked_;
+    if (stop || (every_intervals > 0 && interval() % every_intervals == 0)) {
       save_checkpoint(options_.out / "checkpoint.bin");
     }
-    if (signal_number != 0) throw Interrupted(signal_number);
+    if (stop) throw Interrupted(signal_number);
   }
 
   void save_checkpoint(const fs::path& file) {

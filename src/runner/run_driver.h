@@ -11,10 +11,24 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/world.h"
 #include "runner/run_result.h"
+#include "runner/scenario_kind.h"
+#include "runner/vtk_output.h"
 #include "scenario/spec.h"
 
 namespace talus::runner {
+
+// what the on_interval hook sees after an interval's records: the world (its state is whole:
+// no half step owed), the phase, the interval's number in it (1-based) and the wall loads of the
+// interval as a paraview frame draws them (sensors' segments and each wall, N/m).
+struct IntervalView {
+  const World& world;
+  const Phase& phase;
+  long long interval = 0;  // within the phase
+  double time = 0;         // s into the phase
+  const WallPatchLoads& loads;
+};
 
 struct RunOptions {
   std::filesystem::path out;
@@ -23,6 +37,10 @@ struct RunOptions {
   std::ostream* log = nullptr;  // counts and progress lines; null: silent
   double checkpoint_every = 0;  // simulated s between checkpoints; 0: only on a signal
   double vtk_every = 0;         // simulated s between paraview frames of the flow; 0: none
+  // called after every interval's records (the python module's callback); false stops the run
+  // as a signal does, with a checkpoint, by Interrupted with signal 0 (on a phase's last interval
+  // the stop comes at the end of the next one). unset: no call and no loads taken, nothing else.
+  std::function<bool(const IntervalView&)> on_interval;
 };
 
 // the run stopped by the divergence guard (exit code 3): the message names the body, the
@@ -32,7 +50,8 @@ struct DivergenceError : std::runtime_error {
 };
 
 // a signal stopped the run (exit code 128 + signal): after writing a checkpoint, or before
-// the output folder was made (checkpointed false: nothing to resume).
+// the output folder was made (checkpointed false: nothing to resume). signal 0: the
+// on_interval hook asked to stop.
 struct Interrupted : std::runtime_error {
   explicit Interrupted(int signal_number, bool wrote_checkpoint = true)
       : std::runtime_error("interrupted"), signal(signal_number), checkpointed(wrote_checkpoint) {}

@@ -12,21 +12,6 @@
 namespace talus::scenario {
 namespace {
 
-std::string range_text(const Key& key) {
-  if (key.kind == KeyKind::text) {
-    if (key.choices.empty()) return "a text";
-    std::string out;
-    for (const auto& c : key.choices) out += (out.empty() ? "" : " or ") + ("\"" + c + "\"");
-    return out;
-  }
-  auto bound = [](double v) {
-    return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : fmt::format("{:g}", v);
-  };
-  const std::string what = key.kind == KeyKind::integer ? "an integer" : "a number";
-  return fmt::format("{} in {}{}, {}{}", what, key.min_open ? "(" : "[", bound(key.min),
-                     bound(key.max), key.max_open ? ")" : "]");
-}
-
 bool in_range(const Key& key, double v) {
   if (!std::isfinite(v)) return false;
   if (key.min_open ? !(v > key.min) : !(v >= key.min)) return false;
@@ -68,6 +53,21 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 }  // namespace
+
+std::string range_text(const Key& key) {
+  if (key.kind == KeyKind::text) {
+    if (key.choices.empty()) return "a text";
+    std::string out;
+    for (const auto& c : key.choices) out += (out.empty() ? "" : " or ") + ("\"" + c + "\"");
+    return out;
+  }
+  auto bound = [](double v) {
+    return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : fmt::format("{:g}", v);
+  };
+  const std::string what = key.kind == KeyKind::integer ? "an integer" : "a number";
+  return fmt::format("{} in {}{}, {}{}", what, key.min_open ? "(" : "[", bound(key.min),
+                     bound(key.max), key.max_open ? ")" : "]");
+}
 
 const std::vector<Key>& scenario_keys(std::string_view kind) {
   return kind_table(kind).keys;

@@ -45,6 +45,9 @@ std::string nearest_key(std::string_view name, std::string_view kind = default_k
 // the candidate nearest to `name` by edit distance, on the whole or its last dotted part.
 std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates);
 
+// what a key accepts, in words: "a number in (0, inf]", "\"dyad\" or \"sphere\"".
+std::string range_text(const Key& key);
+
 // sets one key from a toml value; `where` names the source ("file.toml:12:5", "--set").
 void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where);
 
