@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import talus
+import conftest
 from conftest import differing_files, run_files
 
 
@@ -104,3 +105,22 @@ def test_an_existing_run_is_refused_without_force(small_scenario, module_run):
     out, _, _ = module_run
     with pytest.raises(talus.InputError):
         talus.run(small_scenario, out=out, threads=1)
+
+
+def test_ctrl_c_stops_a_run_with_a_checkpoint(tmp_path):
+    import os
+    import signal
+    import threading
+
+    # a longer flow, so that the interrupt comes while the engine steps (without the gil).
+    longer = talus.Scenario.load(
+        conftest.SCENARIO, set=conftest.SMALL | {"run.flow_time": 5.0})
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            talus.run(longer, out=tmp_path / "run", threads=1)
+    finally:
+        timer.cancel()
+    assert (tmp_path / "run" / "checkpoint.bin").is_file()
+    assert not (tmp_path / "run" / "run.json").exists()

@@ -118,5 +118,77 @@ TEST(RunDriver, EndsAPhaseWhenItsKindSaysAndRunsTheNext) {
   fs::remove_all(out);
 }
 
+// the on_interval hook: after every interval's records, with the state and the phase; false
+// stops the run with a checkpoint (Interrupted, signal 0), from which it resumes to its end.
+TEST(RunDriver, CallsTheIntervalHookAndStopsWhenItSaysFalse) {
+  const fs::path out = fs::temp_directory_path() / "talus-run-driver-hook-test";
+  fs::remove_all(out);
+  RunOptions options;
+  options.out = out;
+  options.threads = 1;
+  std::vector<std::pair<std::string, long long>> calls;
+  double z_at_call = 0;
+  options.on_interval = [&](const IntervalView& v) {
+    calls.emplace_back(v.phase.name, v.interval);
+    z_at_call = v.world.state().bodies.position[0].z();
+    return !(v.phase.name == "rest" && v.interval == 100);
+  };
+  const double touch = std::sqrt(2 * (drop_height - diameter / 2) / 9.81);
+  const long long falling = static_cast<long long>(std::ceil(touch / interval));
+  try {
+    run_kind(std::make_unique<DropKind>(), scenario::ScenarioSpec{}, options);
+    FAIL() << "the hook's false did not stop the run";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.signal, 0);
+    EXPECT_TRUE(e.checkpointed);
+  }
+  ASSERT_EQ(calls.size(), static_cast<size_t>(falling + 100));
+  EXPECT_EQ(calls[falling - 1], std::make_pair(std::string("fall"), falling));
+  EXPECT_EQ(calls.back(), std::make_pair(std::string("rest"), 100LL));
+  EXPECT_GT(z_at_call, 0);
+  EXPECT_LT(z_at_call, diameter / 2);  // resting on the floor, pressed into it
+  EXPECT_TRUE(fs::exists(out / "checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(out / "run.json"));
+  // resumed without a hook: the other 400 intervals, one row each.
+  options.on_interval = nullptr;
+  const RunResult resumed = resume_run(
+      options, [](const scenario::ScenarioSpec&) { return std::make_unique<DropKind>(); });
+  EXPECT_NEAR(resumed.resumed_at, (falling + 100) * interval, 1e-9);
+  std::ifstream rows(out / "height.csv");
+  std::string line;
+  int count = -1;
+  while (std::getline(rows, line)) ++count;
+  EXPECT_EQ(count, falling + 500);
+  fs::remove_all(out);
+}
+
+// a stop asked on a phase's last interval comes at the end of the next one: the phase is over
+// and the next one begun, so that a resume starts the next phase, not the ended one again.
+TEST(RunDriver, AStopOnAPhasesLastIntervalComesAfterTheNextOne) {
+  const fs::path out = fs::temp_directory_path() / "talus-run-driver-hook-end-test";
+  fs::remove_all(out);
+  RunOptions options;
+  options.out = out;
+  options.threads = 1;
+  const double touch = std::sqrt(2 * (drop_height - diameter / 2) / 9.81);
+  const long long falling = static_cast<long long>(std::ceil(touch / interval));
+  std::vector<std::pair<std::string, long long>> calls;
+  options.on_interval = [&](const IntervalView& v) {
+    calls.emplace_back(v.phase.name, v.interval);
+    return !(v.phase.name == "fall" && v.interval == falling);  // the fall's last interval
+  };
+  EXPECT_THROW(run_kind(std::make_unique<DropKind>(), scenario::ScenarioSpec{}, options),
+               Interrupted);
+  ASSERT_EQ(calls.size(), static_cast<size_t>(falling + 1));
+  EXPECT_EQ(calls.back(), std::make_pair(std::string("rest"), 1LL));
+  options.on_interval = nullptr;
+  resume_run(options, [](const scenario::ScenarioSpec&) { return std::make_unique<DropKind>(); });
+  std::ifstream run_file(out / "run.json");
+  const nlohmann::json run = nlohmann::json::parse(run_file);
+  EXPECT_EQ(run["drop"]["phases_ended"], nlohmann::json({"rest"}));  // the resumed process's
+  EXPECT_EQ(run["drop"]["touched_at"].get<long long>(), falling);
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace talus::runner
