@@ -6,12 +6,14 @@ import subprocess
 from pathlib import Path
 
 from setuptools import Distribution, setup
-from setuptools.command.build_py import build_py
+from setuptools.command.build_ext import build_ext
 
 ROOT = Path(__file__).resolve().parent
 
 
-class CMakeBuild(build_py):
+class CMakeBuild(build_ext):
+    """the compiled step of `build` (run since the distribution says it has one)."""
+
     def run(self):
         build = Path(os.environ.get("TALUS_BUILD_DIR", ROOT / "build"))
         subprocess.check_call(["cmake", "-S", str(ROOT), "-B", str(build),
@@ -29,4 +31,6 @@ class BinaryDistribution(Distribution):
         return True
 
 
-setup(cmdclass={"build_py": CMakeBuild}, distclass=BinaryDistribution, packages=[])
+# setuptools's own build folder inside cmake's, apart from its files.
+setup(cmdclass={"build_ext": CMakeBuild}, distclass=BinaryDistribution, packages=[],
+      options={"build": {"build_base": "build/setuptools"}})
