@@ -160,10 +160,14 @@ add_library(talus_campaign
 target_link_libraries(talus_campaign PUBLIC talus_kinds talus_analysis Boost::headers MPI::MPI_CXX)
 
 # position-independent code in every library, so the python module (a shared object) can link
-# them; it changes no arithmetic, only how addresses are formed.
-set_target_properties(talus_engine talus_io talus_scenario talus_flume_report talus_analysis
-                      talus_runner talus_flume talus_kinds talus_campaign
-                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# them; it changes no arithmetic, only how addresses are formed. without semantic interposition
+# a library's function stays inlinable into the callers of its own file, as in a plain build.
+set(TALUS_LIBRARIES talus_engine talus_io talus_scenario talus_flume_report talus_analysis
+                    talus_runner talus_flume talus_kinds talus_campaign)
+set_target_properties(${TALUS_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(library ${TALUS_LIBRARIES})
+  target_compile_options(${library} PRIVATE -fno-semantic-interposition)
+endforeach()
 
 add_executable(talus app/main.cpp)
 target_link_libraries(talus PRIVATE talus_campaign talus_kinds talus_analysis CLI11::CLI11)
