@@ -110,6 +110,17 @@ calibration() {
   local defaults="contact.restitution=0.3,contact.damping_mass='body',grain.friction_deg=30"
   "$TALUS_PYTHON" tools/calibration_tables.py "$folder" --readme docs/calibration.md \
     --out "$folder/tables.md" --against "$defaults" --against-name "today's defaults"
+  # the second pass: phi_grain a degree apart around the grid's best, 4 seeds a point, beside
+  # the grid's best point (phi_grain 22 degrees).
+  local fine="$results/calibration-L44-H15-a40-fine"
+  local refine=("$talus" calibrate scenarios/calibration-L44-H15-a40-fine.toml --out "$fine"
+                --targets data/paper-values.json --spread pooled --threads 1)
+  if [ "$run" = 1 ]; then "${refine[@]}" --jobs 2; fi
+  if [ -f "$fine/sweep.json" ]; then
+    "${refine[@]}" --tables-only >/dev/null
+    "$TALUS_PYTHON" tools/calibration_tables.py "$fine" --readme docs/calibration.md \
+      --block calibration-fine --against "grain.friction_deg=22" --against-name "the grid's best"
+  fi
   # the best point so far against the defaults on the two tests the calibration did not see.
   local test
   for test in L34-H15-a45 L44-H20-a40; do
