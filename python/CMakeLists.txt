@@ -18,13 +18,14 @@ pybind11_add_module(_core NO_EXTRAS
   src/run_bindings.cpp
   src/interval_view.cpp
   src/report_bindings.cpp
+  src/world_bindings.cpp
   src/errors.cpp)
 target_link_libraries(_core PRIVATE talus_campaign talus_kinds talus_analysis)
 target_include_directories(_core PRIVATE src)
 set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TALUS_PACKAGE_DIR})
 
 # the pure-python files, copied beside the .so (configure_file re-copies them when they change).
-foreach(file __init__.py scenario.py running.py results.py)
+foreach(file __init__.py scenario.py running.py results.py world.py)
   configure_file(talus/${file} ${TALUS_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()
 

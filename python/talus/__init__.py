@@ -14,10 +14,11 @@ from talus._core import DivergenceError, InputError, IntervalView, WriteError
 from talus.results import Ensemble, Results
 from talus.running import resume, run
 from talus.scenario import Scenario, keys
+from talus.world import World
 
 __version__ = _core.version
 
 __all__ = [
     "DivergenceError", "Ensemble", "InputError", "IntervalView", "Results", "Scenario",
-    "WriteError", "keys", "resume", "run", "__version__",
+    "World", "WriteError", "keys", "resume", "run", "__version__",
 ]
