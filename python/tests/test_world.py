@@ -136,3 +136,30 @@ def test_a_wall_taken_out_leaves_the_others_springs_in_place():
     assert a.wall_names == b.wall_names == ["plate"]
     assert np.array_equal(a.body_positions, b.body_positions)
     assert np.abs(b.velocities).max() < 1e-3  # at rest: held by friction
+
+
+def test_an_stl_floor_carries_a_sphere_as_one_wall(tmp_path):
+    # a square of two facets in mm, z = 0, scaled to metres and moved 1 cm down.
+    (tmp_path / "floor.stl").write_text(
+        "solid floor\n"
+        + "".join(f"facet normal 0 0 1\n outer loop\n" + "".join(
+            f"  vertex {x} {y} 0\n" for x, y in corners) + " endloop\nendfacet\n"
+            for corners in (((-100, -100), (100, -100), (100, 100)),
+                            ((-100, -100), (100, 100), (-100, 100))))
+        + "endsolid floor\n")
+    world = talus.World(threads=1)
+    assert world.add_stl_walls(tmp_path / "floor.stl", scale=1e-3, offset=(0, 0, -0.01),
+                               name="mesh") == "mesh"
+    world.add_sphere(0.01, position=(0.02, 0.02, -0.005))  # on the seam: loaded once
+    world.run(0.05)
+    world.reset_sensors()
+    world.run(0.01)
+    assert world.wall_forces.shape == (1, 3)
+    assert world.wall_forces[0, 2] == pytest.approx(-world.masses[0] * 9.81, rel=1e-3)
+    world.save(tmp_path / "world.bin")
+    loaded = talus.World.load(tmp_path / "world.bin")
+    world.run(0.01)
+    loaded.run(0.01)
+    assert np.array_equal(loaded.body_positions, world.body_positions)
+    with pytest.raises(ValueError):
+        world.add_stl_walls(tmp_path / "missing.stl")
