@@ -355,6 +355,11 @@ void bind_world(py::module_& m) {
       .def("reset_sensors", [](PyWorld& w) { w.world().sensors().reset(); })
       .def("wall_forces", &PyWorld::wall_forces)
       .def("sensor_readings", &PyWorld::sensor_readings)
+      .def("kinetic_energy",
+           [](const PyWorld& w) {
+             const KineticEnergy e = kinetic_energy(w.state());
+             return std::make_pair(e.translational, e.rotational);
+           })
       .def("sensor_steps", [](const PyWorld& w) { return w.world().sensors().steps; })
       .def("save", &PyWorld::save, py::arg("file"), py::arg("config_json"))
       .def("restore", &PyWorld::restore, py::arg("file"))

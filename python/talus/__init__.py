@@ -6,6 +6,12 @@
     r = talus.Results("results/a45")
     r.wall_forces["F_total"]
 
+    w = talus.World()                      # a world built by hand: bodies, walls, steps
+    w.add_box_wall(centre=(0, 0, -0.01), size=(0.2, 0.2, 0.02))
+    w.add_dyad(0.015, position=(0, 0, 0.05))
+    w.run(0.2)
+    w.body_positions, w.wall_forces
+
 the compiled part (talus._core) binds the libraries the command line uses: a run here writes
 the same folder, byte for byte, as `talus run` with the same keys.
 """

@@ -179,6 +179,11 @@ class World:
         -normal), "force" (N) and "moment" (N m, about its u edge), means since the last reset."""
         return self._core.sensor_readings()
 
+    @property
+    def kinetic_energy(self):
+        """J, (translational, rotational), summed in body-id order."""
+        return self._core.kinetic_energy()
+
     def reset_sensors(self):
         self._core.reset_sensors()
 

@@ -27,6 +27,7 @@ def test_a_sphere_without_walls_falls_as_g_t_squared_over_2():
     expected = 1.0 - 0.5 * 9.81 * t * t
     assert world.body_positions[0, 2] == pytest.approx(expected, rel=1e-9)
     assert world.velocities[0, 2] == pytest.approx(-9.81 * t, rel=1e-9)
+    assert world.kinetic_energy == pytest.approx((0.5 * world.masses[0] * (9.81 * t) ** 2, 0))
     assert world.sphere_positions.shape == (1, 3) and world.radii[0] == pytest.approx(0.005)
 
 
