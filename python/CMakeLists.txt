@@ -18,6 +18,7 @@ pybind11_add_module(_core NO_EXTRAS
   src/run_bindings.cpp
   src/interval_view.cpp
   src/report_bindings.cpp
+  src/wall_bindings.cpp
   src/world_bindings.cpp
   src/errors.cpp)
 target_link_libraries(_core PRIVATE talus_campaign talus_kinds talus_analysis)

@@ -11,6 +11,7 @@ void bind_scenario(py::module_& m);  // Spec, load, parse, keys, resolved json
 void bind_view(py::module_& m);      // IntervalView: the state's arrays during a callback
 void bind_run(py::module_& m);       // run, resume
 void bind_report(py::module_& m);    // write_report
-void bind_world(py::module_& m);     // World, walls and sensors: a world built by hand
+void bind_walls(py::module_& m);     // Wall, Sensor: rectangles, boxes, stl meshes, sensors
+void bind_world(py::module_& m);     // World: a world built by hand
 
 }  // namespace talus::python

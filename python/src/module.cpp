@@ -12,5 +12,6 @@ PYBIND11_MODULE(_core, m) {
   talus::python::bind_view(m);
   talus::python::bind_run(m);
   talus::python::bind_report(m);
+  talus::python::bind_walls(m);
   talus::python::bind_world(m);
 }
