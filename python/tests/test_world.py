@@ -99,6 +99,9 @@ def test_a_saved_world_steps_on_to_the_same_bytes(tmp_path):
     assert np.array_equal(loaded.body_positions, world.body_positions)
     assert np.array_equal(loaded.angular_velocities, world.angular_velocities)
     assert np.array_equal(loaded.wall_forces, world.wall_forces)
+    (tmp_path / "junk.bin").write_bytes(b"not a checkpoint")
+    with pytest.raises(talus.InputError):
+        talus.World.load(tmp_path / "junk.bin")
 
 
 def test_a_heap_of_dyads_comes_to_rest_at_a_physical_angle_of_repose():
