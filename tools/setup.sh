@@ -8,6 +8,7 @@ packages=(
   clang libclang-rt-dev
   python3-matplotlib python3-numpy python3-vtk9
   pybind11-dev python3-dev python3-pytest
+  python3-nbclient python3-nbformat python3-ipykernel
 )
 missing=()
 for p in "${packages[@]}"; do
