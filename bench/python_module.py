@@ -75,8 +75,12 @@ def main():
     for name, n_side in (("one dyad on a plate", 1), ("a bed of 144 dyads", 12)):
         world = bed(n_side)
         world.step(1000)  # past the first contacts
-        loop = min(step_microseconds(world, 1000, True) for _ in range(a.repeat))
-        block = min(step_microseconds(world, 1000, False) for _ in range(a.repeat))
+        # interleaved, so that both see the same states of the settling bed.
+        loops, blocks = [], []
+        for _ in range(a.repeat):
+            loops.append(step_microseconds(world, 1000, True))
+            blocks.append(step_microseconds(world, 1000, False))
+        loop, block = min(loops), min(blocks)
         print(f"world, {name}: step(1) in a loop {loop:.1f} us a step, step(1000) {block:.1f} us "
               f"a step")
 
