@@ -88,10 +88,12 @@ TEST(ShareDir, FromTheEnvironmentThisBinaryAndItsSourceTree) {
   ASSERT_TRUE(search.executable);
   EXPECT_EQ(search.executable->filename(), "io_tests");
   EXPECT_EQ(search.source_dir, source);
-  if (search.talus_share_dir) GTEST_SKIP() << "TALUS_SHARE_DIR is set";
-  // the test binary is not installed: the files come from the source tree.
-  EXPECT_EQ(share_dir().scripts, source / "share");
-  EXPECT_TRUE(fs::exists(share_dir().scripts / "plot_report.py"));
+  // the test binary is not installed: without TALUS_SHARE_DIR (whatever this shell sets) the
+  // files come from the source tree.
+  ShareSearch unset = search;
+  unset.talus_share_dir.reset();
+  EXPECT_EQ(share_dir(unset).scripts, source / "share");
+  EXPECT_TRUE(fs::exists(share_dir(unset).scripts / "plot_report.py"));
 }
 
 }  // namespace
