@@ -23,6 +23,22 @@ namespace fs = std::filesystem;
 constexpr double diameter = 0.02, drop_height = 0.3;  // m, of the sphere's centre
 constexpr double dt = 5e-6, interval = 0.001;         // s
 
+// the intervals of the fall: from drop_height the sphere's bottom reaches the floor at
+// sqrt(2 (h - r) / g).
+long long falling_intervals() {
+  const double touch = std::sqrt(2 * (drop_height - diameter / 2) / 9.81);
+  return static_cast<long long>(std::ceil(touch / interval));
+}
+
+// the rows of a csv file below its header.
+long long data_rows(const fs::path& file) {
+  std::ifstream rows(file);
+  std::string line;
+  long long count = -1;
+  while (std::getline(rows, line)) ++count;
+  return count;
+}
+
 class DropKind : public ScenarioKind {
  public:
   Model model() const override {
@@ -94,9 +110,7 @@ TEST(RunDriver, EndsAPhaseWhenItsKindSaysAndRunsTheNext) {
   run_kind(std::make_unique<DropKind>(), scenario::ScenarioSpec{}, options);
   std::ifstream run_file(out / "run.json");
   const nlohmann::json run = nlohmann::json::parse(run_file);
-  // free fall from 0.3 m: the sphere's bottom reaches the floor at sqrt(2 (h - r) / g).
-  const double touch = std::sqrt(2 * (drop_height - diameter / 2) / 9.81);
-  const long long expected = static_cast<long long>(std::ceil(touch / interval));
+  const long long expected = falling_intervals();
   EXPECT_EQ(run["drop"]["touched_at"].get<long long>(), expected);
   EXPECT_EQ(run["drop"]["phases_ended"], nlohmann::json({"fall", "rest"}));
   // at rest after 0.5 s on the floor, at the static overlap.
@@ -104,11 +118,7 @@ TEST(RunDriver, EndsAPhaseWhenItsKindSaysAndRunsTheNext) {
   const double static_overlap = run["drop"]["static_overlap_m"];
   EXPECT_NEAR(overlap, static_overlap, 0.01 * static_overlap);
   // one row an interval: the fall's, then the rest's 500.
-  std::ifstream rows(out / "height.csv");
-  std::string line;
-  int count = -1;  // the header
-  while (std::getline(rows, line)) ++count;
-  EXPECT_EQ(count, expected + 500);
+  EXPECT_EQ(data_rows(out / "height.csv"), expected + 500);
   EXPECT_FALSE(fs::exists(out / "height.csv.part"));
   std::ifstream timing_file(out / "timing.json");
   const nlohmann::json timing = nlohmann::json::parse(timing_file);
@@ -133,8 +143,7 @@ TEST(RunDriver, CallsTheIntervalHookAndStopsWhenItSaysFalse) {
     z_at_call = v.world.state().bodies.position[0].z();
     return !(v.phase.name == "rest" && v.interval == 100);
   };
-  const double touch = std::sqrt(2 * (drop_height - diameter / 2) / 9.81);
-  const long long falling = static_cast<long long>(std::ceil(touch / interval));
+  const long long falling = falling_intervals();
   try {
     run_kind(std::make_unique<DropKind>(), scenario::ScenarioSpec{}, options);
     FAIL() << "the hook's false did not stop the run";
@@ -154,11 +163,7 @@ TEST(RunDriver, CallsTheIntervalHookAndStopsWhenItSaysFalse) {
   const RunResult resumed = resume_run(
       options, [](const scenario::ScenarioSpec&) { return std::make_unique<DropKind>(); });
   EXPECT_NEAR(resumed.resumed_at, (falling + 100) * interval, 1e-9);
-  std::ifstream rows(out / "height.csv");
-  std::string line;
-  int count = -1;
-  while (std::getline(rows, line)) ++count;
-  EXPECT_EQ(count, falling + 500);
+  EXPECT_EQ(data_rows(out / "height.csv"), falling + 500);
   fs::remove_all(out);
 }
 
@@ -170,8 +175,7 @@ TEST(RunDriver, AStopOnAPhasesLastIntervalComesAfterTheNextOne) {
   RunOptions options;
   options.out = out;
   options.threads = 1;
-  const double touch = std::sqrt(2 * (drop_height - diameter / 2) / 9.81);
-  const long long falling = static_cast<long long>(std::ceil(touch / interval));
+  const long long falling = falling_intervals();
   std::vector<std::pair<std::string, long long>> calls;
   options.on_interval = [&](const IntervalView& v) {
     calls.emplace_back(v.phase.name, v.interval);
