@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 void check_scenario(const fs::path& dir, const json& found, const Case& c) {
-  if (const auto difference = scenario::scenario_difference(found, c.spec, "the case"))
+  if (const auto difference = scenario::scenario_difference(found, c.spec, "the sweep's case"))
     throw runner::OutputError(fmt::format(
         "{}: holds a run of another scenario ({}); give --force to replace the whole sweep",
         dir.string(), *difference));

@@ -61,8 +61,10 @@ void prepare_sweep_folder(const fs::path& out, const Plan& plan, bool force) {
         remove_folder(out);
       }
     } else {
+      // a sweep stopped between its marker and its sweep.json leaves the marker: still a sweep.
       for (const auto& entry : fs::directory_iterator(out, ec))
-        if (entry.path().filename() != "cases" && entry.path().filename() != runner::lock_file)
+        if (entry.path().filename() != "cases" && entry.path().filename() != runner::lock_file &&
+            entry.path().filename() != sweep_marker)
           throw runner::OutputError(fmt::format(
               "--out {}: the folder holds files that are not a talus sweep ({}); choose another "
               "folder",

@@ -253,6 +253,19 @@ TEST_F(Sweep, ARunUnderTwoMpiRanksIsRefusedBeforeAnythingIsWritten) {
   EXPECT_TRUE(file_bytes(work / "reference" / "cases" / "seed1" / "wall_forces.csv") != "");
 }
 
+// a sweep stopped after its marker and before its sweep.json leaves cases and the marker
+// only (as does a sweep folder whose tables were moved away): its finished cases are taken up.
+TEST_F(Sweep, CasesAndTheMarkerWithoutTablesAreASweepToContinue) {
+  fs::create_directories(work / "untabled");
+  fs::copy(work / "reference" / "cases", work / "untabled" / "cases", fs::copy_options::recursive);
+  std::ofstream(work / "untabled" / ".talus-sweep") << "talus sweep folder\n";
+  const auto before =
+      fs::last_write_time(work / "untabled" / "cases" / "seed1" / "wall_forces.csv");
+  ASSERT_EQ(talus(ensemble("untabled"), "untabled.log"), 0) << file_bytes(work / "untabled.log");
+  EXPECT_EQ(fs::last_write_time(work / "untabled" / "cases" / "seed1" / "wall_forces.csv"), before);
+  expect_reference_tables("untabled");
+}
+
 TEST_F(Sweep, FoldersOfAnotherPlanOrOtherFilesAreRefused) {
   // another plan into the reference's folder: nothing is run or removed.
   EXPECT_EQ(talus(ensemble("reference", {"--set", "contact.restitution=0.5"}), "other.log"), 2);
@@ -271,9 +284,9 @@ TEST_F(Sweep, FoldersOfAnotherPlanOrOtherFilesAreRefused) {
                   "by-hand-run.log"),
             0);
   EXPECT_EQ(talus(ensemble("by-hand"), "by-hand.log"), 2);
-  EXPECT_NE(
-      file_bytes(work / "by-hand.log").find("contact.restitution = 0.5 where the case has 0.3"),
-      std::string::npos)
+  EXPECT_NE(file_bytes(work / "by-hand.log")
+                .find("contact.restitution = 0.5 where the sweep's case has 0.3"),
+            std::string::npos)
       << file_bytes(work / "by-hand.log");
 }
 

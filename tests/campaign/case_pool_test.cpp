@@ -37,7 +37,7 @@ TEST(CaseState, ARunMadeBeforeAKeyExistedCountsWhenTheKeyHoldsItsDefault) {
     talus::campaign::case_state(case_folder("older", older), c);
     ADD_FAILURE() << "accepted";
   } catch (const talus::runner::OutputError& e) {
-    EXPECT_NE(std::string(e.what()).find("run.sort_interval = 1000 where the case has 7"),
+    EXPECT_NE(std::string(e.what()).find("run.sort_interval = 1000 where the sweep's case has 7"),
               std::string::npos)
         << e.what();
   }
@@ -51,7 +51,7 @@ TEST(CaseState, ARunOfAnotherScenarioIsRefusedNamingTheKey) {
     talus::campaign::case_state(case_folder("other", other), c);
     ADD_FAILURE() << "accepted";
   } catch (const talus::runner::OutputError& e) {
-    EXPECT_NE(std::string(e.what()).find("flume.slope_deg = 35.0 where the case has 40.0"),
+    EXPECT_NE(std::string(e.what()).find("flume.slope_deg = 35.0 where the sweep's case has 40.0"),
               std::string::npos)
         << e.what();
   }
