@@ -3,7 +3,7 @@
 
 usage: plot_wire_net.py DIR
 
-DIR is what tools/yade/wire_net_tensile.py wrote (force_displacement.csv, breaks.csv,
+DIR is what verification/yade/wire_net_tensile.py wrote (force_displacement.csv, breaks.csv,
 materials.json). Writes DIR/force_displacement.png: the force on the pulled edge against its
 displacement, the peak and the first break marked, the check's point (30000 steps) beside
 yade's reference value. The PNG goes through a temporary name.

@@ -1,5 +1,5 @@
 # yade's tensile test of a double-twist hexagonal wire net, as a reference record for talus' net:
-#   yade -n -x tools/yade/wire_net_tensile.py OUT_DIR [MAX_DISPLACEMENT_M]
+#   yade -n -x verification/yade/wire_net_tensile.py OUT_DIR [MAX_DISPLACEMENT_M]
 # the test is yade's own WirePM check (scripts/checks-and-tests/checks/checkWirePM.py, Klaus
 # Thoeni 2011, and examples/WireMatPM/wiretensiltest.py in yade 2023.02a): the parameters below
 # are that check's, the code is this project's. writes into OUT_DIR:
@@ -45,7 +45,7 @@ import time
 from yade import pack, utils
 
 if len(sys.argv) < 2:
-    sys.exit("usage: yade -n -x tools/yade/wire_net_tensile.py OUT_DIR [MAX_DISPLACEMENT_M]")
+    sys.exit("usage: yade -n -x verification/yade/wire_net_tensile.py OUT_DIR [MAX_DISPLACEMENT_M]")
 out = sys.argv[1]
 max_displacement = float(sys.argv[2]) if len(sys.argv) > 2 else 0.10  # m, the example's stop
 os.makedirs(out, exist_ok=True)

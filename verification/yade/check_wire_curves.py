@@ -4,7 +4,7 @@ and rest lengths alone, and compares it with the curve yade made.
 
 usage: check_wire_curves.py DIR
 
-DIR is what tools/yade/wire_net_tensile.py wrote (materials.json, links.csv, link_curves.csv).
+DIR is what verification/yade/wire_net_tensile.py wrote (materials.json, links.csv, link_curves.csv).
 The curve is the one materials.json's "law" states (yade's WirePM, type 0): what a talus link
 must compute from the same inputs. Prints the largest relative difference over every point and
 stiffness; exits 1 when it is over 1e-7 (the csv keeps 9 digits), 0 otherwise.
