@@ -35,6 +35,8 @@ talus_test(engine_tests
   engine/thread_split_test.cpp
   engine/sensors_test.cpp
   engine/divergence_test.cpp)
+# the net barrier's wires: the law, the link stage, the net's geometry.
+talus_test(link_tests engine/wire_law_test.cpp)
 
 set(TALUS_TEST_LIBS talus_scenario)
 talus_test(scenario_tests scenario/stl_test.cpp)
