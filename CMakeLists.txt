@@ -59,6 +59,7 @@ add_library(talus_engine
   src/engine/divergence.cpp
   src/engine/gather.cpp
   src/engine/integrate.cpp
+  src/engine/links.cpp
   src/engine/sensors.cpp
   src/engine/spatial_sort.cpp
   src/engine/time_step.cpp

@@ -36,7 +36,7 @@ talus_test(engine_tests
   engine/sensors_test.cpp
   engine/divergence_test.cpp)
 # the net barrier's wires: the law, the link stage, the net's geometry.
-talus_test(link_tests engine/wire_law_test.cpp)
+talus_test(link_tests engine/wire_law_test.cpp engine/links_test.cpp)
 
 set(TALUS_TEST_LIBS talus_scenario)
 talus_test(scenario_tests scenario/stl_test.cpp)

@@ -87,6 +87,13 @@ ClumpTemplate sphere_template() {
   return t;
 }
 
+ClumpTemplate node_template() {
+  ClumpTemplate t = sphere_template();
+  t.name = "node";
+  t.touches_own_shape = false;
+  return t;
+}
+
 ClumpTemplate dyad_template() {
   return collinear_template("dyad", {1.0, 1.0}, {-0.5, 0.5});
 }

@@ -16,10 +16,16 @@ struct ClumpTemplate {
   double volume = 0;                  // of the union, per unit D^3
   Vec3 inertia_per_density{0, 0, 0};  // principal moments / density, per unit D^5
   double bounding_radius = 0;         // farthest member surface from the centre, per unit D
+  // false: two bodies of this shape never touch (a net's nodes: their wires hold them apart).
+  // a flag of the shape, so that a sphere carries nothing more.
+  bool touches_own_shape = true;
 };
 
 // a sphere of diameter 1.
 ClumpTemplate sphere_template();
+
+// a net's node: a sphere of diameter 1 that touches no other node.
+ClumpTemplate node_template();
 
 // the paper's dyad: two equal spheres of radius R, centres R apart (aspect ratio 3/2), with the
 // union's volume 9 pi R^3 / 4 equal to that of the grain of diameter 1 it replaces:

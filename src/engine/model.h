@@ -5,6 +5,7 @@
 
 #include "engine/clump_template.h"
 #include "engine/vec.h"
+#include "engine/wire_law.h"
 
 namespace talus {
 
@@ -49,6 +50,7 @@ struct Model {
   GrainMaterial grain;
   ContactSettings contact;
   std::vector<ClumpTemplate> shapes;  // per unit grain diameter; bodies index into this
+  std::vector<WireSpec> wires;        // the wires links may be made of; links index into this
   double skin = 0.001;                // unit: m; verlet skin (neighbours_need_refresh)
   // least steps between spatial sorts of the bodies, each at a neighbour rebuild (0: never).
   // speed only: results do not depend on the storage order. off by default, so that a library

@@ -122,10 +122,10 @@ struct Grid {
   int nx = 1, ny = 1, nz = 1;
   std::vector<Index> cell_begin;  // (n_cells + 1)
   std::vector<Index> members;     // sphere indices, by cell, ascending within a cell
-  // the members' position, radius, id and body by component, copied in member order and all
-  // as doubles (ids below 2^53 are exact): the partner search tests a row of cells in one
-  // vector loop. unit: m for x, y, z, radius.
-  std::vector<double> x, y, z, radius, id, body;
+  // the members' position, radius, id and family (sphere_family) by component, copied in
+  // member order and all as doubles (ids below 2^53 are exact): the partner search tests a row
+  // of cells in one vector loop. unit: m for x, y, z, radius.
+  std::vector<double> x, y, z, radius, id, family;
 
   int clamp_axis(double x, double lo, int n) const {
     const int c = static_cast<int>(std::floor((x - lo) / cell));
@@ -139,7 +139,8 @@ struct Grid {
   }
 };
 
-Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double skin) {
+Grid build_grid(const SphereArrays& s, const std::vector<double>& family,
+                const std::vector<char>& tracked, double skin) {
   Grid g;
   const long n = static_cast<long>(s.size());
   constexpr double far = 1e300;
@@ -179,13 +180,13 @@ Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double 
   }
   stable_counting_sort(cell_of, cells, g.cell_begin, g.members);
   const long tracked_count = static_cast<long>(g.members.size());
-  for (auto* v : {&g.x, &g.y, &g.z, &g.radius, &g.id, &g.body}) v->resize(tracked_count);
+  for (auto* v : {&g.x, &g.y, &g.z, &g.radius, &g.id, &g.family}) v->resize(tracked_count);
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < tracked_count; ++k) {
     const Index b = g.members[k];
     const double* x = s.position[b].data();
     g.x[k] = x[0], g.y[k] = x[1], g.z[k] = x[2];
-    g.radius[k] = s.radius[b], g.id[k] = s.id[b], g.body[k] = s.body[b];
+    g.radius[k] = s.radius[b], g.id[k] = s.id[b], g.family[k] = family[b];
   }
   return g;
 }
@@ -193,13 +194,13 @@ Grid build_grid(const SphereArrays& s, const std::vector<char>& tracked, double 
 // partners of sphere a with a larger stable id, by storage index: the first n of `out`, n
 // returned. `out` and `hit` (scratch) only grow, so that they are not filled anew for each
 // sphere.
-size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double skin,
-                        std::vector<Index>& out, std::vector<long>& hit) {
+size_t collect_partners(const Grid& g, const SphereArrays& s, const std::vector<double>& family,
+                        Index a, double skin, std::vector<Index>& out, std::vector<long>& hit) {
   int ix, iy, iz;
   g.cell_of(s.position[a], ix, iy, iz);
   const double xa = s.position[a].x(), ya = s.position[a].y(), za = s.position[a].z();
   const double ra = s.radius[a];
-  const double id_a = s.id[a], body_a = s.body[a];
+  const double id_a = s.id[a], family_a = family[a];
   // a row of three cells is one run of members (cells are numbered along x): the runs first,
   // so that the lists are sized once, not once a row.
   Index first[9], last[9];
@@ -217,7 +218,7 @@ size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double sk
   if (out.size() < total) out.resize(total);
   if (hit.size() < total) hit.resize(total);
   const double *px = g.x.data(), *py = g.y.data(), *pz = g.z.data();
-  const double *pr = g.radius.data(), *pid = g.id.data(), *pbody = g.body.data();
+  const double *pr = g.radius.data(), *pid = g.id.data(), *pfamily = g.family.data();
   long* h = hit.data();
   // the tests, a row at a time in a vector loop: 1 or 0 for each member, as a long (the width
   // of a double lane). about 3 % of the members tested are partners (a larger id, another
@@ -229,8 +230,8 @@ size_t collect_partners(const Grid& g, const SphereArrays& s, Index a, double sk
       const long k = from + j;
       const double d0 = px[k] - xa, d1 = py[k] - ya, d2 = pz[k] - za;
       const double reach = ra + pr[k] + skin;
-      const bool partner =
-          (pid[k] > id_a) & (pbody[k] != body_a) & (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach);
+      const bool partner = (pid[k] > id_a) & (pfamily[k] != family_a) &
+                           (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach);
       h[j] = partner;
     }
     h += count;
@@ -279,10 +280,29 @@ std::vector<Vec3> carry_springs(const std::vector<Index>& old_first,
   return spring;
 }
 
-void build_sphere_pairs(State& state, const std::vector<char>& tracked, double skin) {
+// a sphere's family: its body, or, for a shape that does not touch its own kind (a net's
+// node), minus one less the shape, shared by every body of it. two spheres of one family are
+// never a pair, so a world without such shapes gets the pairs of the body test alone.
+std::vector<double> sphere_family(const State& state, const Model& model) {
+  const SphereArrays& s = state.spheres;
+  const BodyArrays& b = state.bodies;
+  const long n = static_cast<long>(s.size());
+  std::vector<double> family(n);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const Index body = s.body[i], shape = b.shape[body];
+    family[i] = model.shapes[shape].touches_own_shape ? static_cast<double>(body)
+                                                      : -1.0 - static_cast<double>(shape);
+  }
+  return family;
+}
+
+void build_sphere_pairs(State& state, const Model& model, const std::vector<char>& tracked,
+                        double skin) {
   const SphereArrays& s = state.spheres;
   const Index n = static_cast<Index>(s.size());
-  const Grid grid = build_grid(s, tracked, skin);
+  const std::vector<double> family = sphere_family(state, model);
+  const Grid grid = build_grid(s, family, tracked, skin);
   const int threads = omp_get_max_threads();
   std::vector<std::vector<Index>> local_a(threads), local_b(threads);
   std::vector<Index> count(n + 1, 0);
@@ -301,7 +321,7 @@ void build_sphere_pairs(State& state, const std::vector<char>& tracked, double s
         count[a + 1] = 0;
         continue;
       }
-      const size_t found = collect_partners(grid, s, a, skin, partners, hit);
+      const size_t found = collect_partners(grid, s, family, a, skin, partners, hit);
       count[a + 1] = static_cast<Index>(found);
       for (size_t j = 0; j < found; ++j) {
         local_a[t].push_back(a);
@@ -413,7 +433,7 @@ void refresh_neighbours(State& state, const Model& model) {
   std::vector<char> tracked(n);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) tracked[i] = in_domain(model, s.position[i]);
-  build_sphere_pairs(state, tracked, model.skin);
+  build_sphere_pairs(state, model, tracked, model.skin);
   build_wall_pairs(state, tracked, model.skin);
   assign_load_slots(state);
   state.spheres.position_at_build.resize(n);

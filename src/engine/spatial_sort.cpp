@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <numeric>
 
+#include "engine/links.h"
+
 namespace talus {
 namespace {
 
@@ -113,6 +115,7 @@ void reorder_bodies(State& state, const std::vector<Index>& order) {
   state.wall_pairs = std::move(walls);
   state.loads = {};
   state.neighbours_stale = true;
+  if (state.links.size() > 0) remap_link_bodies(state.links, body_new);
 }
 
 std::vector<Index> index_by_id(const std::vector<Index>& id) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/link_arrays.h"
 #include "engine/thread_split.h"
 #include "engine/vec.h"
 #include "engine/wall.h"
@@ -129,6 +130,7 @@ struct State {
   SpherePairs pairs;
   WallPairs wall_pairs;
   ContactLoads loads;
+  LinkArrays links;         // a net's wires; empty in a world without any
   std::vector<Wall> walls;  // change only between phases (gate removal), forcing a rebuild
   double time = 0;          // unit: s
   long long step = 0;

@@ -140,11 +140,6 @@ double wire_envelope_stress(const WireTable& table, int curve, double strain) {
   return e > 0 ? wire_step(table, curve, 1.0, e, fresh) : 0.0;
 }
 
-double wire_elastic_energy(const WireTable& table, int curve, double area, double rest_length,
-                           double tension) {
-  return 0.5 * tension * tension * rest_length / (area * table.modulus[curve]);
-}
-
 double wire_plastic_work(const WireTable& table, int curve, double area, double rest_length,
                          double largest_strain) {
   const int n = table.points;

@@ -111,8 +111,10 @@ inline double wire_step(const WireTable& table, int curve, double area, double s
 }
 
 // unit: J; a link's elastic energy at tension t (N): t^2 / (2 k_0), k_0 = area E_0 / L_0.
-double wire_elastic_energy(const WireTable& table, int curve, double area, double rest_length,
-                           double tension);
+inline double wire_elastic_energy(const WireTable& table, int curve, double area,
+                                  double rest_length, double tension) {
+  return 0.5 * tension * tension * rest_length / (area * table.modulus[curve]);
+}
 
 // unit: J; the work the link dissipated plastically once it reached `largest_strain`: the
 // area under the curve up to it less the elastic triangle below its unloading line.

@@ -1,8 +1,10 @@
 #include "engine/world.h"
 
 #include <chrono>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "engine/contacts.h"
 #include "engine/gather.h"
@@ -36,6 +38,11 @@ void append(std::vector<T>& v, const T& x) {
 }  // namespace
 
 World::World(Model model) : model_(std::move(model)), law_(law_constants(model_)) {
+  for (size_t w = 0; w < model_.wires.size(); ++w) {
+    const std::string error = wire_spec_error(model_.wires[w], "wire " + std::to_string(w));
+    if (!error.empty()) throw std::invalid_argument(error);
+  }
+  wire_table_ = talus::wire_table(model_.wires);
   std::visit([this](LawShared& law) { law.dt = dt_; }, law_);
   sensors_.configure(0, {});
 }
@@ -44,13 +51,32 @@ Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) 
   complete_step();
   if (shape_index >= model_.shapes.size()) throw std::out_of_range("no such shape");
   if (!(diameter > 0)) throw std::invalid_argument("grain diameter must be > 0");
-  const ClumpTemplate& shape = model_.shapes[shape_index];
   const double rho = model_.grain.density;
+  const double d3 = diameter * diameter * diameter;
+  const double mass = rho * model_.shapes[shape_index].volume * d3;
+  return add_body_of(shape_index, diameter, pose, mass, rho, model_.grain.young_modulus);
+}
+
+Index World::add_node(Index shape_index, double diameter, double mass, double young_modulus,
+                      const BodyPose& pose) {
+  complete_step();
+  if (shape_index >= model_.shapes.size()) throw std::out_of_range("no such shape");
+  if (!(diameter > 0)) throw std::invalid_argument("node diameter must be > 0");
+  if (!(mass > 0)) throw std::invalid_argument("node mass must be > 0");
+  if (!(young_modulus > 0)) throw std::invalid_argument("node young's modulus must be > 0");
+  // the density that gives the shape this mass: the inertia and a member's ball mass by it.
+  const double d3 = diameter * diameter * diameter;
+  const double rho = mass / (model_.shapes[shape_index].volume * d3);
+  return add_body_of(shape_index, diameter, pose, mass, rho, young_modulus);
+}
+
+Index World::add_body_of(Index shape_index, double diameter, const BodyPose& pose, double mass,
+                         double rho, double young_modulus) {
+  const ClumpTemplate& shape = model_.shapes[shape_index];
   const double d3 = diameter * diameter * diameter, d5 = d3 * diameter * diameter;
   BodyArrays& b = state_.bodies;
   SphereArrays& s = state_.spheres;
   const Index id = static_cast<Index>(b.size());
-  const double mass = rho * shape.volume * d3;
   const Vec3 inertia = rho * shape.inertia_per_density * d5;
   const Quat q = pose.orientation.normalized();
   append(b.id, id);
@@ -76,7 +102,7 @@ Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) 
     append(s.body, id);
     append(s.offset, offset);
     append(s.radius, r);
-    append(s.stiffness, model_.grain.young_modulus * 2 * r);
+    append(s.stiffness, young_modulus * 2 * r);
     const double ball = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
     append(s.damping_mass, model_.contact.damping_mass == DampingMass::body ? mass : ball);
     const Vec3 arm = q * offset;
@@ -85,8 +111,60 @@ Index World::add_body(Index shape_index, double diameter, const BodyPose& pose) 
     append(s.position_at_build, Vec3(pose.position + arm));
   }
   state_.neighbours_stale = true;
+  state_.links.incidence_stale = true;
   forces_current_ = false;
   return id;
+}
+
+Index World::add_anchor(const Vec3& position) {
+  complete_step();
+  LinkArrays& l = state_.links;
+  l.anchor_position.push_back(position);
+  l.anchor_force.push_back(Vec3::Zero());
+  l.incidence_stale = true;
+  return static_cast<Index>(l.anchor_position.size() - 1);
+}
+
+Index World::add_link(Index body_a, Index body_b, Index wire, double rest_length) {
+  return add_link_to(body_a, body_b, false, wire, rest_length);
+}
+
+Index World::add_anchor_link(Index body, Index anchor, Index wire, double rest_length) {
+  return add_link_to(body, anchor, true, wire, rest_length);
+}
+
+Index World::add_link_to(Index body_a, Index end_b, bool to_anchor, Index wire,
+                         double rest_length) {
+  complete_step();
+  const size_t bodies = state_.bodies.size();
+  LinkArrays& l = state_.links;
+  if (body_a >= bodies) throw std::invalid_argument("link: no body " + std::to_string(body_a));
+  if (to_anchor && end_b >= l.anchor_position.size())
+    throw std::invalid_argument("link: no anchor " + std::to_string(end_b));
+  if (!to_anchor && end_b >= bodies)
+    throw std::invalid_argument("link: no body " + std::to_string(end_b));
+  if (!to_anchor && end_b == body_a)
+    throw std::invalid_argument("link: body " + std::to_string(body_a) + " to itself");
+  if (wire >= model_.wires.size())
+    throw std::invalid_argument("link: no wire " + std::to_string(wire));
+  if (!(rest_length > 0) || !std::isfinite(rest_length))
+    throw std::invalid_argument("link: rest length " + std::to_string(rest_length) +
+                                " m, must be > 0");
+  // ids to storage indices: a spatial sort may have moved the bodies.
+  const std::vector<Index> index = index_by_id(state_.bodies.id);
+  l.a.push_back(index[body_a]);
+  l.b.push_back(to_anchor ? end_b : index[end_b]);
+  l.to_anchor.push_back(to_anchor);
+  l.wire.push_back(wire);
+  l.rest_length.push_back(rest_length);
+  l.force_area.push_back(wire_force_area(model_.wires[wire], rest_length));
+  l.plastic_strain.push_back(0);
+  l.largest_strain.push_back(0);
+  l.broken.push_back(0);
+  l.tension.push_back(0);
+  l.incidence_stale = true;
+  forces_current_ = false;
+  return static_cast<Index>(l.size() - 1);
 }
 
 void World::set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors) {
@@ -104,10 +182,15 @@ void World::set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors) {
 }
 
 void World::restore_state(State saved) {
+  for (Index w : saved.links.wire)
+    if (w >= model_.wires.size())
+      throw std::invalid_argument("saved state: a link of wire " + std::to_string(w) +
+                                  ", which the model lacks");
   second_half_owed_ = false;  // the saved state is a whole step
   saved.walls = state_.walls;
   state_ = std::move(saved);
   state_.neighbours_stale = true;
+  state_.links.incidence_stale = true;
   forces_current_ = true;  // the saved body forces are those of the saved poses
   sensors_.reset();
 }
@@ -144,6 +227,10 @@ void World::compute_forces_with() {
   {
     StageTimer timer(stage_seconds_, Stage::gather);
     gather_forces(state_, model_.gravity);
+  }
+  if (state_.links.size() > 0) {
+    StageTimer timer(stage_seconds_, Stage::links);
+    link_forces(state_, wire_table_);
   }
 }
 

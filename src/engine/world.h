@@ -2,7 +2,8 @@
 // a simulation: the model, the state, and the step as a fixed list of named, timed stages:
 //   integrate (first half; with the last step's owed second half first) -> refresh
 //   neighbours (if a left-out pair could touch; first a spatial sort when
-//   Model::sort_interval steps have passed) -> contacts -> gather -> sensors
+//   Model::sort_interval steps have passed) -> contacts -> gather -> links (a net's wires;
+//   skipped without any) -> sensors
 // a step leaves its second half (the kick with the new forces) owed: the next step does it in
 // the pass of its first half (one load and store of each body instead of two), and anything
 // that looks at the state (state(), a setter) has it done first, so that it always sees the
@@ -14,15 +15,16 @@
 
 #include "engine/contacts.h"
 #include "engine/laws.h"
+#include "engine/links.h"
 #include "engine/model.h"
 #include "engine/sensors.h"
 #include "engine/state.h"
 
 namespace talus {
 
-enum class Stage { sort, integrate, neighbours, contacts, gather, sensors, count };
-constexpr std::array<std::string_view, 6> stage_names{"sort",     "integrate", "neighbours",
-                                                      "contacts", "gather",    "sensors"};
+enum class Stage { sort, integrate, neighbours, contacts, gather, links, sensors, count };
+constexpr std::array<std::string_view, 7> stage_names{
+    "sort", "integrate", "neighbours", "contacts", "gather", "links", "sensors"};
 
 struct BodyPose {
   Vec3 position{0, 0, 0};               // unit: m
@@ -33,10 +35,22 @@ struct BodyPose {
 
 class World {
  public:
+  // std::invalid_argument for a wire the law cannot run (wire_spec_error names it).
   explicit World(Model model);
 
   // a body of model shape `shape` scaled to grain diameter `diameter` (m); returns its id.
   Index add_body(Index shape, double diameter, const BodyPose& pose);
+  // a net's node: a body of `shape` (node_template) of the given mass (kg: the net's wire
+  // lumped at its nodes) and contact stiffness from its own young's modulus (Pa), k = E d.
+  Index add_node(Index shape, double diameter, double mass, double young_modulus,
+                 const BodyPose& pose);
+  // a fixed point a link may hold a body to (m); returns its index.
+  Index add_anchor(const Vec3& position);
+  // a link of Model::wires[wire] between the bodies of ids a and b, or body a and anchor b,
+  // of rest length `rest_length` (m, > 0); returns its index. std::invalid_argument for a
+  // body, anchor or wire that does not exist, a link of a body to itself, a length <= 0.
+  Index add_link(Index body_a, Index body_b, Index wire, double rest_length);
+  Index add_anchor_link(Index body, Index anchor, Index wire, double rest_length);
   // walls of any type (wall.h: rectangles, boxes, mesh facets) and the sensors on them; keeps
   // the order of walls that stay, so springs carry over. throws std::invalid_argument for a
   // flat box.
@@ -71,6 +85,11 @@ class World {
   }
   SensorSums& sensors() { return sensors_; }
   const SensorSums& sensors() const { return sensors_; }
+  // unit: N; per anchor, the links' pull on it at the last step (state().links too).
+  const std::vector<Vec3>& anchor_forces() const { return state_.links.anchor_force; }
+  // the wires' energies (links.h), at the last step.
+  LinkEnergies link_energies() const { return talus::link_energies(state_, wire_table_); }
+  const WireTable& wire_table() const { return wire_table_; }
   double time_step() const { return dt_; }
   // the constants of the model's law (laws.h): std::bad_variant_access for another law.
   template <class Law>
@@ -83,6 +102,7 @@ class World {
  private:
   Model model_;
   AnyLawConstants law_;
+  WireTable wire_table_;  // the model's wires as the link stage reads them
   // mutable: a const look at the state completes the owed half step first (complete_step).
   mutable State state_;
   SensorSums sensors_;
@@ -94,6 +114,9 @@ class World {
   mutable std::array<double, stage_names.size()> stage_seconds_{};
   // the owed second half of the last step, if any.
   void complete_step() const;
+  Index add_body_of(Index shape, double diameter, const BodyPose& pose, double mass, double density,
+                    double young_modulus);
+  Index add_link_to(Index body_a, Index end_b, bool to_anchor, Index wire, double rest_length);
   void compute_forces();
   template <class Law>
   void compute_forces_with();

@@ -116,6 +116,36 @@ void state_fields(Io& io, S& s) {
   io.list(s.wall_pairs.sphere), io.list(s.wall_pairs.wall), io.list(s.wall_pairs.spring);
 }
 
+// a world's links (a net) as an optional section after everything else, behind its own tag,
+// written only when the world has links or anchors: a checkpoint of a world without them
+// keeps the bytes of this version, and a reader that knows no links refuses one with them
+// ("trailing bytes") instead of dropping the net. a version number would have changed every
+// checkpoint's header for a section most runs never write.
+constexpr std::uint64_t links_tag = 0x31534b4e494c5441ull;  // "ATLINKS1"
+
+template <class Io, class L>
+void link_fields(Io& io, L& links) {
+  for_each_link_array(links, [&](auto& v) { io.list(v); });
+}
+
+// the links' lists all of one length, and every index within the state it came with: a
+// corrupt file could otherwise send the link stage outside its arrays.
+void check_links(const State& s) {
+  const LinkArrays& l = s.links;
+  const size_t m = l.size();
+  for (size_t n :
+       {l.b.size(), l.to_anchor.size(), l.wire.size(), l.rest_length.size(), l.force_area.size(),
+        l.plastic_strain.size(), l.largest_strain.size(), l.broken.size(), l.tension.size()})
+    if (n != m) throw CheckpointError("link lists of different lengths");
+  if (l.anchor_force.size() != l.anchor_position.size())
+    throw CheckpointError("anchor lists of different lengths");
+  const size_t bodies = s.bodies.size(), anchors = l.anchor_position.size();
+  for (size_t k = 0; k < m; ++k) {
+    if (l.a[k] >= bodies || l.b[k] >= (l.to_anchor[k] ? anchors : bodies))
+      throw CheckpointError("a link to a body or anchor that does not exist");
+  }
+}
+
 }  // namespace
 
 std::string frame_checkpoint_payload(const std::string& payload) {
@@ -138,6 +168,12 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
   w.list(c.sensor_reading);
   w.list(c.wall_force);
   w.pod(c.sensor_steps);
+  const LinkArrays& links = c.state.links;
+  if (links.size() > 0 || !links.anchor_position.empty()) {
+    w.pod(links_tag);
+    link_fields(w, links);
+    w.pod(links.broken_energy);
+  }
   // through checkpoint.bin.part: a failed write keeps the last one.
   write_file(file, frame_checkpoint_payload(w.out));
 }
@@ -170,6 +206,12 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& name) {
     r.list(c.sensor_reading);
     r.list(c.wall_force);
     c.sensor_steps = r.pod<long long>();
+    if (!r.done()) {
+      if (r.pod<std::uint64_t>() != links_tag) throw CheckpointError("trailing bytes");
+      link_fields(r, c.state.links);
+      c.state.links.broken_energy = r.pod<double>();
+      check_links(c.state);
+    }
     if (!r.done()) throw CheckpointError("trailing bytes");
   } catch (const CheckpointError& e) {
     throw CheckpointError(fmt::format("{}: unreadable checkpoint ({})", name, e.what()));

@@ -1,0 +1,280 @@
+#include "engine/links.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+#include "engine/spatial_sort.h"
+#include "scene.h"
+
+namespace talus {
+namespace {
+
+WireSpec steel_wire() {
+  WireSpec w;
+  w.diameter = 0.003;
+  w.curve = {{0.002, 2.6e8}, {0.02, 3.2e8}, {0.05, 3.8e8},
+             {0.15, 5.1e8},  {0.3, 5.6e8},  {0.35, 5.6e8}};
+  return w;
+}
+
+constexpr Index node_shape = 2;
+
+Model net_model() {
+  Model m = testing::test_model();
+  m.shapes.push_back(node_template());
+  m.wires = {steel_wire()};
+  return m;
+}
+
+double wire_area() {
+  return std::numbers::pi * 0.003 * 0.003 / 4;
+}
+
+// (a) a wire between an anchor and a node driven at a constant speed (a mass no wire can
+// slow): the engine's tension against the curve at the engine's own strain, step by step.
+TEST(Links, APulledWireFollowsTheCurveUnloadsAtTheInitialSlopeAndBreaksPastTheLastPoint) {
+  World world(net_model());
+  const double rest = 0.1, speed = 1.0, dt = 1e-5;  // unit: m, m/s, s
+  world.set_time_step(dt);
+  BodyPose pose;
+  pose.position = Vec3(rest, 0, 0);
+  pose.velocity = Vec3(speed, 0, 0);
+  const Index node = world.add_node(node_shape, 0.01, 1e20, 1e9, pose);
+  const Index anchor = world.add_anchor(Vec3::Zero());
+  world.add_anchor_link(node, anchor, 0, rest);
+  const WireTable& table = world.wire_table();
+  const double area = wire_area();
+  const double k0 = area * (2.6e8 / 0.002) / rest;  // unit: N/m
+  auto strain = [&] { return (world.state().bodies.position[0].norm() - rest) / rest; };
+  auto tension = [&] { return world.state().links.tension[0]; };
+  // loading to a strain of 0.1: on the curve at every step.
+  double worst = 0;
+  int steps = 0;
+  while (strain() < 0.1) {
+    world.step();
+    ++steps;
+    const double expected = area * wire_envelope_stress(table, 0, strain());
+    worst = std::max(worst, std::abs(tension() - expected));
+    // the anchor is pulled towards the node by the tension.
+    EXPECT_NEAR(world.anchor_forces()[0].x(), tension(), 1e-9 * tension());
+  }
+  EXPECT_GT(steps, 900);
+  EXPECT_LT(worst, 1e-9 * area * 5.6e8);
+  // at each of the curve's points the step nearest to it is within one step's rise of it.
+  // unloading: the node turned back; the slope is the initial stiffness.
+  world.state().bodies.velocity[0] = Vec3(-speed, 0, 0);
+  world.step();
+  double last_u = strain() * rest, last_t = tension();
+  for (int i = 0; i < 100; ++i) {
+    world.step();
+    const double u = strain() * rest, t = tension();
+    if (t > 0 && last_t > 0) {
+      EXPECT_NEAR((last_t - t) / (last_u - u), k0, 1e-6 * k0) << i;
+    }
+    last_u = u, last_t = t;
+  }
+  const double offset = world.state().links.plastic_strain[0];
+  EXPECT_NEAR(
+      offset,
+      world.state().links.largest_strain[0] -
+          wire_envelope_stress(table, 0, world.state().links.largest_strain[0]) / (2.6e8 / 0.002),
+      1e-12);
+  // slack below the offset.
+  while (strain() > offset - 0.001) world.step();
+  EXPECT_EQ(tension(), 0.0);
+  EXPECT_EQ(world.anchor_forces()[0], Vec3::Zero());
+  // reloading: back to the curve at the largest strain, then on along it to the break.
+  world.state().bodies.velocity[0] = Vec3(speed, 0, 0);
+  const double top = world.state().links.largest_strain[0];
+  worst = 0;
+  double before = 0;
+  while (!world.state().links.broken[0]) {
+    before = tension();
+    world.step();
+    const double e = strain();
+    const double expected = e > top ? area * wire_envelope_stress(table, 0, e)
+                                    : std::max(0.0, k0 * rest * (e - offset));
+    if (!world.state().links.broken[0]) worst = std::max(worst, std::abs(tension() - expected));
+  }
+  EXPECT_LT(worst, 1e-6 * area * 5.6e8);
+  EXPECT_GT(strain(), 0.35);
+  EXPECT_LT(strain(), 0.35 + 2 * speed * dt / rest);
+  EXPECT_EQ(tension(), 0.0);
+  EXPECT_NEAR(before, area * 5.6e8, 1e-6 * before);  // the last point's force, the step before
+  // the energy freed at the break: the elastic energy of the tension it broke from.
+  const LinkEnergies e = world.link_energies();
+  EXPECT_NEAR(e.broken, before * before / (2 * k0), 1e-9 * e.broken);
+  EXPECT_EQ(e.elastic, 0.0);
+  EXPECT_NEAR(e.plastic,
+              wire_plastic_work(table, 0, area, rest, world.state().links.largest_strain[0]),
+              1e-12);
+  world.step();
+  EXPECT_EQ(tension(), 0.0);
+}
+
+// a square net of n x n nodes spaced `spacing`, its border nodes held by anchors one spacing
+// out; links in the order rows, columns, anchors.
+struct Net {
+  std::vector<Index> nodes;
+  std::vector<Index> anchors;
+};
+
+Net square_net(World& world, int n, double spacing, double node_mass) {
+  Net net;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      BodyPose pose;
+      pose.position = Vec3(i * spacing, j * spacing, 0);
+      net.nodes.push_back(world.add_node(node_shape, 0.01, node_mass, 1e9, pose));
+    }
+  }
+  auto at = [&](int i, int j) { return net.nodes[j * n + i]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) world.add_link(at(i, j), at(i + 1, j), 0, spacing);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j + 1 < n; ++j) world.add_link(at(i, j), at(i, j + 1), 0, spacing);
+  auto hold = [&](int i, int j, Vec3 out) {
+    const Index a = world.add_anchor(world.state().bodies.position[at(i, j)] + spacing * out);
+    net.anchors.push_back(a);
+    world.add_anchor_link(at(i, j), a, 0, spacing);
+  };
+  for (int k = 0; k < n; ++k) {
+    hold(k, 0, -Vec3::UnitY());
+    hold(k, n - 1, Vec3::UnitY());
+    hold(0, k, -Vec3::UnitX());
+    hold(n - 1, k, Vec3::UnitX());
+  }
+  return net;
+}
+
+// (b) a static load: the net sagging under its nodes' weight, settled with damping; the
+// anchors carry the whole weight.
+TEST(Links, TheAnchorsOfASettledNetCarryItsWeight) {
+  Model m = net_model();
+  m.gravity = Vec3(0, 0, -9.81);
+  World world(m);
+  world.set_time_step(1e-5);
+  world.set_numerical_damping(0.7);
+  const int n = 5;
+  const double mass = 0.05;  // unit: kg
+  const Net net = square_net(world, n, 0.05, mass);
+  // the slowest mode is damped out in some 20000 steps (to 1e-9 of the weight by 30000).
+  for (int i = 0; i < 25000; ++i) world.step();
+  Vec3 carried = Vec3::Zero();
+  for (const Vec3& f : world.anchor_forces()) carried += f;
+  const Vec3 weight = n * n * mass * m.gravity;
+  EXPECT_LT((carried - weight).norm(), 1e-5 * weight.norm()) << carried.transpose();
+  // the net sags, symmetrically, and no wire broke.
+  const Vec3 middle = world.state().bodies.position[net.nodes[(n / 2) * n + n / 2]];
+  EXPECT_LT(middle.z(), -1e-4);
+  for (std::uint8_t b : world.state().links.broken) EXPECT_EQ(b, 0);
+}
+
+struct NetRun {
+  std::string bytes;
+  double grain_speed;  // unit: m/s, downwards, at the end
+};
+
+NetRun run_on_a_net(int threads, bool sort_midway) {
+  const int was = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  Model m = net_model();
+  m.gravity = Vec3(0, 0, -9.81);
+  World world(m);
+  world.set_time_step(1e-5);
+  square_net(world, 6, 0.05, 0.05);
+  // a grain dropped on it, larger than the mesh: contacts and links on the same bodies.
+  BodyPose pose;
+  pose.position = Vec3(0.12, 0.13, 0.05);
+  pose.velocity = Vec3(0, 0, -2);
+  const Index grain = world.add_body(testing::sphere_shape, 0.08, pose);
+  for (int i = 0; i < 1500; ++i) {
+    world.step();
+    if (sort_midway && i == 700) {
+      State& s = world.state();
+      std::vector<Index> order(s.bodies.size());
+      for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<Index>(order.size() - 1 - k);
+      reorder_bodies(s, order);
+    }
+  }
+  const State& s = world.state();
+  const std::vector<Index> index = index_by_id(s.bodies.id);
+  std::string out;
+  auto put = [&](const void* p, size_t n) { out.append(static_cast<const char*>(p), n); };
+  for (Index i : index) {
+    put(s.bodies.position[i].data(), 3 * sizeof(double));
+    put(s.bodies.velocity[i].data(), 3 * sizeof(double));
+    put(s.bodies.force[i].data(), 3 * sizeof(double));
+  }
+  put(s.links.tension.data(), s.links.tension.size() * sizeof(double));
+  put(s.links.anchor_force.data(), s.links.anchor_force.size() * sizeof(Vec3));
+  omp_set_num_threads(was);
+  return {out, -s.bodies.velocity[index[grain]].z()};
+}
+
+TEST(Links, TheSameBytesForAnyThreadCountAndStorageOrder) {
+  const NetRun one = run_on_a_net(1, false);
+  EXPECT_LT(one.grain_speed, 1.5);  // the net has caught it
+  EXPECT_EQ(one.bytes, run_on_a_net(2, false).bytes);
+  EXPECT_EQ(one.bytes, run_on_a_net(2, true).bytes);
+  EXPECT_EQ(one.bytes, run_on_a_net(1, true).bytes);
+}
+
+TEST(Links, NodesTouchGrainsButNotEachOther) {
+  World world(net_model());
+  BodyPose a, b, c;
+  a.position = Vec3(0, 0, 0);
+  b.position = Vec3(0.009, 0, 0);  // overlapping nodes of 1 cm
+  c.position = Vec3(0, 0.009, 0);  // a grain overlapping node a
+  world.add_node(node_shape, 0.01, 0.01, 2e9, a);
+  world.add_node(node_shape, 0.01, 0.01, 2e9, b);
+  world.add_body(testing::sphere_shape, 0.01, c);
+  world.set_time_step(1e-6);
+  world.step();
+  const State& s = world.state();
+  ASSERT_EQ(s.pairs.size(), 1u);
+  EXPECT_EQ(s.bodies.shape[s.spheres.body[s.pairs.a[0]]], node_shape);
+  EXPECT_EQ(s.bodies.shape[s.spheres.body[s.pairs.b[0]]], testing::sphere_shape);
+  // a node's stiffness from its own modulus, its mass as given.
+  EXPECT_DOUBLE_EQ(s.spheres.stiffness[0], 2e9 * 0.01);
+  EXPECT_DOUBLE_EQ(s.bodies.mass[0], 0.01);
+  EXPECT_DOUBLE_EQ(s.bodies.inertia[0].x(), 0.4 * 0.01 * 0.005 * 0.005);
+  EXPECT_DOUBLE_EQ(s.spheres.stiffness[2], world.model().grain.young_modulus * 0.01);
+}
+
+TEST(Links, AWorldWithoutLinksNeverRunsTheStage) {
+  World world(testing::test_model());
+  BodyPose pose;
+  world.add_body(testing::sphere_shape, 0.01, pose);
+  world.set_time_step(1e-6);
+  for (int i = 0; i < 10; ++i) world.step();
+  EXPECT_EQ(world.stage_seconds()[static_cast<int>(Stage::links)], 0.0);
+}
+
+TEST(Links, BadLinksAndWiresAreRefused) {
+  World world(net_model());
+  BodyPose pose;
+  const Index a = world.add_node(node_shape, 0.01, 0.01, 1e9, pose);
+  EXPECT_THROW(world.add_link(a, a, 0, 0.1), std::invalid_argument);
+  EXPECT_THROW(world.add_link(a, 7, 0, 0.1), std::invalid_argument);
+  EXPECT_THROW(world.add_anchor_link(a, 0, 0, 0.1), std::invalid_argument);  // no anchor yet
+  const Index anchor = world.add_anchor(Vec3::Zero());
+  EXPECT_THROW(world.add_anchor_link(a, anchor, 1, 0.1), std::invalid_argument);  // no wire 1
+  EXPECT_THROW(world.add_anchor_link(a, anchor, 0, 0.0), std::invalid_argument);
+  EXPECT_EQ(world.add_anchor_link(a, anchor, 0, 0.1), 0u);
+  Model bad = net_model();
+  bad.wires[0].diameter = -1;
+  try {
+    World refused(bad);
+    FAIL() << "a wire of negative diameter was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("wire 0.diameter = -1 m"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace talus
