@@ -58,6 +58,7 @@ add_library(talus_engine
   src/engine/contacts.cpp
   src/engine/divergence.cpp
   src/engine/gather.cpp
+  src/engine/hexagonal_net.cpp
   src/engine/integrate.cpp
   src/engine/links.cpp
   src/engine/sensors.cpp

@@ -36,7 +36,7 @@ talus_test(engine_tests
   engine/sensors_test.cpp
   engine/divergence_test.cpp)
 # the net barrier's wires: the law, the link stage, the net's geometry.
-talus_test(link_tests engine/wire_law_test.cpp engine/links_test.cpp)
+talus_test(link_tests engine/wire_law_test.cpp engine/links_test.cpp engine/hexagonal_net_test.cpp)
 
 set(TALUS_TEST_LIBS talus_scenario)
 talus_test(scenario_tests scenario/stl_test.cpp)
@@ -46,6 +46,7 @@ talus_test(wall_types_tests engine/wall_types_test.cpp)
 
 set(TALUS_TEST_LIBS talus_runner)
 talus_test(thread_governor_tests runner/thread_governor_test.cpp)
+talus_test(checkpoint_tests runner/checkpoint_test.cpp)
 talus_test(run_driver_tests runner/run_driver_test.cpp runner/run_checkpoint_test.cpp
            runner/output_files_test.cpp)
 
