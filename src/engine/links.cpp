@@ -63,33 +63,44 @@ void link_forces(State& state, const WireTable& table) {
   BodyArrays& bodies = state.bodies;
   if (l.incidence_stale) build_link_incidence(l, bodies.size());
   const long m = static_cast<long>(l.size());
+  // every array by raw pointer: a store of a double may alias a vector's own pointers, which
+  // would then be loaded again for each link.
   const Vec3* position = bodies.position.data();
   const Vec3* anchor = l.anchor_position.data();
+  const Index *end_a = l.a.data(), *end_b = l.b.data(), *wire = l.wire.data();
+  const std::uint8_t* to_anchor = l.to_anchor.data();
+  const double *rest_length = l.rest_length.data(), *force_area = l.force_area.data();
+  double *plastic = l.plastic_strain.data(), *largest = l.largest_strain.data();
+  double *tension = l.tension.data(), *released = l.released.data();
+  std::uint8_t* broken = l.broken.data();
+  Vec3* pull = l.pull.data();
+  const WireTableView view(table);
   int breaks = 0;
   // one link's arithmetic is its own; selects, no branches (the wire law's too).
 #pragma omp parallel for schedule(static) reduction(+ : breaks)
   for (long k = 0; k < m; ++k) {
-    const Vec3* end_b = l.to_anchor[k] ? anchor : position;
-    const double* xa = position[l.a[k]].data();
-    const double* xb = end_b[l.b[k]].data();
+    const Vec3* other = to_anchor[k] ? anchor : position;
+    const double* xa = position[end_a[k]].data();
+    const double* xb = other[end_b[k]].data();
     const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
     const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);  // unit: m
-    const double rest = l.rest_length[k];
-    WireState s{l.plastic_strain[k], l.largest_strain[k], l.broken[k] != 0};
-    const double before = l.tension[k];
-    const double area = l.force_area[k];
-    const int curve = static_cast<int>(l.wire[k]);
-    const double t = wire_step(table, curve, area, (length - rest) / rest, s);
-    const bool broke = s.broken & !l.broken[k];
+    const double rest = rest_length[k], area = force_area[k];
+    const bool was_broken = broken[k] != 0;
+    WireState s{plastic[k], largest[k], was_broken};
+    const int curve = static_cast<int>(wire[k]);
+    const double t = wire_step(view, curve, area, (length - rest) / rest, s);
+    const bool broke = s.broken & !was_broken;
     breaks += broke;
-    // the wire's elastic energy at its last tension goes with it.
-    l.released[k] = broke ? wire_elastic_energy(table, curve, area, rest, before) : 0.0;
-    l.plastic_strain[k] = s.plastic_strain;
-    l.largest_strain[k] = s.largest_strain;
-    l.broken[k] = s.broken;
-    l.tension[k] = t;
+    // the wire's elastic energy at its last tension goes with it: t^2 / (2 k_0).
+    const double before = tension[k];
+    released[k] = broke ? 0.5 * before * before * rest / (area * view.modulus[curve]) : 0.0;
+    plastic[k] = s.plastic_strain;
+    largest[k] = s.largest_strain;
+    broken[k] = s.broken;
+    tension[k] = t;
     const double scale = length > 0 ? t / length : 0.0;  // unit: N/m
-    l.pull[k] = Vec3(scale * d[0], scale * d[1], scale * d[2]);
+    double* p = pull[k].data();
+    p[0] = scale * d[0], p[1] = scale * d[1], p[2] = scale * d[2];
   }
   if (breaks > 0) {
     for (long k = 0; k < m; ++k) l.broken_energy += l.released[k];

@@ -81,16 +81,30 @@ struct WireState {
 // unloading or breaking. for tests and energies.
 double wire_envelope_stress(const WireTable& table, int curve, double strain);
 
+// a table's rows by raw pointer, as the link stage's loop reads them: loads through vectors
+// would be repeated after every store of a double (which may alias their pointers).
+struct WireTableView {
+  int points;
+  const double *strain, *stress, *slope, *modulus, *last_strain;
+  explicit WireTableView(const WireTable& t)
+      : points(t.points),
+        strain(t.strain.data()),
+        stress(t.stress.data()),
+        slope(t.slope.data()),
+        modulus(t.modulus.data()),
+        last_strain(t.last_strain.data()) {}
+};
+
 // unit: N; the tension at `strain` (elongation / rest length) of a link of force area
 // `area` (m^2), and its state moved on: the curve on loading past the largest strain, the
 // line of slope E_0 through the plastic offset below it, zero when slack and once broken.
 // no branches (selects only): the link stage runs it in its loop over links.
-inline double wire_step(const WireTable& table, int curve, double area, double strain,
+inline double wire_step(const WireTableView& table, int curve, double area, double strain,
                         WireState& state) {
   const int n = table.points;
-  const double* e = table.strain.data() + static_cast<long>(curve) * n;
-  const double* s = table.stress.data() + static_cast<long>(curve) * n;
-  const double* k = table.slope.data() + static_cast<long>(curve) * n;
+  const double* e = table.strain + static_cast<long>(curve) * n;
+  const double* s = table.stress + static_cast<long>(curve) * n;
+  const double* k = table.slope + static_cast<long>(curve) * n;
   // the segment: how many interior points lie below the strain.
   int j = 0;
   for (int i = 1; i < n - 1; ++i) j += strain > e[i];
@@ -108,6 +122,11 @@ inline double wire_step(const WireTable& table, int curve, double area, double s
   state.largest_strain = loading ? strain : state.largest_strain;
   state.broken = state.broken | breaks;
   return carries ? area * stress : 0.0;
+}
+
+inline double wire_step(const WireTable& table, int curve, double area, double strain,
+                        WireState& state) {
+  return wire_step(WireTableView(table), curve, area, strain, state);
 }
 
 // unit: J; a link's elastic energy at tension t (N): t^2 / (2 k_0), k_0 = area E_0 / L_0.
