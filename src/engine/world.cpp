@@ -150,10 +150,12 @@ Index World::add_link_to(Index body_a, Index end_b, bool to_anchor, Index wire,
   if (!(rest_length > 0) || !std::isfinite(rest_length))
     throw std::invalid_argument("link: rest length " + std::to_string(rest_length) +
                                 " m, must be > 0");
-  // ids to storage indices: a spatial sort may have moved the bodies.
-  const std::vector<Index> index = index_by_id(state_.bodies.id);
-  l.a.push_back(index[body_a]);
-  l.b.push_back(to_anchor ? end_b : index[end_b]);
+  // ids to storage indices: a spatial sort may have moved the bodies. before any sort an id
+  // is its index, and a net's thousands of links cost no pass over the bodies each.
+  const std::vector<Index>& ids = state_.bodies.id;
+  auto storage = [&](Index id) { return ids[id] == id ? id : index_by_id(ids)[id]; };
+  l.a.push_back(storage(body_a));
+  l.b.push_back(to_anchor ? end_b : storage(end_b));
   l.to_anchor.push_back(to_anchor);
   l.wire.push_back(wire);
   l.rest_length.push_back(rest_length);

@@ -323,6 +323,21 @@ TEST(Links, AWorldWithoutLinksNeverRunsTheStage) {
   EXPECT_EQ(world.stage_seconds()[static_cast<int>(Stage::links)], 0.0);
 }
 
+TEST(Links, ALinkNamesItsBodiesByIdAfterASort) {
+  World world(net_model());
+  for (int i = 0; i < 3; ++i) {
+    BodyPose pose;
+    pose.position = Vec3(0.1 * i, 0, 0);
+    world.add_node(node_shape, 0.01, 0.01, 1e9, pose);
+  }
+  reorder_bodies(world.state(), {2, 1, 0});
+  world.add_link(0, 1, 0, 0.1);
+  const State& s = world.state();
+  EXPECT_EQ(s.bodies.id[s.links.a[0]], 0u);
+  EXPECT_EQ(s.bodies.id[s.links.b[0]], 1u);
+  EXPECT_EQ(s.links.a[0], 2u);
+}
+
 TEST(Links, BadLinksAndWiresAreRefused) {
   World world(net_model());
   BodyPose pose;
