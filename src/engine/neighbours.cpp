@@ -186,7 +186,8 @@ Grid build_grid(const SphereArrays& s, const std::vector<double>& family,
     const Index b = g.members[k];
     const double* x = s.position[b].data();
     g.x[k] = x[0], g.y[k] = x[1], g.z[k] = x[2];
-    g.radius[k] = s.radius[b], g.id[k] = s.id[b], g.family[k] = family[b];
+    g.radius[k] = s.radius[b], g.id[k] = s.id[b];
+    g.family[k] = family.empty() ? s.body[b] : family[b];
   }
   return g;
 }
@@ -200,7 +201,7 @@ size_t collect_partners(const Grid& g, const SphereArrays& s, const std::vector<
   g.cell_of(s.position[a], ix, iy, iz);
   const double xa = s.position[a].x(), ya = s.position[a].y(), za = s.position[a].z();
   const double ra = s.radius[a];
-  const double id_a = s.id[a], family_a = family[a];
+  const double id_a = s.id[a], family_a = family.empty() ? s.body[a] : family[a];
   // a row of three cells is one run of members (cells are numbered along x): the runs first,
   // so that the lists are sized once, not once a row.
   Index first[9], last[9];
@@ -282,11 +283,15 @@ std::vector<Vec3> carry_springs(const std::vector<Index>& old_first,
 
 // a sphere's family: its body, or, for a shape that does not touch its own kind (a net's
 // node), minus one less the shape, shared by every body of it. two spheres of one family are
-// never a pair, so a world without such shapes gets the pairs of the body test alone.
+// never a pair. empty when every shape touches its own: the family is then the body, and a
+// world without nodes makes no pass for it.
 std::vector<double> sphere_family(const State& state, const Model& model) {
   const SphereArrays& s = state.spheres;
   const BodyArrays& b = state.bodies;
   const long n = static_cast<long>(s.size());
+  bool any = false;
+  for (const ClumpTemplate& shape : model.shapes) any = any || !shape.touches_own_shape;
+  if (!any) return {};
   std::vector<double> family(n);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
