@@ -42,6 +42,16 @@ Model net_model() {
   return m;
 }
 
+// unit: Pa; the input curve read by hand: linear between (0, 0) and the points.
+double curve_stress(const WireSpec& w, double strain) {
+  double e0 = 0, s0 = 0;
+  for (const StrainStress& p : w.curve) {
+    if (strain <= p.strain) return s0 + (strain - e0) * (p.stress - s0) / (p.strain - e0);
+    e0 = p.strain, s0 = p.stress;
+  }
+  return s0;
+}
+
 double wire_area() {
   return std::numbers::pi * 0.003 * 0.003 / 4;
 }
@@ -70,14 +80,13 @@ TEST(Links, APulledWireFollowsTheCurveUnloadsAtTheInitialSlopeAndBreaksPastTheLa
   while (strain() < 0.1) {
     world.step();
     ++steps;
-    const double expected = area * wire_envelope_stress(table, 0, strain());
+    const double expected = area * curve_stress(steel_wire(), strain());
     worst = std::max(worst, std::abs(tension() - expected));
     // the anchor is pulled towards the node by the tension.
     EXPECT_NEAR(world.anchor_forces()[0].x(), tension(), 1e-9 * tension());
   }
   EXPECT_GT(steps, 900);
   EXPECT_LT(worst, 1e-9 * area * 5.6e8);
-  // at each of the curve's points the step nearest to it is within one step's rise of it.
   // unloading: the node turned back; the slope is the initial stiffness.
   world.state().bodies.velocity[0] = Vec3(-speed, 0, 0);
   world.step();
@@ -94,7 +103,7 @@ TEST(Links, APulledWireFollowsTheCurveUnloadsAtTheInitialSlopeAndBreaksPastTheLa
   EXPECT_NEAR(
       offset,
       world.state().links.largest_strain[0] -
-          wire_envelope_stress(table, 0, world.state().links.largest_strain[0]) / (2.6e8 / 0.002),
+          curve_stress(steel_wire(), world.state().links.largest_strain[0]) / (2.6e8 / 0.002),
       1e-12);
   // slack below the offset.
   while (strain() > offset - 0.001) world.step();
@@ -109,8 +118,8 @@ TEST(Links, APulledWireFollowsTheCurveUnloadsAtTheInitialSlopeAndBreaksPastTheLa
     before = tension();
     world.step();
     const double e = strain();
-    const double expected = e > top ? area * wire_envelope_stress(table, 0, e)
-                                    : std::max(0.0, k0 * rest * (e - offset));
+    const double expected =
+        e > top ? area * curve_stress(steel_wire(), e) : std::max(0.0, k0 * rest * (e - offset));
     if (!world.state().links.broken[0]) worst = std::max(worst, std::abs(tension() - expected));
   }
   EXPECT_LT(worst, 1e-6 * area * 5.6e8);
