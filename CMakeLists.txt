@@ -58,10 +58,13 @@ add_library(talus_engine
   src/engine/contacts.cpp
   src/engine/divergence.cpp
   src/engine/gather.cpp
+  src/engine/hexagonal_net.cpp
   src/engine/integrate.cpp
+  src/engine/links.cpp
   src/engine/sensors.cpp
   src/engine/spatial_sort.cpp
   src/engine/time_step.cpp
+  src/engine/wire_law.cpp
   src/engine/world.cpp)
 target_include_directories(talus_engine PUBLIC src)
 target_link_libraries(talus_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
