@@ -62,6 +62,7 @@ add_library(talus_engine
   src/engine/sensors.cpp
   src/engine/spatial_sort.cpp
   src/engine/time_step.cpp
+  src/engine/wall_grid.cpp
   src/engine/world.cpp)
 target_include_directories(talus_engine PUBLIC src)
 target_link_libraries(talus_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -34,7 +34,8 @@ talus_test(engine_tests
   engine/spatial_sort_test.cpp
   engine/thread_split_test.cpp
   engine/sensors_test.cpp
-  engine/divergence_test.cpp)
+  engine/divergence_test.cpp
+  engine/wall_grid_test.cpp)
 
 set(TALUS_TEST_LIBS talus_scenario)
 talus_test(scenario_tests scenario/stl_test.cpp)

@@ -10,6 +10,7 @@
 #include "engine/counting_sort.h"
 #include "engine/gather.h"
 #include "engine/spatial_sort.h"
+#include "engine/wall_grid.h"
 
 namespace talus {
 
@@ -361,6 +362,8 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
   fresh.frames = wall_frames(state.walls);
   const WallFrames& frames = fresh.frames;
   fresh.sphere_begin.assign(n + 1, 0);
+  // a sphere tests the walls of its cell only, ascending: the pairs a test of every wall finds.
+  const WallGrid grid = wall_grid(frames, s, tracked, skin);
   // contiguous sphere ranges per thread, joined in thread order: sorted by (sphere, wall).
   const int threads = omp_get_max_threads();
   std::vector<std::vector<Index>> local_sphere(threads), local_wall(threads);
@@ -372,7 +375,8 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
     for (Index i = begin; i < end; ++i) {
       const double reach = s.radius[i] + skin;
       const double* x = s.position[i].data();
-      for (Index w = 0; tracked[i] && w < state.walls.size(); ++w) {
+      if (!tracked[i]) continue;
+      for (const Index w : grid.candidates(x)) {
         if (!frames.may_reach(w, x, reach)) continue;
         // the kernels' own closest point, so that a candidate is what the kernel would touch.
         double touch[3];
