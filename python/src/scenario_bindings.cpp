@@ -38,6 +38,8 @@ std::string kind_name(scenario::KeyKind kind) {
       return "text";
     case scenario::KeyKind::number_list:
       return "number_list";
+    case scenario::KeyKind::table_list:
+      return "table_list";
   }
   return "";
 }
@@ -62,7 +64,8 @@ py::list keys_of(const std::string& kind) {
     py::dict row;
     row["name"] = key.name;
     row["kind"] = kind_name(key.kind);
-    row["default_json"] = values.at(scenario::json_pointer_of(key.name)).dump();
+    const auto at = scenario::json_pointer_of(key.name);
+    row["default_json"] = values.contains(at) ? values.at(at).dump() : "[]";  // no entries: none
     row["unit"] = unit_of(key.meaning);
     row["range"] = scenario::range_text(key);
     row["min"] = key.min;

@@ -130,7 +130,7 @@ std::vector<std::string> grid_values(const Leaf& leaf, const fs::path& file,
     values.push_back(toml_text(value));
   };
   if (const toml::array* list = leaf.node->as_array()) {
-    if (key.kind == scenario::KeyKind::number_list)
+    if (key.kind == scenario::KeyKind::number_list || key.kind == scenario::KeyKind::table_list)
       throw ScenarioError(fmt::format("{}: {} takes a list itself: a grid of lists is not "
                                       "supported",
                                       where, leaf.key),

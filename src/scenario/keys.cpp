@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "io/quote.h"
@@ -55,6 +56,7 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 }  // namespace
 
 std::string range_text(const Key& key) {
+  if (key.kind == KeyKind::table_list) return "an array of tables";
   if (key.kind == KeyKind::text) {
     if (key.choices.empty()) return "a text";
     std::string out;
@@ -97,9 +99,20 @@ std::string nearest_key(std::string_view name, std::string_view kind) {
   return nearest_name(name, names);
 }
 
-void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value,
-             const std::string& where) {
-  void* field = key.field(spec);
+namespace {
+
+// the key's value from a toml value into `field`; `name` is how errors call it (an entry's
+// key: "flume.obstacles[0].size").
+void set_value(const Key& key_in, const std::string& name, void* field, const toml::node& value,
+               const std::string& where, const std::string& folder) {
+  Key key_named;
+  const Key* named = &key_in;
+  if (name != key_in.name) {
+    key_named = key_in;
+    key_named.name = name;
+    named = &key_named;
+  }
+  const Key& key = *named;
   switch (key.kind) {
     case KeyKind::number:
     case KeyKind::optional_number: {
@@ -123,7 +136,10 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value,
       if (!v || (!key.choices.empty() &&
                  std::find(key.choices.begin(), key.choices.end(), v->get()) == key.choices.end()))
         fail(key, where, show(value));
-      *static_cast<std::string*>(field) = v->get();
+      std::string text = v->get();
+      if (key.path && !folder.empty() && !text.empty() && std::filesystem::path(text).is_relative())
+        text = (std::filesystem::path(folder) / text).lexically_normal().string();
+      *static_cast<std::string*>(field) = std::move(text);
       break;
     }
     case KeyKind::number_list: {
@@ -139,6 +155,43 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value,
       *static_cast<std::vector<double>*>(field) = std::move(out);
       break;
     }
+    case KeyKind::table_list:
+      break;  // set_key's own
+  }
+}
+
+}  // namespace
+
+void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where,
+             const std::string& folder) {
+  if (key.kind != KeyKind::table_list) {
+    set_value(key, key.name, key.field(spec), value, where, folder);
+    return;
+  }
+  // an array of tables: the entries replace the list's (a file's, or an earlier --set's).
+  const toml::array* list = value.as_array();
+  if (!list || (!list->is_array_of_tables() && !list->empty()))
+    throw ScenarioError(fmt::format("{}: {} = {}: expected an array of tables ([[{}]]) ({})", where,
+                                    key.name, show(value), key.name, key.meaning),
+                        key.name);
+  key.resize_entries(spec, 0);
+  key.resize_entries(spec, list->size());
+  for (size_t i = 0; i < list->size(); ++i) {
+    void* entry = key.entry(spec, i);
+    for (const auto& [leaf, node] : *list->at(i).as_table()) {
+      const std::string name = fmt::format("{}[{}].{}", key.name, i, leaf.str());
+      const auto known = std::find_if(key.entry_keys.begin(), key.entry_keys.end(),
+                                      [&](const Key& k) { return k.name == leaf.str(); });
+      if (known == key.entry_keys.end()) {
+        std::vector<std::string> names;
+        for (const Key& k : key.entry_keys) names.push_back(k.name);
+        throw ScenarioError(fmt::format("{}: unknown key '{}' (did you mean '{}[{}].{}'? `talus "
+                                        "keys` lists them all)",
+                                        where, name, key.name, i, nearest_name(leaf.str(), names)),
+                            name);
+      }
+      set_value(*known, name, known->member(entry), node, where, folder);
+    }
   }
 }
 
@@ -149,11 +202,65 @@ nlohmann::json::json_pointer json_pointer_of(std::string_view dotted_name) {
   return nlohmann::json::json_pointer(pointer);
 }
 
+nlohmann::json value_json(const Key& key, void* field);
+
 nlohmann::json resolved_json(const ScenarioSpec& spec_in) {
   ScenarioSpec spec = spec_in;  // the accessors hand out mutable references
   nlohmann::json out = nlohmann::json::object();
   for (const Key& key : scenario_keys(spec.scenario.kind)) {
-    void* field = key.field(spec);
+    if (key.kind == KeyKind::table_list) {
+      // none: left out, so that a scenario without entries records as it did before the key.
+      if (key.entry_count(spec) == 0) continue;
+      nlohmann::json entries = nlohmann::json::array();
+      for (size_t i = 0; i < key.entry_count(spec); ++i) {
+        nlohmann::json entry = nlohmann::json::object();
+        for (const Key& k : key.entry_keys)
+          entry[k.name] = value_json(k, k.member(key.entry(spec, i)));
+        entries.push_back(entry);
+      }
+      out[json_pointer_of(key.name)] = entries;
+      continue;
+    }
+    out[json_pointer_of(key.name)] = value_json(key, key.field(spec));
+  }
+  return out;
+}
+
+namespace {
+// a json value as toml, for set_key (a recorded scenario read back): `add` takes the value.
+toml::array toml_array(const nlohmann::json& v);
+toml::table toml_table(const nlohmann::json& v);
+template <class Add>
+void add_toml(const nlohmann::json& v, Add&& add) {
+  if (v.is_number_integer()) {
+    add(v.get<std::int64_t>());
+  } else if (v.is_number()) {
+    add(v.get<double>());
+  } else if (v.is_string()) {
+    add(v.get<std::string>());
+  } else if (v.is_boolean()) {
+    add(v.get<bool>());
+  } else if (v.is_array()) {
+    add(toml_array(v));
+  } else if (v.is_object()) {
+    add(toml_table(v));
+  }
+}
+toml::array toml_array(const nlohmann::json& v) {
+  toml::array list;
+  for (const auto& x : v) add_toml(x, [&](auto&& item) { list.push_back(std::move(item)); });
+  return list;
+}
+toml::table toml_table(const nlohmann::json& v) {
+  toml::table table;
+  for (const auto& [name, x] : v.items())
+    add_toml(x, [&, n = name](auto&& item) { table.insert(n, std::move(item)); });
+  return table;
+}
+}  // namespace
+
+nlohmann::json value_json(const Key& key, void* field) {
+  {
     nlohmann::json value;
     switch (key.kind) {
       case KeyKind::number:
@@ -173,10 +280,11 @@ nlohmann::json resolved_json(const ScenarioSpec& spec_in) {
       case KeyKind::number_list:
         value = *static_cast<std::vector<double>*>(field);
         break;
+      case KeyKind::table_list:
+        break;  // resolved_json's own
     }
-    out[json_pointer_of(key.name)] = value;
+    return value;
   }
-  return out;
 }
 
 ScenarioSpec spec_from_json(const nlohmann::json& resolved) {
@@ -198,9 +306,7 @@ ScenarioSpec spec_from_json(const nlohmann::json& resolved) {
     } else if (v.is_string()) {
       set_key(spec, key, toml::value<std::string>(v.get<std::string>()), where);
     } else if (v.is_array()) {
-      toml::array list;
-      for (const auto& x : v) list.push_back(x.get<double>());
-      set_key(spec, key, list, where);
+      set_key(spec, key, toml_array(v), where);
     }
   }
   return spec;
@@ -213,6 +319,20 @@ std::string defaults_toml(std::string_view kind) {
   std::string out = "# every talus scenario key with its default (talus keys)\n";
   std::string section;
   for (const Key& key : scenario_keys(kind)) {
+    if (key.kind == KeyKind::table_list) {
+      // commented out: an entry has no default, each of its keys has.
+      out += fmt::format("\n# [[{}]]  # {}; none by default, any number of entries\n", key.name,
+                         key.meaning);
+      ScenarioSpec scratch = spec;
+      key.resize_entries(scratch, 1);
+      for (const Key& k : key.entry_keys) {
+        const nlohmann::json v = value_json(k, k.member(key.entry(scratch, 0)));
+        out += fmt::format("# {} = {}  # {}; {}\n", k.name, v.is_null() ? "(unset)" : v.dump(),
+                           k.meaning, range_text(k));
+      }
+      section.clear();  // the next key opens its table again
+      continue;
+    }
     const std::string table = key.name.substr(0, key.name.rfind('.'));
     const std::string leaf = key.name.substr(key.name.rfind('.') + 1);
     if (table != section) {

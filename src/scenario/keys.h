@@ -24,18 +24,28 @@ struct ScenarioError : std::runtime_error {
   std::string key;
 };
 
-// fields: double, std::optional<double>, std::int64_t, std::string, std::vector<double>.
-enum class KeyKind { number, optional_number, integer, text, number_list };
+// fields: double, std::optional<double>, std::int64_t, std::string, std::vector<double>, and
+// an array of tables (toml's [[name]]): a list of entries, each entry a struct whose fields are
+// the keys of `entry_keys` (leaf names).
+enum class KeyKind { number, optional_number, integer, text, number_list, table_list };
 
 struct Key {
   std::string name;
-  KeyKind kind;
+  KeyKind kind = KeyKind::number;
   std::string meaning;  // with its unit
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_open = false, max_open = false;  // an open bound excludes its value
   std::vector<std::string> choices;         // for text keys
   std::function<void*(ScenarioSpec&)> field;
+  bool path = false;  // text: a path from the scenario file's folder (from --set: the working one)
+  // table_list only: the keys of one entry, each with `member` (the field in an entry), and
+  // the list's size and entries in the spec.
+  std::vector<Key> entry_keys;
+  std::function<void*(void* entry)> member;  // of an entry key
+  std::function<size_t(ScenarioSpec&)> entry_count;
+  std::function<void(ScenarioSpec&, size_t)> resize_entries;
+  std::function<void*(ScenarioSpec&, size_t)> entry;
 };
 
 // the keys of a kind's table (kind_table.h).
@@ -48,8 +58,10 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
 // what a key accepts, in words: "a number in (0, inf]", "\"dyad\" or \"sphere\"".
 std::string range_text(const Key& key);
 
-// sets one key from a toml value; `where` names the source ("file.toml:12:5", "--set").
-void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where);
+// sets one key from a toml value; `where` names the source ("file.toml:12:5", "--set");
+// `folder` is the one a path key's relative value is taken from ("": the working folder).
+void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where,
+             const std::string& folder = "");
 
 // where a dotted name ("flume.slope_deg") sits in nested json ("/flume/slope_deg"): the one
 // spelling of that rule, for the scenario's keys and for names in summary.json alike.

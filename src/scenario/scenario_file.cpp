@@ -53,6 +53,8 @@ std::string named_kind(const toml::table& file, const std::vector<std::string>& 
 
 void apply_table(ScenarioSpec& spec, const toml::table& table, const std::string& prefix,
                  const std::string& name) {
+  // a path key's relative value is taken from the scenario file's folder.
+  const std::string folder = std::filesystem::path(name).parent_path().string();
   const std::string& kind = spec.scenario.kind;
   for (const auto& [leaf, node] : table) {
     const std::string key =
@@ -67,7 +69,7 @@ void apply_table(ScenarioSpec& spec, const toml::table& table, const std::string
       continue;
     }
     if (!known) unknown(position(name, node.source()), key, kind);
-    set_key(spec, *known, node, position(name, node.source()));
+    set_key(spec, *known, node, position(name, node.source()), folder);
   }
 }
 
