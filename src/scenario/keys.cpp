@@ -180,17 +180,22 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const 
     void* entry = key.entry(spec, i);
     for (const auto& [leaf, node] : *list->at(i).as_table()) {
       const std::string name = fmt::format("{}[{}].{}", key.name, i, leaf.str());
+      // a file's entry key is told by its own line; --set's by the flag.
+      const auto& at = node.source();
+      const std::string leaf_where =
+          at.path ? fmt::format("{}:{}:{}", *at.path, at.begin.line, at.begin.column) : where;
       const auto known = std::find_if(key.entry_keys.begin(), key.entry_keys.end(),
                                       [&](const Key& k) { return k.name == leaf.str(); });
       if (known == key.entry_keys.end()) {
         std::vector<std::string> names;
         for (const Key& k : key.entry_keys) names.push_back(k.name);
-        throw ScenarioError(fmt::format("{}: unknown key '{}' (did you mean '{}[{}].{}'? `talus "
-                                        "keys` lists them all)",
-                                        where, name, key.name, i, nearest_name(leaf.str(), names)),
-                            name);
+        throw ScenarioError(
+            fmt::format("{}: unknown key '{}' (did you mean '{}[{}].{}'? `talus "
+                        "keys` lists them all)",
+                        leaf_where, name, key.name, i, nearest_name(leaf.str(), names)),
+            name);
       }
-      set_value(*known, name, known->member(entry), node, where, folder);
+      set_value(*known, name, known->member(entry), node, leaf_where, folder);
     }
   }
 }
