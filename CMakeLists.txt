@@ -137,6 +137,8 @@ add_library(talus_flume
   src/flume/packing.cpp
   src/flume/test_name.cpp
   src/flume/geometry.cpp
+  src/flume/obstacles.cpp
+  src/flume/obstacle_rules.cpp
   src/flume/measurements.cpp
   src/flume/settled_sample.cpp
   src/flume/flume_kind.cpp)

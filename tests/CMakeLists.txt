@@ -56,8 +56,10 @@ talus_test(flume_tests
   flume/key_rules_test.cpp
   flume/sample_test.cpp
   flume/geometry_test.cpp
+  flume/obstacles_test.cpp
   ${TALUS_KNOWN_KINDS})
-target_compile_definitions(flume_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+target_compile_definitions(flume_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+                                               TALUS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 talus_suite(flume_kind_tests flume/flume_kind_test.cpp ${TALUS_KNOWN_KINDS})
 talus_suite(determinism_tests runner/determinism_test.cpp ${TALUS_KNOWN_KINDS})
 # a second kind, for tests only, beside the flume.

@@ -10,6 +10,7 @@
 #include "engine/time_step.h"
 #include "flume/geometry.h"
 #include "flume/measurements.h"
+#include "flume/obstacles.h"
 #include "flume/packing.h"
 #include "flume/sample.h"
 #include "flume/settled_sample.h"
@@ -37,7 +38,8 @@ using runner::ScenarioKind;
 using runner::WallPatchLoads;
 using scenario::ScenarioSpec;
 
-// the files, in order; then one wall_forces_<name>.csv per barrier upstream of the end wall.
+// the files, in order; then one wall_forces_<name>.csv per barrier upstream of the end wall,
+// then obstacles.csv where there are obstacles.
 enum Part { wall_forces_part, energy_part, window_part, overflow_part, first_barrier_part };
 
 std::string row(double t, const std::vector<double>& values) {
@@ -63,7 +65,8 @@ struct FlumeCounters {
 
 class FlumeKind : public ScenarioKind {
  public:
-  explicit FlumeKind(ScenarioSpec spec) : spec_(std::move(spec)), barriers_(barriers(spec_)) {}
+  explicit FlumeKind(ScenarioSpec spec)
+      : spec_(std::move(spec)), barriers_(barriers(spec_)), obstacles_(place_obstacles(spec_)) {}
 
   Model model() const override { return flume_model(spec_); }
   std::string test_name() const override { return flume::test_name(spec_); }
@@ -168,6 +171,7 @@ class FlumeKind : public ScenarioKind {
         {"overflow.csv", overflow}};
     for (size_t i = 0; i + 1 < barriers_.size(); ++i)
       files.emplace_back("wall_forces_" + barriers_[i].name + ".csv", forces_header(barriers_[i]));
+    if (!obstacles_.empty()) files.emplace_back("obstacles.csv", obstacles_header(obstacles_));
     return files;
   }
 
@@ -175,13 +179,13 @@ class FlumeKind : public ScenarioKind {
     if (phase.name == "settling") {
       // against the closed gate, walls raised to hold the cloud, numerical damping.
       std::vector<Wall> walls = settling_walls(spec_, c_.holding_height);
-      std::vector<Sensor> sensors = barrier_sensors(spec_, walls);
+      std::vector<Sensor> sensors = sensors_of(walls);
       world.set_walls(std::move(walls), std::move(sensors));
       world.set_numerical_damping(sections(spec_).settling.damping);
     } else {
       // gate removal at t = 0: the flume's own walls, no numerical damping.
       std::vector<Wall> walls = flow_walls(spec_);
-      std::vector<Sensor> sensors = barrier_sensors(spec_, walls);
+      std::vector<Sensor> sensors = sensors_of(walls);
       world.set_walls(std::move(walls), std::move(sensors));
       world.set_numerical_damping(0);
     }
@@ -265,6 +269,7 @@ class FlumeKind : public ScenarioKind {
                           {"file", end ? "wall_forces.csv" : "wall_forces_" + b.name + ".csv"}});
     }
     run["barriers"] = barriers;
+    if (!obstacles_.empty()) run["obstacles"] = obstacles_json(obstacles_);
     long outside = 0;  // grains thrown out of the flume
     for (const Vec3& x : state.bodies.position) outside += !in_domain(world.model(), x);
     run["flow"] = {{"time_s", c_.flow_intervals * spec_.run.sampling_interval},
@@ -274,8 +279,17 @@ class FlumeKind : public ScenarioKind {
 
  private:
   ScenarioSpec spec_;
-  std::vector<Barrier> barriers_;  // the end wall last; sensor i is barrier i's
+  std::vector<Barrier> barriers_;          // the end wall last; sensor i is barrier i's
+  std::vector<PlacedObstacle> obstacles_;  // sensors 3 o .. 3 o + 2 after the barriers' are o's
   FlumeCounters c_;
+
+  // the barriers' sensors, then the obstacles' (their walls follow the barriers').
+  std::vector<Sensor> sensors_of(const std::vector<Wall>& walls) const {
+    std::vector<Sensor> sensors = barrier_sensors(spec_, walls);
+    const Index first = static_cast<Index>(first_barrier + barriers_.size() - 1);
+    for (Sensor& s : obstacle_sensors(obstacles_, first)) sensors.push_back(std::move(s));
+    return sensors;
+  }
 
   void record_flow(World& world, long long k, std::vector<std::unique_ptr<PartFile>>& parts) {
     const State& state = world.state();
@@ -296,6 +310,9 @@ class FlumeKind : public ScenarioKind {
           << row(t, barrier_row(sums, i, barriers_[i], sections(spec_).flume.width));
     for (size_t w = 0; w < sums.wall_force.size(); ++w)
       c_.account.wall_impulse[w] -= sums.wall_force[w].x() * dt;  // the wall's push on grains
+    if (!obstacles_.empty())
+      parts[first_barrier_part + barriers_.size() - 1]->stream()
+          << row(t, obstacle_row(sums, barriers_.size(), obstacles_.size()));
     sums.reset();
     const KineticEnergy e = kinetic_energy(state);
     parts[energy_part]->stream() << row(t, {e.translational, e.rotational});

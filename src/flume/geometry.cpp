@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "flume/obstacles.h"
+
 namespace talus::flume {
 
 using scenario::ScenarioSpec;
@@ -59,6 +61,9 @@ std::vector<Wall> walls(const ScenarioSpec& s, double side_height, bool with_gat
     out.push_back(make_wall(fmt::format("barrier{}", i + 1).c_str(), {b.x[i], W, 0}, {0, -W, 0},
                             face, material(s, sections(s).walls.barrier)));
   }
+  // the obstacles after the barriers, before the gate: their walls keep their indices (and
+  // springs) from settling into the flow.
+  for (Wall& w : obstacle_walls(place_obstacles(s))) out.push_back(std::move(w));
   if (with_gate) {
     const double gate = sections(s).sample.gate_position.value_or(sections(s).sample.length);
     out.push_back(make_wall("gate", {gate, W, 0}, {0, -W, 0}, {0, 0, side_height},

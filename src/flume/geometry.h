@@ -13,7 +13,7 @@
 namespace talus::flume {
 
 // wall order is kept across phases so that springs carry over: the flume's own five, then the
-// barriers by x, then (while settling) the gate, last.
+// barriers by x, then the obstacles' walls (obstacles.h), then (while settling) the gate, last.
 enum FlumeWall { base_wall, near_side_wall, far_side_wall, back_wall, end_wall, first_barrier };
 
 // a barrier across the flume: one of flume.barriers, or the end wall (every flume's last).

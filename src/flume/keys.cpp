@@ -25,6 +25,52 @@ std::vector<Key> surface_keys(const std::string& surface, SurfaceSpec WallsSpec:
                         })};
 }
 
+// [[flume.obstacles]]: a box or a closed stl mesh, each with its force sensor (obstacles.csv).
+Key obstacle_key() {
+  using O = ObstacleSpec;
+  using scenario::KeyKind;
+  return table_list(
+      "flume.obstacles",
+      "solids in the flume, a box or a closed stl mesh, in the flume's frame (x downslope along "
+      "the base, y across, z normal to it); each has a force sensor: obstacles.csv",
+      {
+          entry_key("name", KeyKind::text, "its name: its columns of obstacles.csv", -inf, inf,
+                    false, false, {}, &O::name),
+          entry_key("type", KeyKind::text,
+                    "\"box\" (centre, size) or \"stl\" (file, scale, offset)", -inf, inf, false,
+                    false, {"box", "stl"}, &O::type),
+          entry_key("centre", KeyKind::number_list, "m, the box's centre [x, y, z]", -inf, inf,
+                    false, false, {}, &O::centre),
+          entry_key("size", KeyKind::number_list,
+                    "m, the box's edges [along x, y, z] before its rotation", 0, inf, true, false,
+                    {}, &O::size),
+          entry_key("rotation_deg", KeyKind::number_list,
+                    "degree, [a, b, c]: R = Rz(c) Ry(b) Rx(a), about the flume's fixed x, then y, "
+                    "then z, about the box's centre or the stl file's origin (unset: none)",
+                    -360, 360, false, false, {}, &O::rotation_deg),
+          [] {
+            Key k = entry_key("file", KeyKind::text,
+                              "the stl file (ascii or binary, closed), from the scenario file's "
+                              "folder",
+                              -inf, inf, false, false, {}, &O::file);
+            k.path = true;
+            return k;
+          }(),
+          entry_key("scale", KeyKind::number, "m per stl unit (0.001: a file in mm)", 0, inf, true,
+                    false, {}, &O::scale),
+          entry_key("offset", KeyKind::number_list,
+                    "m, [x, y, z] added to the stl's vertices after scale and rotation (unset: 0)",
+                    -inf, inf, false, false, {}, &O::offset),
+          entry_key("friction_deg", KeyKind::optional_number,
+                    "degree, grain-obstacle friction angle (unset: walls.barrier.friction_deg)", 0,
+                    90, false, true, {}, &O::friction_deg),
+          entry_key("young_modulus", KeyKind::optional_number,
+                    "Pa, its stiffness E (unset: walls.barrier's)", 0, inf, true, false, {},
+                    &O::young_modulus),
+      },
+      [](ScenarioSpec& s) -> std::vector<ObstacleSpec>& { return sections(s).flume.obstacles; });
+}
+
 // the flume's own keys before the grain's: its geometry, barriers, walls and sample.
 std::vector<Key> geometry_and_sample_keys() {
   using S = ScenarioSpec;
@@ -58,6 +104,7 @@ std::vector<Key> geometry_and_sample_keys() {
           "flume.segment_height as its face holds)",
           1, 1000,
           [](S& s) -> std::vector<double>& { return sections(s).flume.barriers.segment_count; }),
+      obstacle_key(),
       optional_positive(
           "walls.young_modulus", "Pa, wall stiffness E_wall (unset: 10 x grain.young_modulus)",
           [](S& s) -> std::optional<double>& { return sections(s).walls.young_modulus; }),
@@ -105,8 +152,7 @@ void append(std::vector<Key>& to, std::vector<Key> keys) {
 // contact, settling, the shared run and report, then each wall surface's material.
 std::vector<Key> build_keys() {
   std::vector<Key> k = {scenario::kind_key(
-      "which scenario kind runs it (src/kinds/kinds.cpp): the flume test of the paper",
-      {"flume"})};
+      "which scenario kind runs it (src/kinds/kinds.cpp): the flume test of the paper", {"flume"})};
   append(k, geometry_and_sample_keys());
   append(k, scenario::grain_keys());
   append(k, scenario::contact_keys());

@@ -62,6 +62,42 @@ std::vector<double> barrier_row(const SensorSums& sums, size_t i, const Barrier&
   return values;
 }
 
+std::vector<double> obstacle_row(const SensorSums& sums, size_t first, size_t count) {
+  std::vector<double> values;
+  const double steps = static_cast<double>(sums.steps);
+  for (size_t o = 0; o < count; ++o) {
+    const size_t s = first + 3 * o;
+    const Vec3& f = sums.reading[s].force;
+    values.insert(values.end(), {f.x() / steps, f.y() / steps, f.z() / steps});
+    for (size_t a = 0; a < 3; ++a) values.push_back(sums.reading[s + a].moment / steps);
+  }
+  return values;
+}
+
+std::string obstacles_header(const std::vector<PlacedObstacle>& obstacles) {
+  std::string header = "t";
+  for (const PlacedObstacle& o : obstacles)
+    for (const char* c : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"}) header += "," + o.name + "_" + c;
+  return header;
+}
+
+nlohmann::json obstacles_json(const std::vector<PlacedObstacle>& obstacles) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PlacedObstacle& o : obstacles) {
+    auto v = [](const Vec3& x) { return std::vector<double>{x.x(), x.y(), x.z()}; };
+    out.push_back({{"name", o.name},
+                   {"walls", o.walls.size()},
+                   {"lower_m", v(o.lower)},
+                   {"upper_m", v(o.upper)},
+                   {"moment_point_m", v(o.centre)},
+                   {"file", "obstacles.csv"},
+                   {"columns",
+                    {o.name + "_Fx", o.name + "_Fy", o.name + "_Fz", o.name + "_Mx", o.name + "_My",
+                     o.name + "_Mz"}}});
+  }
+  return out;
+}
+
 std::vector<double> overflow(const State& state, const std::vector<Barrier>& barriers) {
   std::vector<Vec3> origin, normal;  // each barrier's plane, once, not once a grain
   for (const Barrier& b : barriers) {

@@ -10,6 +10,7 @@
 #include "engine/sensors.h"
 #include "engine/state.h"
 #include "flume/geometry.h"
+#include "flume/obstacles.h"
 
 namespace talus::flume {
 
@@ -32,6 +33,17 @@ std::string window_rows(const State& s, double t, double far, double near);
 // a barrier's row: its segments, F_total = their sum, M = sum F_i h_i about its foot (N/m,
 // N m/m); i is its sensor's index, width the flume's (m).
 std::vector<double> barrier_row(const SensorSums& sums, size_t i, const Barrier& b, double width);
+
+// an obstacles.csv row: per obstacle Fx, Fy, Fz (N), Mx, My, Mz (N m about its centre), the
+// grains' force and moment on it, means over the steps summed; its sensors are the three from
+// `first` + 3 o (obstacles.h).
+std::vector<double> obstacle_row(const SensorSums& sums, size_t first, size_t count);
+
+// obstacles.csv's header: t, then "<name>_Fx", ... "<name>_Mz" per obstacle.
+std::string obstacles_header(const std::vector<PlacedObstacle>& obstacles);
+
+// run.json's "obstacles": each one's name, walls, box, moment point and its columns' file.
+nlohmann::json obstacles_json(const std::vector<PlacedObstacle>& obstacles);
 
 // kg of grains whose centre lies downslope of each barrier's plane (past the end wall: thrown
 // out of the flume).

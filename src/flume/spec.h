@@ -22,6 +22,23 @@ struct BarriersSpec {
   std::vector<double> segment_count;    // flume.barriers.segment_count (empty: those that fit)
 };
 
+// a solid placed in the flume from its size or a closed stl mesh, in the flume's frame (x
+// downslope along the base from its upslope end, y across from the side y = 0, z normal to
+// the base); one entry of [[flume.obstacles]]. its rotation R = Rz(c) Ry(b) Rx(a) of
+// rotation_deg = [a, b, c]: about the flume's x, then y, then z (fixed axes).
+struct ObstacleSpec {
+  std::string name;                     // name: its columns in obstacles.csv
+  std::string type = "box";             // type: "box" or "stl"
+  std::vector<double> centre;           // centre, m: the box's centre (box)
+  std::vector<double> size;             // size, m: the box's three edges before rotation (box)
+  std::vector<double> rotation_deg;     // rotation_deg, degree: [a, b, c] (empty: none)
+  std::string file;                     // file: the stl, from the scenario file's folder (stl)
+  double scale = 1;                     // scale, m per file unit (stl)
+  std::vector<double> offset;           // offset, m: added after scale and rotation (stl)
+  std::optional<double> friction_deg;   // friction_deg, degree (unset: walls.barrier's)
+  std::optional<double> young_modulus;  // young_modulus, Pa (unset: walls.barrier's)
+};
+
 struct FlumeSpec {
   double length = 2.19;            // flume.length, m: base 0 <= x <= length, end wall at x = length
   double width = 0.30;             // flume.width, m
@@ -30,6 +47,7 @@ struct FlumeSpec {
   std::int64_t segment_count = 6;  // flume.segment_count: end-wall sensor segments, 1 = bottom
   double segment_height = 0.05;    // flume.segment_height, m
   BarriersSpec barriers;
+  std::vector<ObstacleSpec> obstacles;  // [[flume.obstacles]]
 };
 
 struct SurfaceSpec {

@@ -102,6 +102,22 @@ const BadScenario bad_scenarios[] = {
      "flume.barriers.segment_count"},
     {"[flume.barriers]\nx = [1.0]\nheight = [0.1]\nsegment_count = [3]\n",
      "flume.barriers.segment_count"},  // 3 x 5 cm on a 10 cm face
+    // obstacles: their keys and what they must keep (obstacles_test.cpp).
+    {"[[flume.obstacles]]\nname = \"a\"\ntype = \"cone\"\n",
+     "case.toml:3:8: flume.obstacles[0].type = 'cone'"},
+    {"[[flume.obstacles]]\nname = \"a\"\ncentre = [1, 0.15, 0.02]\nsize = [0.1, 0, 0.04]\n",
+     "flume.obstacles[0].size = "},
+    {"[[flume.obstacles]]\nname = \"a\"\ntype = \"stl\"\nfile = \"a.stl\"\nscale = -1\n",
+     "flume.obstacles[0].scale = -1"},
+    {"[[flume.obstacles]]\nname = \"a\"\ntype = \"stl\"\nfile = \"missing.stl\"\n", "missing.stl"},
+    {"[[flume.obstacles]]\nname = \"a\"\ntype = \"stl\"\nfile = \"missing.stl\"\n",
+     "flume.obstacles[0].file"},
+    {"[[flume.obstacles]]\nname = \"a\"\ncentre = [1, 0.28, 0.02]\nsize = [0.1, 0.1, 0.04]\n",
+     "flume.obstacles[0].centre: obstacle \"a\" spans [0.95, 1.05] x [0.23, 0.33]"},
+    {"[[flume.obstacles]]\nname = \"a\"\ncentre = [0.4, 0.15, 0.02]\nsize = [0.1, 0.1, 0.04]\n",
+     "overlaps the sample box"},
+    {"[[flume.obstacles]]\nname = \"a\"\ncentre = [1, 0.15, 0.02]\nsise = [0.1, 0.1, 0.04]\n",
+     "flume.obstacles[0].sise"},
     // contradictions between keys (the whole table: key_rules_test.cpp), refused before work.
     {"[sample]\nunit_weight = 27000\n", "grain.unit_weight = 26500"},  // porosity below 0
     {"[run]\nflow_time = 0.0015\n", "run.sampling_interval = 0.001 s"},
@@ -124,6 +140,26 @@ TEST_P(BadScenarioFile, IsRefusedNamingTheKeyAndWritesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadScenarioFile, ::testing::ValuesIn(bad_scenarios));
+
+// an obstacle's stl must be a closed surface: a cube with one facet missing is refused.
+TEST(BadObstacle, AnOpenMeshIsRefusedNamingItsFile) {
+  const fs::path work = work_folder();
+  std::ofstream(work / "open.stl") << "solid open\n"
+                                      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                                      "vertex 0 1 0\nendloop\nendfacet\n"
+                                      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\n"
+                                      "vertex 0 0 1\nendloop\nendfacet\nendsolid open\n";
+  const fs::path file = work / "case.toml";
+  std::ofstream(file) << "[[flume.obstacles]]\nname = \"m\"\ntype = \"stl\"\nfile = "
+                         "\"open.stl\"\nscale = 0.02\noffset = [1, 0.1, 0]\n";
+  const fs::path out = work / "out";
+  fs::remove_all(out);
+  const Outcome r = talus("run " + file.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("flume.obstacles[0].file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not closed"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
 
 struct BadCommand {
   const char* arguments;  // after "run <good scenario> --out <out>"

@@ -294,5 +294,50 @@ TEST_F(ReducedFlumeWithBarrier, BarrierAndEndWallRecordsMatchTheMomentumBalance)
   EXPECT_NEAR(barrier + end, balance, 0.01 * (barrier + end));
 }
 
+// a box on the base in the flow's path, 5 cm short of the end wall.
+struct WithObstacle {
+  static constexpr const char* folder = "talus-reduced-flume-obstacle";
+  static scenario::ScenarioSpec spec() {
+    scenario::ScenarioSpec spec = reduced_flume();
+    ObstacleSpec o;
+    o.name = "block";
+    o.centre = {0.30, 0.15, 0.01};
+    o.size = {0.04, 0.10, 0.02};
+    sections(spec).flume.obstacles = {o};
+    scenario::validate(spec, "obstacle test");
+    return spec;
+  }
+};
+using ReducedFlumeWithObstacle = SharedRun<WithObstacle>;
+
+TEST_F(ReducedFlumeWithObstacle, RecordsTheObstaclesForceAndItMatchesTheMomentumBalance) {
+  std::string header;
+  const auto rows = read_csv(out_ / "obstacles.csv", header);
+  EXPECT_EQ(header, "t,block_Fx,block_Fy,block_Fz,block_Mx,block_My,block_Mz");
+  ASSERT_EQ(rows.size(), 500u);
+  double impulse = 0, peak = 0;  // N s along x, N
+  for (const auto& r : rows) {
+    impulse += r[1] * 0.001;
+    peak = std::max(peak, std::hypot(r[1], r[2], r[3]));
+  }
+  EXPECT_GT(peak, 0.5);  // the flow loads it: newtons, not rounding
+  std::ifstream run_file(out_ / "run.json");
+  const nlohmann::json run = nlohmann::json::parse(run_file);
+  ASSERT_EQ(run["obstacles"].size(), 1u);
+  EXPECT_EQ(run["obstacles"][0]["file"], "obstacles.csv");
+  EXPECT_EQ(run["obstacles"][0]["moment_point_m"], (std::vector<double>{0.30, 0.15, 0.01}));
+  // the obstacle's impulse and the end wall's make up the grains' loss of momentum.
+  const double end = impulse_of(read_csv(out_ / "wall_forces.csv", header), 7);
+  const MomentumAccount& m = result_->momentum;
+  double others = m.gravity_impulse;
+  for (size_t w = 0; w < m.wall_impulse.size(); ++w)
+    if (m.wall_names[w] != "end" && m.wall_names[w] != "block") others += m.wall_impulse[w];
+  const double balance = others - (m.momentum_end - m.momentum_start);
+  std::printf("obstacle impulse %.6f N s, end wall %.6f N s, balance %.6f N s\n", impulse, end,
+              balance);
+  EXPECT_GT(impulse, 0.05);
+  EXPECT_NEAR(impulse + end, balance, 0.01 * (impulse + end));
+}
+
 }  // namespace
 }  // namespace talus::flume

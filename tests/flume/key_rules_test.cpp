@@ -128,6 +128,23 @@ const std::vector<Broken> broken = {
      "report.residual_window >= run.sampling_interval",
      "report.residual_window",
      {"report.residual_window = 0.0005 s", "run.sampling_interval = 0.001 s"}},
+    {"[[flume.obstacles]]\nname = \"a\"\ncentre = [1, 0.15]\nsize = [0.1, 0.1, 0.04]\n",
+     "each obstacle named once, a box with three numbers of centre and size, an stl with its "
+     "file, rotation_deg and offset three numbers or unset",
+     "flume.obstacles",
+     {"flume.obstacles[0].centre = [1, 0.15]", "three numbers"}},
+    {"[[flume.obstacles]]\nname = \"a\"\ntype = \"stl\"\nfile = \"no-such.stl\"\n",
+     "each stl obstacle's file readable and closed (each edge shared by exactly two facets)",
+     "flume.obstacles",
+     {"flume.obstacles[0].file = \"no-such.stl\"", "cannot read the stl file"}},
+    {"[[flume.obstacles]]\nname = \"a\"\ncentre = [1, 0.15, 0.01]\nsize = [0.1, 0.1, 0.04]\n",
+     "each obstacle's bounding box on or above the base and between the sides and ends",
+     "flume.obstacles",
+     {"flume.obstacles[0].centre", "[-0.01, 0.03] m", "outside the flume"}},
+    {"[[flume.obstacles]]\nname = \"a\"\ncentre = [0.4, 0.15, 0.02]\nsize = [0.1, 0.1, 0.04]\n",
+     "each obstacle's bounding box clear of the sample box behind the gate",
+     "flume.obstacles",
+     {"flume.obstacles[0].centre", "[0.35, 0.45] x", "overlaps the sample box", "[0, 0.44]"}},
     {"[report]\nsmoothing_lambda = 1e-4\nsmoothing_df = 40\n",
      "at most one of report.smoothing_lambda and report.smoothing_df",
      "report.smoothing_df",
@@ -174,7 +191,7 @@ TEST(KeyRules, TheShippedScenariosAndTheDefaultsBreakNone) {
   const talus::scenario::ScenarioSpec defaults;
   EXPECT_EQ(broken_rule(defaults), "");
   for (const char* name : {"L44-H15-a40", "L34-H15-a45", "L44-H20-a40", "L44-H15-a40-barrier",
-                           "L44-H15-a40-two-barriers"}) {
+                           "L44-H15-a40-two-barriers", "L44-H15-a40-obstacle"}) {
     const auto spec =
         talus::scenario::load_scenario(std::string(TALUS_SCENARIO_DIR) + "/" + name + ".toml");
     EXPECT_EQ(broken_rule(spec), "") << name;
