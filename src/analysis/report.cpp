@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "analysis/curve_files.h"
@@ -80,6 +81,24 @@ RunAnalysis analyse_run(const fs::path& dir, RunRecord run, const ReportOptions&
     overflow = std::move(o);
   }
 
+  // obstacles: the magnitude of each one's force, row by row, smoothed as a wall's curve.
+  std::vector<ObstacleAnalysis> obstacles;
+  if (!run.obstacles.empty()) {
+    const io::CsvTable table = io::read_csv(dir / "obstacles.csv");
+    const std::vector<double> t = table.column("t");
+    for (const BarrierEntry& entry : run.obstacles) {
+      const std::vector<double> fx = table.column(entry.name + "_Fx"),
+                                fy = table.column(entry.name + "_Fy"),
+                                fz = table.column(entry.name + "_Fz");
+      std::vector<double> magnitude(t.size());
+      for (std::size_t i = 0; i < t.size(); ++i)
+        magnitude[i] = std::sqrt(fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i]);
+      obstacles.push_back(
+          {entry.name, entry.geometry,
+           curve_metrics(entry.name + "_F", t, magnitude, impact_options(options))});
+    }
+  }
+
   RunAnalysis a{dir,
                 folder_name(dir),
                 std::move(run),
@@ -90,7 +109,8 @@ RunAnalysis analyse_run(const fs::path& dir, RunRecord run, const ReportOptions&
                 std::move(incoming_flow),
                 std::move(energy),
                 std::move(barriers),
-                std::move(overflow)};
+                std::move(overflow),
+                std::move(obstacles)};
   if (!a.run.grain_shape.empty()) a.label += " (" + a.run.grain_shape + ")";
   return a;
 }

@@ -39,6 +39,14 @@ struct BarrierAnalysis {
   ImpactMetrics impact;
 };
 
+// an obstacle of run.json's "obstacles": the magnitude of its force in obstacles.csv, N,
+// smoothed and read as a wall's curve (peak, time of peak, residual).
+struct ObstacleAnalysis {
+  std::string name;
+  nlohmann::json geometry;  // run.json's entry: lower_m, upper_m, moment_point_m, ...
+  CurveMetrics force;       // of |F| = sqrt(Fx^2 + Fy^2 + Fz^2), N
+};
+
 // overflow.csv: kg of grains past each barrier (the end wall last) over time.
 struct Overflow {
   std::vector<std::string> names;
@@ -60,8 +68,9 @@ struct RunAnalysis {
   // total-force peak of a short sample the window may hold a last grain or two.
   std::optional<flume::PooledFlowState> incoming_flow;
   EnergyRatio energy;
-  std::vector<BarrierAnalysis> barriers;  // upstream of the end wall; none in the paper's tests
-  std::optional<Overflow> overflow;       // runs with barriers
+  std::vector<BarrierAnalysis> barriers;    // upstream of the end wall; none in the paper's tests
+  std::optional<Overflow> overflow;         // runs with barriers
+  std::vector<ObstacleAnalysis> obstacles;  // runs with obstacles
 
   flume::TalusHeadline headline() const;
 };

@@ -198,6 +198,21 @@ std::string report_html(const ordered_json& s) {
     }
   }
 
+  if (s.contains("obstacles")) {
+    html +=
+        "<h2>Obstacles</h2>\n<p>The magnitude of the grains' force on each obstacle "
+        "(obstacles.csv), smoothed as the wall's curves.</p>\n<table>\n<tr><th>obstacle</th>"
+        "<th>peak force (N)</th><th>time of peak (s)</th><th>residual force (N)</th></tr>\n";
+    const auto& obstacles = s.at("obstacles");
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const std::string p = fmt::format("/obstacles/{}", i);
+      html += "<tr><td>" + escaped(obstacles[i].at("name").get<std::string>()) + "</td>" +
+              cells.td(p + "/peak_force_N") + cells.td(p + "/peak_time_s") +
+              cells.td(p + "/residual_force_N") + "</tr>\n";
+    }
+    html += "</table>\n";
+  }
+
   html += "<h2>Flow state</h2>\n";
   if (s.at("flow_state").is_null()) {
     html += "<p>no flow window record</p>\n";

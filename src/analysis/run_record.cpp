@@ -78,6 +78,14 @@ std::vector<BarrierEntry> barriers(const json& run) {
   return out;
 }
 
+std::vector<BarrierEntry> obstacles(const json& run) {
+  std::vector<BarrierEntry> out;
+  if (!run.contains("obstacles") || !run.at("obstacles").is_array()) return out;
+  for (const json& entry : run.at("obstacles"))
+    out.push_back({entry.at("name").get<std::string>(), entry});
+  return out;
+}
+
 }  // namespace
 
 RunRecord read_run_record(const fs::path& dir) {
@@ -96,6 +104,7 @@ RunRecord read_run_record(const fs::path& dir) {
   r.grain_shape = grain_shape(run);
   r.report = report_keys(run);
   r.barriers = barriers(run);
+  r.obstacles = obstacles(run);
   r.d50_m = key_value([&] { return required_as<double>(run, file, "/d50_m"); });
   r.slope_deg =
       key_value([&] { return required_as<double>(run, file, "/scenario/flume/slope_deg"); });

@@ -59,6 +59,8 @@ struct RunRecord {
   ReportKeys report;
   // every barrier, the end wall last; empty when the end wall is the only one.
   std::vector<BarrierEntry> barriers;
+  // the obstacles of run.json's "obstacles" (obstacles.csv), their entries as written.
+  std::vector<BarrierEntry> obstacles;
 
   // the flow state's keys. d50_m, slope_deg and width_m are required (io::InputError);
   // flow_window_m is the window's length, 0.1 m (the paper's 0.40-0.50 m) in older runs.

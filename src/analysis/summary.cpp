@@ -150,6 +150,21 @@ ordered_json barriers_json(const RunAnalysis& a) {
   return out;
 }
 
+// each obstacle's force magnitude, N: peak, its time, residual, and the smoothing used.
+ordered_json obstacles_json(const RunAnalysis& a) {
+  ordered_json out = ordered_json::array();
+  for (const ObstacleAnalysis& o : a.obstacles)
+    out.push_back({{"name", o.name},
+                   {"unit", "N"},
+                   {"peak_force_N", reported(o.force.peak)},
+                   {"peak_time_s", reported(o.force.peak_time_s)},
+                   {"residual_force_N", reported(o.force.residual)},
+                   {"residual_rows", o.force.residual_rows},
+                   {"lambda_s3", reported(o.force.lambda_s3)},
+                   {"degrees_of_freedom", reported(o.force.degrees_of_freedom)}});
+  return out;
+}
+
 }  // namespace
 
 ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b,
@@ -214,6 +229,7 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b,
   s["paper_comparison"] = comparison_json(paper, runs);
   if (b) s["compare"] = compare_json(*b);
   if (!a.barriers.empty()) s["barriers"] = barriers_json(a);
+  if (!a.obstacles.empty()) s["obstacles"] = obstacles_json(a);
   return s;
 }
 

@@ -33,9 +33,12 @@ RunAnalysis two_rows(std::string label) {
   energy.t_s = {0.001, 0.002};
   energy.rotational_fraction = {nan, 0.25};
   energy.mean = 0.25;
-  return {"runs/" + label, std::move(label), RunRecord{},  std::move(raw),    std::move(impact),
-          std::nullopt,    std::nullopt,     std::nullopt, std::move(energy), {},
-          std::nullopt};
+  return {"runs/" + label,   std::move(label),
+          RunRecord{},       std::move(raw),
+          std::move(impact), std::nullopt,
+          std::nullopt,      std::nullopt,
+          std::move(energy), {},
+          std::nullopt,      {}};
 }
 
 TEST(CurveFiles, SmoothedCsvKeepsTheHeaderAndNineDigits) {

@@ -204,6 +204,38 @@ class Report : public ::testing::Test {
   std::optional<std::string> saved_python_;
 };
 
+// an obstacle loaded along (0.6, 0, -0.8) by segment 1's noise-free bump: the smoothed force
+// magnitude peaks where the bump does and settles on its 150 N.
+TEST_F(Report, GivesEachObstaclesPeakForceItsTimeAndResidual) {
+  const fs::path dir = make_run(temp_root() / "obstacle" / "L44-H15-a40", {});
+  std::string rows = "t,block_Fx,block_Fy,block_Fz,block_Mx,block_My,block_Mz\n";
+  double peak = 0, peak_time = 0;  // N, s: of the record itself
+  for (int k = 1; k <= 1200; ++k) {
+    const double t = 0.001 * k, f = segment_force(1, t);
+    if (f > peak) peak = f, peak_time = t;
+    rows += fmt::format("{},{:.9g},0,{:.9g},0,{:.9g},0\n", t, 0.6 * f, -0.8 * f, 0.01 * f);
+  }
+  write(dir / "obstacles.csv", rows);
+  json run = json::parse(read_text(dir / "run.json"));
+  run["obstacles"] = {{{"name", "block"}, {"file", "obstacles.csv"}}};
+  write(dir / "run.json", run.dump(2));
+  write_report(dir);
+  const json summary = json::parse(read_text(dir / "summary.json"));
+  const json& block = summary.at("/obstacles/0"_json_pointer);
+  EXPECT_EQ(block.at("name"), "block");
+  EXPECT_EQ(block.at("unit"), "N");
+  EXPECT_NEAR(block.at("peak_force_N").get<double>(), peak, 0.01 * peak);
+  EXPECT_NEAR(block.at("peak_time_s").get<double>(), peak_time, 0.005);
+  EXPECT_NEAR(block.at("residual_force_N").get<double>(), 150, 1.5);
+  const std::string html = read_text(dir / "report.html");
+  EXPECT_NE(html.find("<h2>Obstacles</h2>"), std::string::npos);
+  EXPECT_NE(html.find("data-key=\"/obstacles/0/peak_force_N\""), std::string::npos);
+  // a run without obstacles reports none.
+  const fs::path plain = make_run(temp_root() / "obstacle" / "plain", {});
+  write_report(plain);
+  EXPECT_FALSE(json::parse(read_text(plain / "summary.json")).contains("obstacles"));
+}
+
 TEST_F(Report, WritesEveryFileWithNumbersMatchingTheSummary) {
   const fs::path dir = make_run(temp_root() / "full" / "L44-H15-a40", {});
   write_report(dir);
