@@ -87,6 +87,7 @@ std::vector<Key> geometry_and_sample_keys() {
               1000, [](S& s) -> std::int64_t& { return sections(s).flume.segment_count; }),
       positive("flume.segment_height", "m, height of each segment (along a barrier's face)",
                [](S& s) -> double& { return sections(s).flume.segment_height; }),
+      obstacle_key(),
       number_list("flume.barriers.x",
                   "m, foot of each barrier upstream of the end wall, downstream of the gate", 0,
                   inf, [](S& s) -> std::vector<double>& { return sections(s).flume.barriers.x; }),
@@ -104,7 +105,6 @@ std::vector<Key> geometry_and_sample_keys() {
           "flume.segment_height as its face holds)",
           1, 1000,
           [](S& s) -> std::vector<double>& { return sections(s).flume.barriers.segment_count; }),
-      obstacle_key(),
       optional_positive(
           "walls.young_modulus", "Pa, wall stiffness E_wall (unset: 10 x grain.young_modulus)",
           [](S& s) -> std::optional<double>& { return sections(s).walls.young_modulus; }),

@@ -324,25 +324,24 @@ std::string defaults_toml(std::string_view kind) {
   std::string out = "# every talus scenario key with its default (talus keys)\n";
   std::string section;
   for (const Key& key : scenario_keys(kind)) {
-    if (key.kind == KeyKind::table_list) {
-      // commented out: an entry has no default, each of its keys has.
-      out += fmt::format("\n# [[{}]]  # {}; none by default, any number of entries\n", key.name,
-                         key.meaning);
-      ScenarioSpec scratch = spec;
-      key.resize_entries(scratch, 1);
-      for (const Key& k : key.entry_keys) {
-        const nlohmann::json v = value_json(k, k.member(key.entry(scratch, 0)));
-        out += fmt::format("# {} = {}  # {}; {}\n", k.name, v.is_null() ? "(unset)" : v.dump(),
-                           k.meaning, range_text(k));
-      }
-      section.clear();  // the next key opens its table again
-      continue;
-    }
     const std::string table = key.name.substr(0, key.name.rfind('.'));
     const std::string leaf = key.name.substr(key.name.rfind('.') + 1);
     if (table != section) {
       out += "\n[" + table + "]\n";
       section = table;
+    }
+    if (key.kind == KeyKind::table_list) {
+      // none by default (the empty list); an entry's keys, each with its default, commented.
+      out += fmt::format("{} = []  # {}; {}, each entry a [[{}]] table of:\n", leaf, key.meaning,
+                         range_text(key), key.name);
+      ScenarioSpec scratch = spec;
+      key.resize_entries(scratch, 1);
+      for (const Key& k : key.entry_keys) {
+        const nlohmann::json v = value_json(k, k.member(key.entry(scratch, 0)));
+        out += fmt::format("#   {} = {}  # {}; {}\n", k.name, v.is_null() ? "(unset)" : v.dump(),
+                           k.meaning, range_text(k));
+      }
+      continue;
     }
     const nlohmann::json& v = values.at(json_pointer_of(key.name));
     const std::string shown = v.is_null() ? "" : v.dump();

@@ -81,8 +81,9 @@ TEST(ObstacleKeys, RecordAndReadBackAsTheyWere) {
 TEST(ObstacleKeys, NoneRecordsAsBeforeTheKey) {
   const nlohmann::json recorded = scenario::resolved_json(ScenarioSpec{});
   EXPECT_FALSE(recorded["flume"].contains("obstacles"));
-  EXPECT_NE(scenario::defaults_toml().find("# [[flume.obstacles]]"), std::string::npos);
-  EXPECT_NE(scenario::defaults_toml().find("# size = []  # m, the box's edges"), std::string::npos);
+  EXPECT_NE(scenario::defaults_toml().find("\nobstacles = []  # solids"), std::string::npos);
+  EXPECT_NE(scenario::defaults_toml().find("#   size = []  # m, the box's edges"),
+            std::string::npos);
 }
 
 TEST(ObstacleKeys, AnUnknownEntryKeyIsNamedWithItsEntry) {
