@@ -52,6 +52,16 @@ struct WallFrames {
 
 inline WallFrames wall_frames(const std::vector<Wall>& walls) {
   WallFrames f;
+  // sized once: a mesh of many facets would otherwise regrow each list some twenty times.
+  size_t of_type[wall_type_count] = {0, 0, 0};
+  for (const Wall& w : walls) ++of_type[static_cast<int>(w.type)];
+  f.rectangles.reserve(of_type[static_cast<int>(WallType::rectangle)]);
+  f.boxes.reserve(of_type[static_cast<int>(WallType::box)]);
+  f.triangles.reserve(of_type[static_cast<int>(WallType::triangle)]);
+  f.type.reserve(walls.size());
+  f.index.reserve(walls.size());
+  f.lower.reserve(walls.size());
+  f.upper.reserve(walls.size());
   for (const Wall& w : walls) {
     f.type.push_back(w.type);
     Vec3 lower = Vec3::Zero(), upper = Vec3::Zero();  // every type sets both: for gcc

@@ -9,6 +9,13 @@ namespace talus {
 WallGrid wall_grid(const WallFrames& frames, const SphereArrays& spheres,
                    const std::vector<char>& tracked, double skin) {
   WallGrid g;
+  const size_t n = frames.type.size();
+  if (n <= few_walls) {
+    // one cell holding every wall: a few cost less than the grid's passes.
+    g.begin = {0, static_cast<std::uint32_t>(n)};
+    for (size_t w = 0; w < n; ++w) g.walls.push_back(static_cast<std::uint32_t>(w));
+    return g;
+  }
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   double reach = 0;  // unit: m, the largest radius + skin, rounded as the build rounds it
   size_t count = 0;
@@ -41,7 +48,6 @@ WallGrid wall_grid(const WallFrames& frames, const SphereArrays& spheres,
     cells *= static_cast<size_t>(g.dims[k]);
   }
   // each wall's range of cells, from its box grown by the largest reach.
-  const size_t n = frames.type.size();
   std::vector<std::array<int, 6>> range(n);
   g.begin.assign(cells + 1, 0);
   // a wall whose grown box misses the spheres' box is out of every sphere's reach: left out

@@ -43,6 +43,9 @@ struct WallGrid {
   }
 };
 
+// up to this many walls (a flume's own), one cell holds them all: no pass over the spheres.
+inline constexpr size_t few_walls = 32;
+
 // the grid over the tracked spheres (tracked[i] != 0), with every wall of `frames` binned.
 WallGrid wall_grid(const WallFrames& frames, const SphereArrays& spheres,
                    const std::vector<char>& tracked, double skin);
