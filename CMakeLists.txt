@@ -64,6 +64,7 @@ add_library(talus_engine
   src/engine/sensors.cpp
   src/engine/spatial_sort.cpp
   src/engine/time_step.cpp
+  src/engine/wall_grid.cpp
   src/engine/wire_law.cpp
   src/engine/world.cpp)
 target_include_directories(talus_engine PUBLIC src)
@@ -139,6 +140,8 @@ add_library(talus_flume
   src/flume/packing.cpp
   src/flume/test_name.cpp
   src/flume/geometry.cpp
+  src/flume/obstacles.cpp
+  src/flume/obstacle_rules.cpp
   src/flume/measurements.cpp
   src/flume/settled_sample.cpp
   src/flume/flume_kind.cpp)

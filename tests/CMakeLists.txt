@@ -34,7 +34,8 @@ talus_test(engine_tests
   engine/spatial_sort_test.cpp
   engine/thread_split_test.cpp
   engine/sensors_test.cpp
-  engine/divergence_test.cpp)
+  engine/divergence_test.cpp
+  engine/wall_grid_test.cpp)
 # the net barrier's wires: the law, the link stage, the net's geometry.
 talus_test(link_tests engine/wire_law_test.cpp engine/links_test.cpp engine/hexagonal_net_test.cpp)
 
@@ -58,8 +59,10 @@ talus_test(flume_tests
   flume/key_rules_test.cpp
   flume/sample_test.cpp
   flume/geometry_test.cpp
+  flume/obstacles_test.cpp
   ${TALUS_KNOWN_KINDS})
-target_compile_definitions(flume_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+target_compile_definitions(flume_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+                                               TALUS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 talus_suite(flume_kind_tests flume/flume_kind_test.cpp ${TALUS_KNOWN_KINDS})
 talus_suite(determinism_tests runner/determinism_test.cpp ${TALUS_KNOWN_KINDS})
 # a second kind, for tests only, beside the flume.
