@@ -125,6 +125,17 @@ Index World::add_anchor(const Vec3& position) {
   return static_cast<Index>(l.anchor_position.size() - 1);
 }
 
+void World::set_anchor_position(Index anchor, const Vec3& position) {
+  LinkArrays& l = state_.links;
+  if (anchor >= l.anchor_position.size())
+    throw std::invalid_argument("set_anchor_position: no anchor " + std::to_string(anchor));
+  if (!position.allFinite())
+    throw std::invalid_argument("set_anchor_position: anchor " + std::to_string(anchor) +
+                                " to a position that is not finite");
+  // the bodies are not touched: the owed second half kicks with forces already made.
+  l.anchor_position[anchor] = position;
+}
+
 Index World::add_link(Index body_a, Index body_b, Index wire, double rest_length) {
   return add_link_to(body_a, body_b, false, wire, rest_length);
 }

@@ -46,6 +46,12 @@ class World {
                  const BodyPose& pose);
   // a fixed point a link may hold a body to (m); returns its index.
   Index add_anchor(const Vec3& position);
+  // moves anchor `anchor` to `position` (m): a clamp driven from outside, e.g. a net's edge
+  // pulled at a constant speed. the next step's link pass sees it; the last step's forces (and
+  // anchor_forces()) stay those of the positions they were made at, so no owed half step is
+  // done and a step with a moved anchor costs nothing more. std::invalid_argument for an anchor
+  // that does not exist or a position that is not finite.
+  void set_anchor_position(Index anchor, const Vec3& position);
   // a link of Model::wires[wire] between the bodies of ids a and b, or body a and anchor b,
   // of rest length `rest_length` (m, > 0); returns its index. std::invalid_argument for a
   // body, anchor or wire that does not exist, a link of a body to itself, a length <= 0.

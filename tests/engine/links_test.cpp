@@ -173,6 +173,39 @@ Net square_net(World& world, int n, double spacing, double node_mass) {
   return net;
 }
 
+// a driven anchor (set_anchor_position): a node no wire can move, the anchor pulled away from
+// it step by step. the link pass of each step sees the anchor where it was set before the
+// step, the anchor's load follows the curve at that length, and setting it leaves the last
+// step's forces as they were.
+TEST(Links, ADrivenAnchorIsSeenByTheNextStepsLinkPass) {
+  const OneThread one;
+  World world(net_model());
+  const double rest = 0.1, speed = 1.0, dt = 1e-5;  // unit: m, m/s, s
+  world.set_time_step(dt);
+  BodyPose pose;
+  pose.position = Vec3(rest, 0, 0);
+  world.add_node(node_shape, 0.01, 1e20, 1e9, pose);
+  const Index anchor = world.add_anchor(Vec3::Zero());
+  world.add_anchor_link(0, anchor, 0, rest);
+  const double area = wire_area();
+  double worst = 0;
+  for (int n = 1; n <= 1000; ++n) {
+    const double u = n * speed * dt;  // unit: m, the wire's elongation this step
+    const Vec3 before = world.anchor_forces()[anchor];
+    world.set_anchor_position(anchor, Vec3(-u, 0, 0));
+    ASSERT_EQ(world.anchor_forces()[anchor], before);
+    world.step();
+    const double expected = area * curve_stress(steel_wire(), u / rest);
+    // the node is pulled towards the anchor (-x), the anchor towards the node (+x).
+    worst = std::max(worst, std::abs(world.anchor_forces()[anchor].x() - expected));
+  }
+  EXPECT_GT(world.anchor_forces()[anchor].x(), area * 4.0e8);  // past the third point
+  EXPECT_LT(worst, 1e-9 * area * 5.6e8);
+  EXPECT_EQ(world.state().bodies.position[0], Vec3(rest, 0, 0));
+  EXPECT_THROW(world.set_anchor_position(1, Vec3::Zero()), std::invalid_argument);
+  EXPECT_THROW(world.set_anchor_position(anchor, Vec3(std::nan(""), 0, 0)), std::invalid_argument);
+}
+
 // (b) a static load: the net sagging under its nodes' weight, settled with damping; the
 // anchors carry the whole weight.
 TEST(Links, TheAnchorsOfASettledNetCarryItsWeight) {
