@@ -127,4 +127,7 @@ target_compile_definitions(fuzz_regression_tests PRIVATE TALUS_SOURCE_DIR="${PRO
 
 # the verification cases' analytic answers (docs/verification.md sets yade's beside them).
 set(TALUS_TEST_LIBS talus_verification)
-talus_test(verification_tests verification/contact_cases_test.cpp)
+talus_test(verification_tests verification/contact_cases_test.cpp
+           verification/wire_net_tensile_test.cpp)
+# the wire net's test reads yade's committed record (data/yade-wire-net).
+target_compile_definitions(verification_tests PRIVATE TALUS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -114,7 +114,7 @@ struct NetWorld {
   int left_out = 0;
 };
 
-NetWorld build_net(const NetRecord& r) {
+NetWorld build_net(const NetRecord& r, double damping) {
   Model m;
   m.gravity = Vec3::Zero();  // as yade's check
   m.shapes = {node_template()};
@@ -124,7 +124,7 @@ NetWorld build_net(const NetRecord& r) {
   net.world = std::make_unique<World>(m);
   World& w = *net.world;
   w.set_time_step(r.dt);
-  w.set_numerical_damping(r.damping);
+  w.set_numerical_damping(damping);
   const double modulus = r.mesh.curve.front().stress / r.mesh.curve.front().strain;  // Pa
   for (const NetNode& n : r.nodes) {
     long body = -1, anchor = -1;
@@ -278,7 +278,7 @@ NetRecord read_net_record(const std::filesystem::path& folder) {
 }
 
 CurveCheck check_link_curves(const NetRecord& record) {
-  NetWorld net = build_net(record);
+  NetWorld net = build_net(record, record.damping);
   const World& w = *net.world;
   const LinkArrays& l = w.state().links;
   const WireTableView table(w.wire_table());
@@ -315,7 +315,7 @@ CurveCheck check_link_curves(const NetRecord& record) {
 PullRun run_pull(const NetRecord& r, const PullOptions& options) {
   const int threads_before = omp_get_max_threads();
   omp_set_num_threads(options.threads);
-  NetWorld net = build_net(r);
+  NetWorld net = build_net(r, options.damping < 0 ? r.damping : options.damping);
   World& w = *net.world;
   PullRun run;
   run.links = static_cast<int>(net.link_id.size());

@@ -100,6 +100,7 @@ struct PullOptions {
   double max_displacement = 0.10;  // unit: m, of the pulled edge
   bool stop_at_first_break = false;
   int threads = 1;
+  double damping = -1;  // cundall's damping; < 0: the record's
 };
 
 struct PullRun {

@@ -1,7 +1,8 @@
 // yade's wire-net tensile check run by talus, for docs/verification.md ("A wire net pulled
 // apart"; tools/wire_net_tables.py makes the table and the figure):
 //   wire_net_tensile [--data data/yade-wire-net] [--out results/verification-wire-net]
-//                    [--max-displacement 0.10] [--stop-at-first-break] [--threads 1]
+//                    [--max-displacement 0.10] [--stop-at-first-break] [--damping D]
+//                    [--threads 1]
 // writes into --out: talus_force_displacement.csv and talus_breaks.csv (the columns of yade's
 // force_displacement.csv and breaks.csv), wire_net.json (the link-curve check, the run, the
 // comparison with yade's record). exit 1 when a link's curve is off yade's by more than 1e-7
@@ -60,6 +61,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_flag("--stop-at-first-break", options.stop_at_first_break,
                "stop at the first record with a broken link");
+  app.add_option("--damping", options.damping,
+                 "cundall's damping instead of the record's (0.5), e.g. 0 to set the two codes' "
+                 "damping forms apart")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--threads", options.threads, "openmp threads")->check(CLI::Range(1, 1024));
   try {
     app.parse(argc, argv);
@@ -95,7 +100,7 @@ int main(int argc, char** argv) {
         {"links_left_out", run.left_out},
         {"steps", run.steps},
         {"dt_s", record.dt},
-        {"damping", record.damping},
+        {"damping", options.damping < 0 ? record.damping : options.damping},
         {"max_displacement_m", options.max_displacement},
         {"threads", options.threads},
         {"wall_s", run.wall_seconds},
