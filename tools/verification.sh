@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # docs/verification.md, talus against yade, end to end: tools/verification.sh [--run] [--install]
 #   the contact-level cases (verification/contact_cases.cpp) run in talus and in yade (seconds);
+#   yade's wire-net tensile check run by talus (verification/wire_net_tensile.cpp, ~30 s)
+#              against yade's committed record (data/yade-wire-net), with its figure;
 #   --run      also makes the flume tests that RESULTS lacks: the sweep of
 #              scenarios/verification-yade.toml in talus (~25 core-min), talus again from each
 #              case's settled sample (sample.packing: no springs, as yade starts; ~10 core-min),
@@ -30,7 +32,8 @@ block=$sweep
 [ "$sweep" = verification-yade ] && block=flume-cases
 export TALUS_PYTHON=${TALUS_PYTHON:-/usr/bin/python3}
 export OMP_NUM_THREADS=1
-[ -x build/talus ] && [ -x build/verification/contact_cases ] || tools/build.sh
+[ -x build/talus ] && [ -x build/verification/contact_cases ] &&
+  [ -x build/verification/wire_net_tensile ] || tools/build.sh
 results=results
 contacts=$results/verification-contacts
 flume=$results/$sweep
@@ -53,6 +56,12 @@ if [ "$have_yade" = 1 ]; then
     >"$contacts/yade.log" 2>&1 || { tail -20 "$contacts/yade.log"; exit 1; }
   yade_contacts=(--yade-contacts "$contacts/yade.json")
 fi
+
+# the wire net: yade's side is the record (verification/yade/wire_net_tensile.py made it).
+wire_net=$results/verification-wire-net
+build/verification/wire_net_tensile --data data/yade-wire-net --out "$wire_net"
+"$TALUS_PYTHON" tools/wire_net_tables.py --talus "$wire_net" --yade data/yade-wire-net \
+  --doc docs/verification.md --figure docs/images/wire-net-tensile.png
 
 if [ "$run" = 1 ]; then
   build/talus sweep "scenarios/$sweep.toml" --out "$flume" --jobs 2 --threads 1

@@ -6,8 +6,10 @@
 // half-step velocities: an error first order in dt in the rebound, which the stepped dashpot
 // (restitution.h, contact.dashpot) solves its damping ratio against. a ball (one member at its
 // centre, three equal moments) turns about L alone, omega = L / I, its member the body itself.
-// numerical damping (settling only) scales each force component by 1 - d sign(f v), as yade's
-// NewtonIntegrator does.
+// numerical damping (settling only) scales each force component by 1 - d sign(f v) in each half
+// kick, v the velocity the half starts from; yade's NewtonIntegrator damps the whole kick once,
+// by the sign at v + a dt / 2 (docs/verification.md, the wire net: they differ only where a
+// velocity reverses within a step).
 #include "engine/state.h"
 
 namespace talus {
