@@ -8,6 +8,7 @@
 // comparison with yade's record). exit 1 when a link's curve is off yade's by more than 1e-7
 // (the record keeps 9 digits), 2 on bad input.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -58,7 +59,16 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "the folder to write");
   app.add_option("--max-displacement", options.max_displacement,
                  "unit: m, how far the edge is pulled")
-      ->check(CLI::PositiveNumber);
+      ->check(
+          [](const std::string& text) -> std::string {
+            try {
+              const double x = std::stod(text);
+              if (x > 0 && std::isfinite(x)) return "";
+            } catch (const std::exception&) {
+            }
+            return text + " m is not a finite number > 0";
+          },
+          "a length > 0");
   app.add_flag("--stop-at-first-break", options.stop_at_first_break,
                "stop at the first record with a broken link");
   app.add_option("--damping", options.damping,
