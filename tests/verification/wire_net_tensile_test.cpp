@@ -26,13 +26,12 @@ TEST(WireNetTensile, EveryLinkCarriesYadesCurve) {
 
 // the pull to the first break (357 000 steps, seconds on one core) against yade's record.
 // measured: within 3.9 % over the first millimetre, where the start rings (the pulled border
-// wires' elastic segment; the two codes part by as much, 3.4 %, when both run undamped, so this
-// is the ringing's sensitivity, not a model difference), within 0.15 % from 1 to 10 mm and
+// wires' elastic segment; run undamped the two codes part by as much, 3.4 %, so it is not the
+// damping's form but the ringing, which rounding sets apart), within 0.15 % from 1 to 10 mm and
 // 0.007 % from 10 mm to 90 % of the peak's displacement; the peak 33 761 N against 33 762 N at
 // the same record (40.78 mm); the first break in the same record, the same link (the centre
 // twist of the middle row). the bounds leave a margin of about 1.5 (the ringing) and 3 (the
-// rise) over what was measured, the peak's 0.5 % is what a first break 0.8 mm away would
-// give.
+// rise) over what was measured; the peak's 0.5 % is what a first break 0.8 mm away would give.
 TEST(WireNetTensile, TalusPullsTheNetAsYadeDoesUpToTheFirstBreak) {
   PullOptions options;
   options.max_displacement = 0.05;
