@@ -23,6 +23,9 @@ add_library(talus_readers STATIC
   ${src}/flume/spec.cpp
   ${src}/flume/keys.cpp
   ${src}/flume/key_rules.cpp
+  ${src}/flume/obstacle_rules.cpp
+  ${src}/flume/obstacles.cpp
+  ${src}/scenario/stl.cpp
   ${src}/flume/sample.cpp
   ${src}/flume/test_name.cpp
   ${src}/runner/checkpoint.cpp

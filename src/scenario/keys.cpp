@@ -184,8 +184,10 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const 
       const auto& at = node.source();
       const std::string leaf_where =
           at.path ? fmt::format("{}:{}:{}", *at.path, at.begin.line, at.begin.column) : where;
+      // a structured binding is not captured by a lambda in every compiler (clang's fuzz build).
+      const std::string leaf_name(leaf.str());
       const auto known = std::find_if(key.entry_keys.begin(), key.entry_keys.end(),
-                                      [&](const Key& k) { return k.name == leaf.str(); });
+                                      [&](const Key& k) { return k.name == leaf_name; });
       if (known == key.entry_keys.end()) {
         std::vector<std::string> names;
         for (const Key& k : key.entry_keys) names.push_back(k.name);
