@@ -72,11 +72,14 @@ def test_table(results, test):
     return lines
 
 
-def energy_mean(folder, column, in_motion_j):
-    # over the same rows as the summary's ratio mean: those in motion (talus report's rule).
+def energy_mean(folder, column, energy):
+    # over the same rows as the summary's ratio mean: those in motion before the flow ends
+    # (talus report's rule; a summary without flow_end_s counts every row in motion).
+    in_motion_j, end = energy["in_motion_j"], energy.get("flow_end_s")
     with open(os.path.join(folder, "energy.csv")) as f:
         rows = [r for r in csv.DictReader(f)
-                if float(r["E_translational"]) + float(r["E_rotational"]) >= in_motion_j]
+                if float(r["E_translational"]) + float(r["E_rotational"]) >= in_motion_j
+                and (end is None or float(r["t"]) < end)]
     return sum(float(r[column]) for r in rows) / len(rows)
 
 
@@ -89,8 +92,8 @@ def spheres_table(results, paper):
     exp = paper["tests"]["L44-H15-a40"]["segment_6_spheres_vs_clumps"]["experiment"]
     model = paper["tests"]["L44-H15-a40"]["model"]
     reduction = paper["clumps_vs_spheres"]["rotational_velocity_reduction"]
-    rot_c = energy_mean(clumps, "E_rotational", sc["energy"]["in_motion_j"])
-    rot_s = energy_mean(spheres, "E_rotational", ss["energy"]["in_motion_j"])
+    rot_c = energy_mean(clumps, "E_rotational", sc["energy"])
+    rot_s = energy_mean(spheres, "E_rotational", ss["energy"])
     lines = [f"**spheres vs clumps on L44-H15-a40** (the paper's Figure 2; clumps: "
              f"{run_facts(clumps)}; spheres: {run_facts(spheres)}):", "",
              "| quantity | clumps | spheres | paper |", "|---|---:|---:|---|",

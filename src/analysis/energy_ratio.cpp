@@ -15,9 +15,22 @@ EnergyRatio energy_ratio(const io::CsvTable& energy) {
   const auto& translational = energy.column("E_translational");
   const auto& rotational = energy.column("E_rotational");
   double largest = 0;
+  std::size_t peak = 0;
   for (std::size_t i = 0; i < out.t_s.size(); ++i)
-    largest = std::max(largest, translational[i] + rotational[i]);
+    if (translational[i] + rotational[i] > largest) {
+      largest = translational[i] + rotational[i];
+      peak = i;
+    }
   out.in_motion_j = in_motion_fraction * largest;
+  // the flow ends at the first row after the peak below the threshold: a grain thrown over
+  // the end wall falls on, and its growing energy would count the deposit's rows again.
+  std::size_t end = out.t_s.size();
+  for (std::size_t i = peak; i < out.t_s.size(); ++i)
+    if (translational[i] + rotational[i] < out.in_motion_j) {
+      end = i;
+      break;
+    }
+  out.flow_end_s = end < out.t_s.size() ? out.t_s[end] : nan;
   double sum = 0;
   out.rotational_fraction.reserve(out.t_s.size());
   for (std::size_t i = 0; i < out.t_s.size(); ++i) {
@@ -27,7 +40,7 @@ EnergyRatio energy_ratio(const io::CsvTable& energy) {
       continue;
     }
     out.rotational_fraction.push_back(rotational[i] / total);
-    if (total < out.in_motion_j) continue;
+    if (total < out.in_motion_j || i >= end) continue;
     sum += out.rotational_fraction.back();
     ++out.rows_used;
   }

@@ -225,7 +225,8 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b,
   }
   s["energy"] = {{"rotational_fraction_mean", reported(a.energy.mean)},
                  {"rows_used", a.energy.rows_used},
-                 {"in_motion_j", a.energy.in_motion_j}};
+                 {"in_motion_j", a.energy.in_motion_j},
+                 {"flow_end_s", reported(a.energy.flow_end_s)}};
   s["paper_comparison"] = comparison_json(paper, runs);
   if (b) s["compare"] = compare_json(*b);
   if (!a.barriers.empty()) s["barriers"] = barriers_json(a);

@@ -41,5 +41,18 @@ TEST(EnergyRatio, TheDepositAtRestDoesNotCountInTheMean) {
   EXPECT_NEAR(r.rotational_fraction[3], 1e-7 / 1.3e-7, 1e-12);
 }
 
+TEST(EnergyRatio, AGrainThrownOverTheWallAfterTheFlowStoppedDoesNotCount) {
+  // the flow (4 J, 2 J) stops at 0.003 s; then one grain falls on past the end wall, its
+  // energy growing above the threshold again with no rotation: those rows leave the mean.
+  const fs::path file = energy_file(
+      "t,E_translational,E_rotational\n0.001,3,1\n0.002,1.5,0.5\n0.003,1e-3,1e-3\n"
+      "0.004,0.1,0\n0.005,0.5,0\n");
+  const EnergyRatio r = energy_ratio(io::read_csv(file));
+  EXPECT_EQ(r.rows_used, 2u);
+  EXPECT_DOUBLE_EQ(r.mean, 0.25);
+  EXPECT_DOUBLE_EQ(r.flow_end_s, 0.003);
+  EXPECT_DOUBLE_EQ(r.rotational_fraction[4], 0.0);
+}
+
 }  // namespace
 }  // namespace talus::analysis
