@@ -10,17 +10,12 @@
 
 #include "engine/spatial_sort.h"
 #include "scene.h"
+#include "steel_wire.h"
 
 namespace talus {
 namespace {
 
-WireSpec steel_wire() {
-  WireSpec w;
-  w.diameter = 0.003;
-  w.curve = {{0.002, 2.6e8}, {0.02, 3.2e8}, {0.05, 3.8e8},
-             {0.15, 5.1e8},  {0.3, 5.6e8},  {0.35, 5.6e8}};
-  return w;
-}
+using talus::testing::steel_wire;
 
 constexpr Index node_shape = 2;
 

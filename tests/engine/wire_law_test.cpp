@@ -5,18 +5,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "steel_wire.h"
+
 namespace talus {
 namespace {
 
-// a steel wire's curve of the shape of those of Thoeni et al. 2013 (a stiff first segment, a
-// hardening, a plateau before failure); round numbers of our own.
-WireSpec steel_wire() {
-  WireSpec w;
-  w.diameter = 0.003;
-  w.curve = {{0.002, 2.6e8}, {0.02, 3.2e8}, {0.05, 3.8e8},
-             {0.15, 5.1e8},  {0.3, 5.6e8},  {0.35, 5.6e8}};
-  return w;
-}
+using talus::testing::steel_wire;
 
 double area_of(double d) {
   return std::numbers::pi * d * d / 4;
