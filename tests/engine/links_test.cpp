@@ -51,6 +51,18 @@ double wire_area() {
   return std::numbers::pi * 0.003 * 0.003 / 4;
 }
 
+// one node (a mass no wire can slow) at `rest` m from an anchor at the origin, joined by wire
+// 0, moving at `velocity` (m/s); returns the anchor.
+Index add_pulled_wire(World& world, double rest, const Vec3& velocity) {
+  BodyPose pose;
+  pose.position = Vec3(rest, 0, 0);
+  pose.velocity = velocity;
+  const Index node = world.add_node(node_shape, 0.01, 1e20, 1e9, pose);
+  const Index anchor = world.add_anchor(Vec3::Zero());
+  world.add_anchor_link(node, anchor, 0, rest);
+  return anchor;
+}
+
 // (a) a wire between an anchor and a node driven at a constant speed (a mass no wire can
 // slow): the engine's tension against the curve at the engine's own strain, step by step.
 TEST(Links, APulledWireFollowsTheCurveUnloadsAtTheInitialSlopeAndBreaksPastTheLastPoint) {
@@ -58,12 +70,7 @@ TEST(Links, APulledWireFollowsTheCurveUnloadsAtTheInitialSlopeAndBreaksPastTheLa
   World world(net_model());
   const double rest = 0.1, speed = 1.0, dt = 1e-5;  // unit: m, m/s, s
   world.set_time_step(dt);
-  BodyPose pose;
-  pose.position = Vec3(rest, 0, 0);
-  pose.velocity = Vec3(speed, 0, 0);
-  const Index node = world.add_node(node_shape, 0.01, 1e20, 1e9, pose);
-  const Index anchor = world.add_anchor(Vec3::Zero());
-  world.add_anchor_link(node, anchor, 0, rest);
+  add_pulled_wire(world, rest, Vec3(speed, 0, 0));
   const WireTable& table = world.wire_table();
   const double area = wire_area();
   const double k0 = area * (2.6e8 / 0.002) / rest;  // unit: N/m
@@ -177,11 +184,7 @@ TEST(Links, ADrivenAnchorIsSeenByTheNextStepsLinkPass) {
   World world(net_model());
   const double rest = 0.1, speed = 1.0, dt = 1e-5;  // unit: m, m/s, s
   world.set_time_step(dt);
-  BodyPose pose;
-  pose.position = Vec3(rest, 0, 0);
-  world.add_node(node_shape, 0.01, 1e20, 1e9, pose);
-  const Index anchor = world.add_anchor(Vec3::Zero());
-  world.add_anchor_link(0, anchor, 0, rest);
+  const Index anchor = add_pulled_wire(world, rest, Vec3::Zero());
   const double area = wire_area();
   double worst = 0;
   for (int n = 1; n <= 1000; ++n) {
