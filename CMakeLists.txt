@@ -140,6 +140,10 @@ add_library(talus_flume
   src/flume/packing.cpp
   src/flume/test_name.cpp
   src/flume/geometry.cpp
+  src/flume/net.cpp
+  src/flume/net_records.cpp
+  src/flume/net_rules.cpp
+  src/flume/net_world.cpp
   src/flume/obstacles.cpp
   src/flume/obstacle_rules.cpp
   src/flume/measurements.cpp

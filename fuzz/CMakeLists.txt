@@ -23,6 +23,10 @@ add_library(talus_readers STATIC
   ${src}/flume/spec.cpp
   ${src}/flume/keys.cpp
   ${src}/flume/key_rules.cpp
+  ${src}/engine/hexagonal_net.cpp
+  ${src}/engine/wire_law.cpp
+  ${src}/flume/net.cpp
+  ${src}/flume/net_rules.cpp
   ${src}/flume/obstacle_rules.cpp
   ${src}/flume/obstacles.cpp
   ${src}/scenario/stl.cpp

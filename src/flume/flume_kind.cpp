@@ -10,6 +10,8 @@
 #include "engine/time_step.h"
 #include "flume/geometry.h"
 #include "flume/measurements.h"
+#include "flume/net.h"
+#include "flume/net_records.h"
 #include "flume/obstacles.h"
 #include "flume/packing.h"
 #include "flume/sample.h"
@@ -39,7 +41,8 @@ using runner::WallPatchLoads;
 using scenario::ScenarioSpec;
 
 // the files, in order; then one wall_forces_<name>.csv per barrier upstream of the end wall,
-// then obstacles.csv where there are obstacles.
+// then obstacles.csv where there are obstacles, then anchors.csv and net.csv where there is a
+// net.
 enum Part { wall_forces_part, energy_part, window_part, overflow_part, first_barrier_part };
 
 std::string row(double t, const std::vector<double>& values) {
@@ -66,7 +69,10 @@ struct FlumeCounters {
 class FlumeKind : public ScenarioKind {
  public:
   explicit FlumeKind(ScenarioSpec spec)
-      : spec_(std::move(spec)), barriers_(barriers(spec_)), obstacles_(place_obstacles(spec_)) {}
+      : spec_(std::move(spec)),
+        barriers_(barriers(spec_)),
+        obstacles_(place_obstacles(spec_)),
+        nets_(place_nets(spec_)) {}
 
   Model model() const override { return flume_model(spec_); }
   std::string test_name() const override { return flume::test_name(spec_); }
@@ -100,12 +106,25 @@ class FlumeKind : public ScenarioKind {
       smallest = add_packing(world);
     }
     for (double m : world.state().bodies.mass) mass += m;
-    // the time step from the smallest grain actually drawn, against every wall material.
+    // the net after the grains: its nodes' ids follow theirs.
+    double net_time = 1e300;  // unit: s
+    for (const PlacedNet& net : nets_) {
+      // the stiffest grain sphere: the largest member of the largest grain.
+      double member = 0, largest = 0;
+      for (double r : shape.member_radius) member = std::max(member, 2 * r);
+      for (size_t i = 0; i < world.state().bodies.size(); ++i)
+        largest = std::max(largest, world.state().bodies.diameter[i]);
+      const double grain_k = world.model().grain.young_modulus * member * largest;  // unit: N/m
+      net_time = std::min(net_time, net_time_scale(net, world.model().wires, grain_k));
+      add_net(world, net, node_shape, 0);
+    }
+    // the time step from the smallest grain actually drawn, against every wall material, and
+    // the net's nodes on their wires.
     std::vector<WallMaterial> materials;
     for (const Wall& w : flow_walls(spec_)) materials.push_back(w.material);
-    const TimeStep step =
-        choose_time_step(contact_time_scale(world.model(), shape, smallest, materials),
-                         spec_.run.dt_factor, spec_.run.sampling_interval);
+    const double grain_time = contact_time_scale(world.model(), shape, smallest, materials);
+    const TimeStep step = choose_time_step(std::min(grain_time, net_time), spec_.run.dt_factor,
+                                           spec_.run.sampling_interval);
     const double eq6_mass = sections(spec_).sample.length * sections(spec_).sample.height *
                             sections(spec_).flume.width * sections(spec_).sample.unit_weight /
                             scenario::standard_gravity;
@@ -114,21 +133,29 @@ class FlumeKind : public ScenarioKind {
           "talus {}: {} grains ({}), {} spheres; sample mass {:.3f} kg = {:.3f} x V_t gamma_t / g\n"
           "  dt = {:.4g} s ({} steps per {:g} s sample), {:.1f}x below the stability limit; {} "
           "threads\n",
-          test_name(), world.state().bodies.size(), spec_.grain.shape, world.state().spheres.size(),
-          mass, mass / eq6_mass, step.dt, step.steps_per_interval, spec_.run.sampling_interval,
-          step.margin(), omp_get_max_threads());
+          test_name(), world.state().bodies.size() - node_count(), spec_.grain.shape,
+          world.state().spheres.size(), mass, mass / eq6_mass, step.dt, step.steps_per_interval,
+          spec_.run.sampling_interval, step.margin(), omp_get_max_threads());
     }
-    return {{"grains", world.state().bodies.size()},
-            {"spheres", world.state().spheres.size()},
-            {"sample_mass_kg", mass},
-            {"sample_mass_over_eq6", mass / eq6_mass},
-            {"dt_s", step.dt},
-            {"dt_margin", step.margin()},
-            {"steps_per_interval", step.steps_per_interval},
-            {"flow_window",
-             {{"upstream_far_m", window_upstream_far},
-              {"upstream_near_m", window_upstream_near},
-              {"interval_s", window_interval}}}};
+    if (log && !nets_.empty())
+      *log << fmt::format(
+          "  net \"{}\": {} nodes, {} anchors, {} wires; its time scale {:.3g} s against the "
+          "grains' {:.3g} s{}\n",
+          nets_[0].name, nets_[0].position.size(), nets_[0].anchor.size(), nets_[0].links.size(),
+          net_time, grain_time, net_time < grain_time ? " (it sets the step)" : "");
+    nlohmann::json basics = {{"grains", world.state().bodies.size() - node_count()},
+                             {"spheres", world.state().spheres.size()},
+                             {"sample_mass_kg", mass},
+                             {"sample_mass_over_eq6", mass / eq6_mass},
+                             {"dt_s", step.dt},
+                             {"dt_margin", step.margin()},
+                             {"steps_per_interval", step.steps_per_interval},
+                             {"flow_window",
+                              {{"upstream_far_m", window_upstream_far},
+                               {"upstream_near_m", window_upstream_near},
+                               {"interval_s", window_interval}}}};
+    if (!nets_.empty()) basics["net"] = net_json(nets_[0], net_time);
+    return basics;
   }
 
   // the grains of sample.packing as they lie, moving as they moved; returns the smallest
@@ -172,6 +199,10 @@ class FlumeKind : public ScenarioKind {
     for (size_t i = 0; i + 1 < barriers_.size(); ++i)
       files.emplace_back("wall_forces_" + barriers_[i].name + ".csv", forces_header(barriers_[i]));
     if (!obstacles_.empty()) files.emplace_back("obstacles.csv", obstacles_header(obstacles_));
+    if (!nets_.empty()) {
+      files.emplace_back("anchors.csv", anchors_header(nets_[0]));
+      files.emplace_back("net.csv", net_header(nets_[0]));
+    }
     return files;
   }
 
@@ -213,10 +244,15 @@ class FlumeKind : public ScenarioKind {
     c_.profile = surface_profile(state, gate);
     c_.settle_steps = state.step;
     c_.account.momentum_start = momentum_x(state);
+    net_start_ = node_positions(state);  // the net's deflection counts from its sag
     const std::vector<Wall> flow = flow_walls(spec_);
     c_.account.wall_impulse.assign(flow.size(), 0.0);
     c_.account.wall_names.clear();
     for (const Wall& w : flow) c_.account.wall_names.push_back(w.name);
+    if (!nets_.empty()) {
+      c_.account.wall_impulse.push_back(0);
+      c_.account.wall_names.push_back(nets_[0].name + " anchors");
+    }
     // the sample as the gate opens: another code can start its flow from these grains.
     return {{"settled_grains.csv", settled_grains_csv(state)},
             {"settled_spheres.csv", settled_spheres_csv(state)}};
@@ -238,8 +274,24 @@ class FlumeKind : public ScenarioKind {
     return loads;
   }
 
-  nlohmann::json progress_json() const override { return c_; }
-  void restore_progress(const nlohmann::json& progress) override { progress.get_to(c_); }
+  // a net's start positions only where there is a net: a run without one keeps its bytes.
+  nlohmann::json progress_json() const override {
+    nlohmann::json j = c_;
+    if (!nets_.empty()) {
+      nlohmann::json start = nlohmann::json::array();
+      for (const Vec3& x : net_start_) start.push_back({x.x(), x.y(), x.z()});
+      j["net_start"] = start;
+    }
+    return j;
+  }
+  void restore_progress(const nlohmann::json& progress) override {
+    progress.get_to(c_);
+    net_start_.clear();
+    if (progress.contains("net_start"))
+      for (const auto& x : progress.at("net_start"))
+        net_start_.emplace_back(x.at(0).get<double>(), x.at(1).get<double>(),
+                                x.at(2).get<double>());
+  }
 
   void finish(const World& world, nlohmann::json& run, RunResult& result) override {
     const State& state = world.state();
@@ -249,8 +301,11 @@ class FlumeKind : public ScenarioKind {
     result.final_total = c_.final_total;
     result.momentum = c_.account;
     result.momentum.momentum_end = momentum_x(state);
+    double net_mass = 0;  // unit: kg, the nodes': they are bodies of the account too
+    for (const PlacedNet& net : nets_)
+      for (double m : net.mass) net_mass += m;
     result.momentum.gravity_impulse =
-        result.sample_mass * world.model().gravity.x() * flow_steps * dt;
+        (result.sample_mass + net_mass) * world.model().gravity.x() * flow_steps * dt;
     run["d50_m"] = resolved_d50(spec_);
     run["settling"] = {{"time_s", c_.settle_intervals * spec_.run.sampling_interval},
                        {"fastest_grain_mps", c_.settle_speed},
@@ -271,7 +326,9 @@ class FlumeKind : public ScenarioKind {
     run["barriers"] = barriers;
     if (!obstacles_.empty()) run["obstacles"] = obstacles_json(obstacles_);
     long outside = 0;  // grains thrown out of the flume
-    for (const Vec3& x : state.bodies.position) outside += !in_domain(world.model(), x);
+    for (size_t i = 0; i < state.bodies.size(); ++i)
+      outside += state.bodies.shape[i] == grain_shape &&
+                 !in_domain(world.model(), state.bodies.position[i]);
     run["flow"] = {{"time_s", c_.flow_intervals * spec_.run.sampling_interval},
                    {"steps", flow_steps},
                    {"grains_outside_flume", outside}};
@@ -281,7 +338,15 @@ class FlumeKind : public ScenarioKind {
   ScenarioSpec spec_;
   std::vector<Barrier> barriers_;          // the end wall last; sensor i is barrier i's
   std::vector<PlacedObstacle> obstacles_;  // sensors 3 o .. 3 o + 2 after the barriers' are o's
+  std::vector<PlacedNet> nets_;            // one at most; its anchors are the world's from 0
+  std::vector<Vec3> net_start_;            // unit: m, its nodes as the flow began, in id order
   FlumeCounters c_;
+
+  size_t node_count() const {
+    size_t n = 0;
+    for (const PlacedNet& net : nets_) n += net.position.size();
+    return n;
+  }
 
   // the barriers' sensors, then the obstacles' (their walls follow the barriers').
   std::vector<Sensor> sensors_of(const std::vector<Wall>& walls) const {
@@ -310,11 +375,19 @@ class FlumeKind : public ScenarioKind {
           << row(t, barrier_row(sums, i, barriers_[i], sections(spec_).flume.width));
     for (size_t w = 0; w < sums.wall_force.size(); ++w)
       c_.account.wall_impulse[w] -= sums.wall_force[w].x() * dt;  // the wall's push on grains
+    size_t part = first_barrier_part + barriers_.size() - 1;
     if (!obstacles_.empty())
-      parts[first_barrier_part + barriers_.size() - 1]->stream()
-          << row(t, obstacle_row(sums, barriers_.size(), obstacles_.size()));
+      parts[part++]->stream() << row(t, obstacle_row(sums, barriers_.size(), obstacles_.size()));
+    if (!nets_.empty()) {
+      // the anchors' load as momentum the world lost to them, sampled at the interval's end.
+      const std::vector<double> net_values =
+          net_row(state, nets_[0], 0, net_start_, world.link_energies());
+      c_.account.wall_impulse.back() -= net_values[1] * spec_.run.sampling_interval;
+      parts[part++]->stream() << row(t, anchors_row(state, nets_[0], 0));
+      parts[part++]->stream() << row(t, net_values);
+    }
     sums.reset();
-    const KineticEnergy e = kinetic_energy(state);
+    const KineticEnergy e = grain_kinetic_energy(state);
     parts[energy_part]->stream() << row(t, {e.translational, e.rotational});
     parts[overflow_part]->stream() << row(t, overflow(state, barriers_));
     if (k % window_every == 0)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "flume/net.h"
 #include "flume/obstacles.h"
 
 namespace talus::flume {
@@ -138,6 +139,11 @@ Model flume_model(const ScenarioSpec& s) {
   m.contact.dashpot =
       s.contact.dashpot == "continuous" ? DashpotStep::continuous : DashpotStep::stepped;
   m.shapes = {s.grain.shape == "sphere" ? sphere_template() : dyad_template()};
+  // a net's nodes and wires after the grain's shape (one net at most: its rules).
+  if (!sections(s).flume.nets.empty()) {
+    m.shapes.push_back(node_template());
+    m.wires = net_wires(sections(s).flume.nets.front());
+  }
   m.skin = s.run.skin;
   m.sort_interval = s.run.sort_interval;
   // contacts are sought over the flume and well above it; a grain thrown out over a side or

@@ -51,7 +51,11 @@ Vec3 flume_gravity(const scenario::ScenarioSpec& spec);
 // so that no grain touches a wall's top edge and none near a wall leaves the contact region.
 constexpr double wall_margin_m = 0.05;
 
-// the engine model: gravity, grain material, contact law, the grain shape (index 0), skin.
+// the model's shapes: the grains', and a net's nodes' where the flume has a net.
+constexpr Index grain_shape = 0, node_shape = 1;
+
+// the engine model: gravity, grain material, contact law, the grain shape (index 0), skin; a
+// net's node shape (1) and wires (net.h) where it has one.
 Model flume_model(const scenario::ScenarioSpec& spec);
 
 }  // namespace talus::flume

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "flume/net_rules.h"
 #include "flume/obstacle_rules.h"
 #include "flume/sample.h"
 #include "flume/spec.h"
@@ -273,6 +274,7 @@ std::vector<KeyRule> key_rules() {
   std::vector<KeyRule> rules = scenario::grain_rules();
   append(rules, own_rules());
   append(rules, obstacle_rules());
+  append(rules, net_rules());
   append(rules, scenario::run_rules());
   append(rules, {
                     {{"run.sampling_interval", "settling.max_time"},

@@ -71,6 +71,69 @@ Key obstacle_key() {
       [](ScenarioSpec& s) -> std::vector<ObstacleSpec>& { return sections(s).flume.obstacles; });
 }
 
+// [[flume.nets]]: a hexagonal double-twist wire net across the flume, clamped at its edges.
+Key net_key() {
+  using N = NetSpec;
+  using scenario::KeyKind;
+  auto length = [](const char* leaf, const char* meaning, double N::*member) {
+    return entry_key(leaf, KeyKind::number, meaning, 0, inf, true, false, {}, member);
+  };
+  return table_list(
+      "flume.nets",
+      "a hexagonal double-twist wire net across the flume, its edges clamped to anchors (one "
+      "net for now; docs/structures.md): anchors.csv, net.csv",
+      {
+          entry_key("name", KeyKind::text, "its name: its columns of anchors.csv and net.csv", -inf,
+                    inf, false, false, {}, &N::name),
+          entry_key("x", KeyKind::optional_number,
+                    "m, its foot on the base, downstream of the gate (required)", 0, inf, false,
+                    false, {}, &N::x),
+          length("height", "m, its top edge above the base", &N::height),
+          entry_key("inclination_deg", KeyKind::number,
+                    "degree, its face against the downslope base: 90 normal to it, < 90 leaning "
+                    "downslope",
+                    1, 179, false, false, {}, &N::inclination_deg),
+          length("mesh_opening",
+                 "m, between two twists of a row (a hexagon's width), nominal: fitted so that "
+                 "the edges meet the sides",
+                 &N::mesh_opening),
+          length("twist_length", "m, of a double twist (a hexagon's upright sides)",
+                 &N::twist_length),
+          length("rise",
+                 "m, the height a single wire climbs between two rows, nominal: fitted so that "
+                 "the top edge is at height",
+                 &N::rise),
+          length("wire_diameter", "m, of the mesh wire", &N::wire_diameter),
+          length("border_diameter", "m, of the border wire", &N::border_diameter),
+          length("node_diameter", "m, of the node spheres the grains touch", &N::node_diameter),
+          length("wire_density", "kg/m^3, of the wire, lumped at the nodes", &N::wire_density),
+          entry_key("node_mass_scale", KeyKind::number,
+                    "the nodes' mass times this (mass scaling: a larger time step for a stiff "
+                    "net, at the cost of its inertia)",
+                    1, inf, false, false, {}, &N::node_mass_scale),
+          entry_key("strain", KeyKind::number_list,
+                    "the wire's stress-strain curve after (0, 0), strains increasing (unset: "
+                    "steel, yade's checkWirePM points)",
+                    0, inf, true, false, {}, &N::strain),
+          entry_key("stress", KeyKind::number_list,
+                    "Pa, the curve's stress at each strain, never decreasing (unset: steel)", 0,
+                    inf, true, false, {}, &N::stress),
+          entry_key("lambda_eps", KeyKind::number,
+                    "the double twist's factor on the strains after the first point", 0, 1, true,
+                    false, {}, &N::lambda_eps),
+          entry_key("lambda_k", KeyKind::number,
+                    "the double twist's weight of the helix stiffness (Bertrand et al. 2008)", 0, 1,
+                    false, false, {}, &N::lambda_k),
+          entry_key("poisson", KeyKind::number, "the wire's poisson ratio", 0, 0.5, false, true, {},
+                    &N::poisson),
+          entry_key("young_modulus", KeyKind::optional_number,
+                    "Pa, the nodes' contact stiffness E, k = E d (unset: the curve's initial "
+                    "slope)",
+                    0, inf, true, false, {}, &N::young_modulus),
+      },
+      [](ScenarioSpec& s) -> std::vector<NetSpec>& { return sections(s).flume.nets; });
+}
+
 // the flume's own keys before the grain's: its geometry, barriers, walls and sample.
 std::vector<Key> geometry_and_sample_keys() {
   using S = ScenarioSpec;
@@ -88,6 +151,7 @@ std::vector<Key> geometry_and_sample_keys() {
       positive("flume.segment_height", "m, height of each segment (along a barrier's face)",
                [](S& s) -> double& { return sections(s).flume.segment_height; }),
       obstacle_key(),
+      net_key(),
       number_list("flume.barriers.x",
                   "m, foot of each barrier upstream of the end wall, downstream of the gate", 0,
                   inf, [](S& s) -> std::vector<double>& { return sections(s).flume.barriers.x; }),

@@ -6,13 +6,27 @@
 #include <cmath>
 
 #include "engine/spatial_sort.h"
+#include "flume/geometry.h"
 
 namespace talus::flume {
 
 double fastest_speed(const State& s) {
   double fastest2 = 0;
-  for (const Vec3& v : s.bodies.velocity) fastest2 = std::max(fastest2, v.squaredNorm());
+  for (size_t i = 0; i < s.bodies.size(); ++i)
+    if (s.bodies.shape[i] == grain_shape)
+      fastest2 = std::max(fastest2, s.bodies.velocity[i].squaredNorm());
   return std::sqrt(fastest2);
+}
+
+KineticEnergy grain_kinetic_energy(const State& s) {
+  const BodyArrays& b = s.bodies;
+  KineticEnergy e;
+  for (const Index i : index_by_id(b.id)) {
+    if (b.shape[i] != grain_shape) continue;
+    e.translational += 0.5 * b.mass[i] * b.velocity[i].squaredNorm();
+    e.rotational += 0.5 * b.angular_velocity[i].dot(b.angular_momentum[i]);
+  }
+  return e;
 }
 
 double momentum_x(const State& s) {
@@ -26,6 +40,7 @@ nlohmann::json surface_profile(const State& s, double gate) {
   const int bins = static_cast<int>(std::ceil(gate / bin - 1e-9));
   std::vector<double> top(bins, 0.0);
   for (size_t k = 0; k < s.spheres.size(); ++k) {
+    if (s.bodies.shape[s.spheres.body[k]] != grain_shape) continue;
     const Vec3& x = s.spheres.position[k];
     const int b = std::clamp(static_cast<int>(std::floor(x.x() / bin)), 0, bins - 1);
     top[b] = std::max(top[b], x.z() + s.spheres.radius[k]);
@@ -42,7 +57,7 @@ std::string window_rows(const State& s, double t, double far, double near) {
   std::string out;
   for (const Index i : index_by_id(s.bodies.id)) {
     const Vec3& x = s.bodies.position[i];
-    if (x.x() >= far && x.x() <= near)
+    if (s.bodies.shape[i] == grain_shape && x.x() >= far && x.x() <= near)
       out += fmt::format("{:.9g},{},{:.6g},{:.6g}\n", t, s.bodies.id[i], x.z(),
                          s.bodies.velocity[i].x());
   }
@@ -106,6 +121,7 @@ std::vector<double> overflow(const State& state, const std::vector<Barrier>& bar
   }
   std::vector<double> mass(barriers.size(), 0.0);
   for (const Index i : index_by_id(state.bodies.id)) {
+    if (state.bodies.shape[i] != grain_shape) continue;
     const Vec3& x = state.bodies.position[i];
     for (size_t b = 0; b < barriers.size(); ++b)
       if ((x - origin[b]).dot(normal[b]) < 0) mass[b] += state.bodies.mass[i];

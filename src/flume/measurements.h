@@ -1,6 +1,7 @@
 #pragma once
 // what the flume kind measures of the grains and the sensors each interval, as plain functions
-// of the state: the settling speed, the x-momentum, the settled surface, the flow window, each
+// of the state, over the grains (a net's nodes are bodies too, of another shape): the settling
+// speed, the x-momentum, the settled surface, the flow window, each
 // barrier's row of forces and the overflow past it. sums run in stable-id order, so a thread
 // count or a sort changes no number.
 #include <nlohmann/json.hpp>
@@ -21,7 +22,10 @@ inline constexpr double window_interval = 0.005;                                
 // m/s, the fastest grain's speed: settling ends when it falls below settling.speed_threshold.
 double fastest_speed(const State& s);
 
-// kg m/s, sum m v_x over the grains.
+// the grains' kinetic energy (sensors.h's over the grains alone), in id order.
+KineticEnergy grain_kinetic_energy(const State& s);
+
+// kg m/s, sum m v_x over the bodies: the grains and a net's nodes.
 double momentum_x(const State& s);
 
 // the highest grain top in 1 cm bins of x behind the gate (m): run.json's settled_surface.
