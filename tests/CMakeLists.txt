@@ -60,6 +60,7 @@ talus_test(flume_tests
   flume/sample_test.cpp
   flume/geometry_test.cpp
   flume/obstacles_test.cpp
+  flume/net_test.cpp
   ${TALUS_KNOWN_KINDS})
 target_compile_definitions(flume_tests PRIVATE TALUS_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
                                                TALUS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

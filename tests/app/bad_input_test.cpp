@@ -118,6 +118,10 @@ const BadScenario bad_scenarios[] = {
      "overlaps the sample box"},
     {"[[flume.obstacles]]\nname = \"a\"\ncentre = [1, 0.15, 0.02]\nsise = [0.1, 0.1, 0.04]\n",
      "flume.obstacles[0].sise"},
+    // nets: what they must keep (net_test.cpp).
+    {"[[flume.nets]]\nname = \"n\"\nx = 0.3\n", "flume.nets[0].x = 0.3 m"},
+    {"[[flume.nets]]\nname = \"n\"\nx = 1.5\nnode_diameter = 0.05\n",
+     "flume.nets[0].node_diameter = 0.05 m"},
     // contradictions between keys (the whole table: key_rules_test.cpp), refused before work.
     {"[sample]\nunit_weight = 27000\n", "grain.unit_weight = 26500"},  // porosity below 0
     {"[run]\nflow_time = 0.0015\n", "run.sampling_interval = 0.001 s"},
