@@ -7,8 +7,9 @@ PLOT_DATA_JSON is DIR/figures/plot_data.json (written by talus::analysis::write_
 and, in compare mode, a second run, each with its raw and smoothed wall-force curves, energy
 ratio and flow state. Writes into OUT_DIR: segment_forces.png (the paper's figure 4),
 total_force_moment.png (figure 5), flow_state.png (figure 3), energy_ratio.png (figure 2a),
-and for a run with barriers upstream of the end wall barriers.png (each barrier's total force
-and the mass past it).
+for a run with barriers upstream of the end wall barriers.png (each barrier's total force
+and the mass past it), and for a run with a net net.png (its anchors' load, its deflection and
+the mass past it).
 Each PNG is written under a temporary name and renamed into place.
 """
 import json
@@ -205,6 +206,29 @@ def barriers(data, out_dir):
     save(fig, out_dir, "barriers.png")
 
 
+def net(data, out_dir):
+    run = data["runs"][0]
+    n = run.get("net")
+    if not n:
+        return
+    fig, (load, bulge, passed) = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    load.plot(n["t_s"], n["raw"], color="C0", alpha=0.25, linewidth=0.6)
+    load.plot(n["t_s"], n["smoothed"], color="C0", label="|F| of the anchors")
+    load.plot(n["t_s"], n["smoothed_x"], color="C1", label="its downslope share F_x")
+    load.set_ylabel("anchor load (N)")
+    load.legend(fontsize="small")
+    bulge.plot(n["t_s"], 1000 * np.array(n["deflection_m"]), color="C2")
+    bulge.set_ylabel("deflection (mm)")
+    passed.plot(n["t_s"], n["mass_past_kg"], color="C3")
+    passed.set_ylabel("mass past the net (kg)")
+    passed.set_xlabel(TIME_LABEL)
+    for ax in (load, bulge, passed):
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"net \"{n['name']}\"")
+    fig.tight_layout()
+    save(fig, out_dir, "net.png")
+
+
 def main(argv):
     if len(argv) != 3:
         print(__doc__, file=sys.stderr)
@@ -218,6 +242,7 @@ def main(argv):
     flow_state(data, out_dir)
     energy_ratio(data, out_dir)
     barriers(data, out_dir)
+    net(data, out_dir)
     return 0
 
 

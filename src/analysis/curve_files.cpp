@@ -67,6 +67,14 @@ ordered_json plot_run_json(const RunAnalysis& a) {
     out["barriers"] = barriers;
     out["overflow"] = overflow;
   }
+  if (a.net)  // runs without a net keep their plot data as it was
+    out["net"] = {{"name", a.net->name},
+                  {"t_s", a.net->t_s},
+                  {"raw", a.net->raw_force},
+                  {"smoothed", a.net->anchor_force.smoothed},
+                  {"smoothed_x", a.net->anchor_force_x.smoothed},
+                  {"deflection_m", a.net->deflection_m},
+                  {"mass_past_kg", a.net->mass_past_series_kg}};
   return out;
 }
 

@@ -99,6 +99,38 @@ RunAnalysis analyse_run(const fs::path& dir, RunRecord run, const ReportOptions&
     }
   }
 
+  // a net: the anchors' load as a wall's curve, the rest read off net.csv's rows.
+  std::optional<NetAnalysis> net;
+  if (run.net) {
+    const io::CsvTable table = io::read_csv(dir / "net.csv");
+    const std::string& n = run.net->name;
+    const std::vector<double> t = table.column("t"), fx = table.column(n + "_Fx"),
+                              fy = table.column(n + "_Fy"), fz = table.column(n + "_Fz"),
+                              deflection = table.column(n + "_deflection_m");
+    std::vector<double> magnitude(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i)
+      magnitude[i] = std::sqrt(fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i]);
+    NetAnalysis na;
+    na.name = n;
+    na.geometry = run.net->geometry;
+    na.anchor_force = curve_metrics(n + "_F", t, magnitude, impact_options(options));
+    na.anchor_force_x = curve_metrics(n + "_Fx", t, fx, impact_options(options));
+    const auto peak = std::max_element(deflection.begin(), deflection.end());
+    na.deflection_peak_m = *peak;
+    na.deflection_peak_time_s = t[peak - deflection.begin()];
+    na.deflection_final_m = deflection.back();
+    na.t_s = t;
+    na.deflection_m = deflection;
+    na.mass_past_series_kg = table.column(n + "_mass_past_kg");
+    na.raw_force = magnitude;
+    na.mass_past_kg = table.column(n + "_mass_past_kg").back();
+    na.elastic_j = table.column(n + "_E_elastic").back();
+    na.plastic_j = table.column(n + "_E_plastic").back();
+    na.broken_j = table.column(n + "_E_broken").back();
+    na.broken_wires = table.column(n + "_broken_wires").back();
+    net = std::move(na);
+  }
+
   RunAnalysis a{dir,
                 folder_name(dir),
                 std::move(run),
@@ -110,7 +142,8 @@ RunAnalysis analyse_run(const fs::path& dir, RunRecord run, const ReportOptions&
                 std::move(energy),
                 std::move(barriers),
                 std::move(overflow),
-                std::move(obstacles)};
+                std::move(obstacles),
+                std::move(net)};
   if (!a.run.grain_shape.empty()) a.label += " (" + a.run.grain_shape + ")";
   return a;
 }

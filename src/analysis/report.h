@@ -47,6 +47,22 @@ struct ObstacleAnalysis {
   CurveMetrics force;       // of |F| = sqrt(Fx^2 + Fy^2 + Fz^2), N
 };
 
+// a net of run.json's "net" (net.csv): the load its anchors carry, its magnitude and its
+// downslope share (N, smoothed and read as a wall's curve), and its deflection, the mass past
+// it and the wires' energies.
+struct NetAnalysis {
+  std::string name;
+  nlohmann::json geometry;      // run.json's entry: the fitted mesh, its counts and mass
+  CurveMetrics anchor_force;    // |sum of the anchors' loads|, N
+  CurveMetrics anchor_force_x;  // its downslope component, N
+  double deflection_peak_m = 0, deflection_peak_time_s = 0, deflection_final_m = 0;
+  double mass_past_kg = 0;                                     // at the end
+  double elastic_j = 0, plastic_j = 0, broken_j = 0;           // at the end
+  double broken_wires = 0;                                     // at the end
+  std::vector<double> t_s, deflection_m, mass_past_series_kg;  // net.csv's rows, for the figure
+  std::vector<double> raw_force;                               // |F| per row, N
+};
+
 // overflow.csv: kg of grains past each barrier (the end wall last) over time.
 struct Overflow {
   std::vector<std::string> names;
@@ -71,6 +87,7 @@ struct RunAnalysis {
   std::vector<BarrierAnalysis> barriers;    // upstream of the end wall; none in the paper's tests
   std::optional<Overflow> overflow;         // runs with barriers
   std::vector<ObstacleAnalysis> obstacles;  // runs with obstacles
+  std::optional<NetAnalysis> net;           // runs with a net
 
   flume::TalusHeadline headline() const;
 };

@@ -213,6 +213,26 @@ std::string report_html(const ordered_json& s) {
     html += "</table>\n";
   }
 
+  if (s.contains("net")) {
+    html +=
+        "<h2>Net</h2>\n<p>The load its anchors carry (the wires' pull at each interval's last "
+        "step, net.csv), smoothed as the wall's curves; its deflection along its normal; the "
+        "grains past it and its wires' energies at the end.</p>\n<table>\n";
+    auto line = [&](const char* what, const std::string& p) {
+      html += std::string("<tr><td>") + what + "</td>" + cells.td(p) + "</tr>\n";
+    };
+    line("anchor load peak (N)", "/net/anchor_force/peak");
+    line("its time (s)", "/net/anchor_force/peak_time_s");
+    line("anchor load residual (N)", "/net/anchor_force/residual");
+    line("downslope anchor load peak (N)", "/net/anchor_force_x/peak");
+    line("deflection peak (m)", "/net/deflection_peak_m");
+    line("deflection at the end (m)", "/net/deflection_final_m");
+    line("mass past the net (kg)", "/net/mass_past_kg");
+    line("wires' plastic work (J)", "/net/wire_plastic_J");
+    line("broken wires", "/net/broken_wires");
+    html += "</table>\n";
+  }
+
   html += "<h2>Flow state</h2>\n";
   if (s.at("flow_state").is_null()) {
     html += "<p>no flow window record</p>\n";
@@ -243,9 +263,11 @@ std::string report_html(const ordered_json& s) {
       {"total_force_moment.png", "total force and moment (figure 5)"},
       {"flow_state.png", "cumulative frequency of centre heights and velocity profile (figure 3)"},
       {"energy_ratio.png", "rotational / total kinetic energy (figure 2a)"},
-      {"barriers.png", "total force on each barrier and the mass past it"}};
+      {"barriers.png", "total force on each barrier and the mass past it"},
+      {"net.png", "the load the net's anchors carry, its deflection and the mass past it"}};
   for (const auto& [file, caption] : figures) {
     if (std::string(file) == "barriers.png" && !s.contains("barriers")) continue;
+    if (std::string(file) == "net.png" && !s.contains("net")) continue;
     html += fmt::format(
         "<figure><img src=\"figures/{0}\" alt=\"{1}\"><figcaption>{1}</figcaption></figure>\n",
         file, caption);

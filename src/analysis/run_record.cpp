@@ -105,6 +105,8 @@ RunRecord read_run_record(const fs::path& dir) {
   r.report = report_keys(run);
   r.barriers = barriers(run);
   r.obstacles = obstacles(run);
+  if (run.contains("net") && run.at("net").is_object())
+    r.net = BarrierEntry{required_as<std::string>(run, file, "/net/name"), run.at("net")};
   r.d50_m = key_value([&] { return required_as<double>(run, file, "/d50_m"); });
   r.slope_deg =
       key_value([&] { return required_as<double>(run, file, "/scenario/flume/slope_deg"); });

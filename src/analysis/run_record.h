@@ -61,6 +61,8 @@ struct RunRecord {
   std::vector<BarrierEntry> barriers;
   // the obstacles of run.json's "obstacles" (obstacles.csv), their entries as written.
   std::vector<BarrierEntry> obstacles;
+  // the net of run.json's "net" (anchors.csv, net.csv), its entry as written; none without.
+  std::optional<BarrierEntry> net;
 
   // the flow state's keys. d50_m, slope_deg and width_m are required (io::InputError);
   // flow_window_m is the window's length, 0.1 m (the paper's 0.40-0.50 m) in older runs.

@@ -165,6 +165,31 @@ ordered_json obstacles_json(const RunAnalysis& a) {
   return out;
 }
 
+// the net: its anchors' load (N) as curves, its deflection, the mass past it, its wires.
+ordered_json net_json(const NetAnalysis& n) {
+  auto curve = [](const CurveMetrics& c) {
+    return ordered_json{{"unit", "N"},
+                        {"peak", reported(c.peak)},
+                        {"peak_time_s", reported(c.peak_time_s)},
+                        {"first_load_time_s", c.first_load_time_s ? reported(*c.first_load_time_s)
+                                                                  : ordered_json(nullptr)},
+                        {"residual", reported(c.residual)},
+                        {"residual_rows", c.residual_rows},
+                        {"lambda_s3", reported(c.lambda_s3)}};
+  };
+  return {{"name", n.name},
+          {"anchor_force", curve(n.anchor_force)},
+          {"anchor_force_x", curve(n.anchor_force_x)},
+          {"deflection_peak_m", reported(n.deflection_peak_m)},
+          {"deflection_peak_time_s", reported(n.deflection_peak_time_s)},
+          {"deflection_final_m", reported(n.deflection_final_m)},
+          {"mass_past_kg", reported(n.mass_past_kg)},
+          {"wire_elastic_J", reported(n.elastic_j)},
+          {"wire_plastic_J", reported(n.plastic_j)},
+          {"wire_broken_J", reported(n.broken_j)},
+          {"broken_wires", n.broken_wires}};
+}
+
 }  // namespace
 
 ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b,
@@ -231,6 +256,7 @@ ordered_json summary_json(const RunAnalysis& a, const RunAnalysis* b,
   if (b) s["compare"] = compare_json(*b);
   if (!a.barriers.empty()) s["barriers"] = barriers_json(a);
   if (!a.obstacles.empty()) s["obstacles"] = obstacles_json(a);
+  if (a.net) s["net"] = net_json(*a.net);
   return s;
 }
 

@@ -118,6 +118,19 @@ std::vector<Metric> metrics_of(const ordered_json& summary) {
   // F = k rho g h^2 / 2.
   m.push_back({"design.alpha_d", "-"});
   m.push_back({"design.k_hydrostatic", "-"});
+  // a net's: its anchors' load, deflection, the mass past it, its wires.
+  if (summary.contains("net")) {
+    for (const char* c : {"anchor_force", "anchor_force_x"}) {
+      m.push_back({std::string("net.") + c + ".peak", "N"});
+      m.push_back({std::string("net.") + c + ".peak_time_s", "s"});
+      m.push_back({std::string("net.") + c + ".residual", "N"});
+    }
+    m.push_back({"net.deflection_peak_m", "m"});
+    m.push_back({"net.deflection_final_m", "m"});
+    m.push_back({"net.mass_past_kg", "kg"});
+    m.push_back({"net.wire_plastic_J", "J"});
+    m.push_back({"net.broken_wires", "-"});
+  }
   return m;
 }
 

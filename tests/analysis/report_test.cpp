@@ -236,6 +236,49 @@ TEST_F(Report, GivesEachObstaclesPeakForceItsTimeAndResidual) {
   EXPECT_FALSE(json::parse(read_text(plain / "summary.json")).contains("obstacles"));
 }
 
+// a net's anchors loaded along (0.6, 0, -0.8) by segment 1's bump (N), its deflection a ramp
+// to 4 cm and back to 3, grains past it from 0.5 s: the summary reads the magnitude's peak,
+// its downslope share, the deflection's peak and end, the mass past and the wires at the end.
+TEST_F(Report, GivesTheNetsAnchorLoadDeflectionAndMassPast) {
+  const fs::path dir = make_run(temp_root() / "net" / "L44-H15-a40", {});
+  std::string rows =
+      "t,n_deflection_m,n_Fx,n_Fy,n_Fz,n_F_bottom,n_F_left,n_F_right,n_F_top,n_E_elastic,"
+      "n_E_plastic,n_E_broken,n_broken_wires,n_mass_past_kg\n";
+  double peak = 0, peak_time = 0;  // N, s: of the record itself
+  for (int k = 1; k <= 1200; ++k) {
+    const double t = 0.001 * k, f = segment_force(1, t);
+    if (f > peak) peak = f, peak_time = t;
+    const double deflection = t < 0.4 ? 0.1 * t : std::max(0.03, 0.04 - 0.05 * (t - 0.4));
+    rows += fmt::format("{},{:.9g},{:.9g},0,{:.9g},{:.9g},0,0,0,0.5,{:.9g},0,{},{:.9g}\n", t,
+                        deflection, 0.6 * f, -0.8 * f, f, 2 * t, k / 400, t > 0.5 ? t - 0.5 : 0);
+  }
+  write(dir / "net.csv", rows);
+  json run = json::parse(read_text(dir / "run.json"));
+  run["net"] = {{"name", "n"}, {"files", {"anchors.csv", "net.csv"}}};
+  write(dir / "run.json", run.dump(2));
+  write_report(dir);
+  const json summary = json::parse(read_text(dir / "summary.json"));
+  const json& n = summary.at("net");
+  EXPECT_EQ(n.at("name"), "n");
+  EXPECT_NEAR(n.at("/anchor_force/peak"_json_pointer).get<double>(), peak, 0.01 * peak);
+  EXPECT_NEAR(n.at("/anchor_force/peak_time_s"_json_pointer).get<double>(), peak_time, 0.005);
+  EXPECT_NEAR(n.at("/anchor_force/residual"_json_pointer).get<double>(), 150, 1.5);
+  EXPECT_NEAR(n.at("/anchor_force_x/peak"_json_pointer).get<double>(), 0.6 * peak, 0.01 * peak);
+  EXPECT_NEAR(n.at("deflection_peak_m").get<double>(), 0.04, 1e-4);
+  EXPECT_NEAR(n.at("deflection_peak_time_s").get<double>(), 0.4, 0.0015);
+  EXPECT_NEAR(n.at("deflection_final_m").get<double>(), 0.03, 1e-9);
+  EXPECT_NEAR(n.at("mass_past_kg").get<double>(), 0.7, 1e-9);
+  EXPECT_NEAR(n.at("wire_plastic_J").get<double>(), 2.4, 1e-9);
+  EXPECT_EQ(n.at("broken_wires").get<double>(), 3);
+  const std::string html = read_text(dir / "report.html");
+  EXPECT_NE(html.find("<h2>Net</h2>"), std::string::npos);
+  EXPECT_NE(html.find("data-key=\"/net/anchor_force/peak\""), std::string::npos);
+  // a run without a net reports none.
+  const fs::path plain = make_run(temp_root() / "net" / "plain", {});
+  write_report(plain);
+  EXPECT_FALSE(json::parse(read_text(plain / "summary.json")).contains("net"));
+}
+
 TEST_F(Report, WritesEveryFileWithNumbersMatchingTheSummary) {
   const fs::path dir = make_run(temp_root() / "full" / "L44-H15-a40", {});
   write_report(dir);
