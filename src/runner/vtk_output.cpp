@@ -194,6 +194,27 @@ void write_walls_vtu(const std::filesystem::path& file, const State& state,
   write_file(file, grid(corners.size(), cells, "", cell_data, points, cells_xml, a.data()));
 }
 
+void write_wires_vtu(const std::filesystem::path& file, const State& state) {
+  const LinkArrays& l = state.links;
+  std::vector<Vec3> ends;
+  ends.reserve(2 * l.size());
+  for (std::size_t k = 0; k < l.size(); ++k) {
+    ends.push_back(state.bodies.position[l.a[k]]);
+    ends.push_back(l.to_anchor[k] ? l.anchor_position[l.b[k]] : state.bodies.position[l.b[k]]);
+  }
+  std::vector<std::int64_t> wire(l.wire.begin(), l.wire.end());
+  AppendedArrays a;
+  a.add("tension", "Float64", 1, l.tension);
+  a.add("broken", "UInt8", 1, l.broken);
+  a.add("wire", "Int64", 1, wire);
+  const std::string cell_data = a.take_xml();
+  a.add("Points", "Float64", 3, flat(ends));
+  const std::string points = a.take_xml();
+  cells_of(a, l.size(), 2, 3);  // VTK_LINE
+  const std::string cells = a.take_xml();
+  write_file(file, grid(ends.size(), l.size(), "", cell_data, points, cells, a.data()));
+}
+
 void write_pvd(const std::filesystem::path& file,
                const std::vector<std::pair<double, std::string>>& frames) {
   std::string out =
@@ -211,8 +232,11 @@ void write_vtk_frame(const std::filesystem::path& out, double t, const State& st
   std::filesystem::create_directories(out / "vtk");
   write_particles_vtu(out / "vtk" / ("particles_" + stem + ".vtu"), state);
   write_walls_vtu(out / "vtk" / ("walls_" + stem + ".vtu"), state, loads);
+  const bool wires = state.links.size() > 0;
+  if (wires) write_wires_vtu(out / "vtk" / ("wires_" + stem + ".vtu"), state);
   frames.emplace_back(t, stem);
-  for (const char* kind : {"particles", "walls"}) {
+  for (const char* kind : {"particles", "walls", "wires"}) {
+    if (std::string(kind) == "wires" && !wires) continue;
     std::vector<std::pair<double, std::string>> files;
     for (const auto& [time, name] : frames)
       files.emplace_back(time, fmt::format("vtk/{}_{}.vtu", kind, name));

@@ -7,6 +7,9 @@
 //     its segments), six per box, one triangle per mesh facet: segment (1 = bottom, 0 off the
 //     sensor), force_per_width (N/m, the sensor's load over the last sampling interval for a
 //     segment, |force| / width for other walls)
+//   vtk/wires_NNNNNN.vtu, where the world has links (a net): one line per wire between its
+//     bodies' centres (or a body and its anchor), in link order: tension (N, at the last step;
+//     0 slack or broken), broken (1 once broken), wire (its index into the model's wires)
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -26,13 +29,16 @@ void write_particles_vtu(const std::filesystem::path& file, const State& state);
 void write_walls_vtu(const std::filesystem::path& file, const State& state,
                      const WallPatchLoads& loads);
 
+void write_wires_vtu(const std::filesystem::path& file, const State& state);
+
 // a .pvd collection listing (time, file relative to the pvd's folder) in order.
 void write_pvd(const std::filesystem::path& file,
                const std::vector<std::pair<double, std::string>>& frames);
 
 // one frame of a run: out/vtk/particles_NNNNNN.vtu and walls_NNNNNN.vtu, NNNNNN the frame's
 // number, appended to `frames` (time, stem), and particles.pvd and walls.pvd rewritten to list
-// every frame so far (a run stopped between frames leaves series that open).
+// every frame so far (a run stopped between frames leaves series that open); wires_NNNNNN.vtu
+// and wires.pvd too where the world has links.
 void write_vtk_frame(const std::filesystem::path& out, double t, const State& state,
                      const WallPatchLoads& loads,
                      std::vector<std::pair<double, std::string>>& frames);

@@ -115,3 +115,28 @@ TEST(VtkOutput, BoxesAndTrianglesAreDrawn) {
   const std::vector<double> load = walls["cell"]["force_per_width"]["values"];
   EXPECT_EQ(load, (std::vector<double>{3, 3, 3, 3, 3, 3, 4}));
 }
+
+// a net's wires as lines: two between bodies, one to an anchor, one broken; read back by vtk,
+// their ends where the bodies and the anchor are and their tension as the link stage left it.
+TEST(VtkOutput, WiresAreDrawnAsLinesWithTheirTension) {
+  const fs::path work = fs::temp_directory_path() / "talus-vtk-wires";
+  fs::create_directories(work);
+  talus::State state;
+  state.bodies.position = {talus::Vec3(0, 0, 0), talus::Vec3(0.1, 0, 0), talus::Vec3(0.1, 0.2, 0)};
+  talus::LinkArrays& l = state.links;
+  l.a = {0, 1, 2, 0};
+  l.b = {1, 2, 0, 2};
+  l.to_anchor = {0, 0, 1, 0};
+  l.wire = {0, 1, 2, 0};
+  l.tension = {10.0, 20.0, 30.0, 0.0};
+  l.broken = {0, 0, 0, 1};
+  l.anchor_position = {talus::Vec3(0.3, 0.2, 0.5)};
+  talus::runner::write_wires_vtu(work / "wires.vtu", state);
+  const nlohmann::json wires = read_vtu(work / "wires.vtu");
+  EXPECT_EQ(wires["cells"], 4);
+  EXPECT_EQ(wires["points"], 8);
+  EXPECT_EQ(wires["bounds"], (std::vector<double>{0, 0.3, 0, 0.2, 0, 0.5}));
+  EXPECT_EQ(wires["cell"]["tension"]["values"], (std::vector<double>{10, 20, 30, 0}));
+  EXPECT_EQ(wires["cell"]["broken"]["values"], (std::vector<int>{0, 0, 0, 1}));
+  EXPECT_EQ(wires["cell"]["wire"]["values"], (std::vector<int>{0, 1, 2, 0}));
+}
