@@ -202,6 +202,27 @@ void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const 
   }
 }
 
+void set_entry_key(ScenarioSpec& spec, const Key& list, size_t index, const std::string& leaf,
+                   const toml::node& value, const std::string& where) {
+  const std::string name = fmt::format("{}[{}].{}", list.name, index, leaf);
+  if (index >= list.entry_count(spec))
+    throw ScenarioError(fmt::format("{}: {}: {} holds {} entries: the file makes an entry, --set "
+                                    "changes its keys",
+                                    where, name, list.name, list.entry_count(spec)),
+                        name);
+  const auto known = std::find_if(list.entry_keys.begin(), list.entry_keys.end(),
+                                  [&](const Key& k) { return k.name == leaf; });
+  if (known == list.entry_keys.end()) {
+    std::vector<std::string> names;
+    for (const Key& k : list.entry_keys) names.push_back(k.name);
+    throw ScenarioError(fmt::format("{}: unknown key '{}' (did you mean '{}[{}].{}'? `talus keys` "
+                                    "lists them all)",
+                                    where, name, list.name, index, nearest_name(leaf, names)),
+                        name);
+  }
+  set_value(*known, name, known->member(list.entry(spec, index)), value, where, "");
+}
+
 nlohmann::json::json_pointer json_pointer_of(std::string_view dotted_name) {
   std::string pointer = "/";
   pointer += dotted_name;

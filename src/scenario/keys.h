@@ -58,6 +58,12 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
 // what a key accepts, in words: "a number in (0, inf]", "\"dyad\" or \"sphere\"".
 std::string range_text(const Key& key);
 
+// sets one key of entry `index` of an array of tables (`list`, [[name]]) from a toml value:
+// --set name[index].leaf=value on an entry the file made. ScenarioError naming the key for an
+// entry the list does not hold or a leaf it does not have.
+void set_entry_key(ScenarioSpec& spec, const Key& list, size_t index, const std::string& leaf,
+                   const toml::node& value, const std::string& where);
+
 // sets one key from a toml value; `where` names the source ("file.toml:12:5", "--set");
 // `folder` is the one a path key's relative value is taken from ("": the working folder).
 void set_key(ScenarioSpec& spec, const Key& key, const toml::node& value, const std::string& where,

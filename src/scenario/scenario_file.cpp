@@ -77,8 +77,19 @@ void apply_table(ScenarioSpec& spec, const toml::table& table, const std::string
 
 void apply_override(ScenarioSpec& spec, const std::string& assignment) {
   const auto [key, parsed] = split_override(assignment);
-  const Key* known = find_key(key, spec.scenario.kind);
   const std::string where = "--set " + io::quoted(assignment);
+  // name[i].leaf: a key of an entry of an array of tables.
+  const size_t open = key.find('['), close = key.find("].");
+  if (open != std::string::npos && close != std::string::npos && close > open + 1 &&
+      key.find_first_not_of("0123456789", open + 1) == close) {
+    const Key* list = find_key(key.substr(0, open), spec.scenario.kind);
+    if (list && list->kind == KeyKind::table_list) {
+      set_entry_key(spec, *list, std::stoul(key.substr(open + 1, close - open - 1)),
+                    key.substr(close + 2), *parsed.get("value"), where);
+      return;
+    }
+  }
+  const Key* known = find_key(key, spec.scenario.kind);
   if (!known) unknown(where, key, spec.scenario.kind);
   set_key(spec, *known, *parsed.get("value"), where);
 }

@@ -50,6 +50,28 @@ TEST(NetKeys, AreReadFromAnArrayOfTablesAndRecordAsTheyWere) {
   EXPECT_FALSE(scenario::resolved_json(ScenarioSpec{})["flume"].contains("nets"));
 }
 
+// --set name[i].leaf=value: one key of an entry the file made; an entry it did not make, or a
+// leaf entries do not have, is refused naming it.
+TEST(NetKeys, AnEntrysKeyIsSetFromTheCommandLine) {
+  const ScenarioSpec s =
+      scenario::parse_scenario(leaning, "case.toml", {"flume.nets[0].node_mass_scale=10"});
+  EXPECT_EQ(sections(s).flume.nets[0].node_mass_scale, 10);
+  EXPECT_EQ(sections(s).flume.nets[0].x, 1.2);  // the rest as the file has it
+  auto refusal = [](const std::string& set) {
+    try {
+      scenario::parse_scenario(leaning, "case.toml", {set});
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal("flume.nets[1].x=1.5").find("flume.nets holds 1 entries"), std::string::npos);
+  EXPECT_NE(refusal("flume.nets[0].hight=0.1").find("did you mean 'flume.nets[0].height'"),
+            std::string::npos);
+  EXPECT_NE(refusal("flume.nets[0].node_mass_scale=0.5").find("flume.nets[0].node_mass_scale"),
+            std::string::npos);
+}
+
 TEST(PlacedNet, SpansTheWidthAndReachesItsHeightOnItsFace) {
   const ScenarioSpec s = parse(leaning);
   const PlacedNet net = place_nets(s).front();
