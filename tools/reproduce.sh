@@ -8,6 +8,8 @@
 #   verification  talus against yade (docs/verification.md: tools/verification.sh, its flags)
 #   convergence   the time-step study (docs/convergence.md), --seeds-only without its one-packing
 #                 series
+#   structures    L44-H15-a40 against a rigid plate and a wire net in front of the end wall, and
+#                 the net's mass scaling (docs/structures.md)
 # --run first makes (or continues) the runs that RESULTS (default results/) lacks, one core each,
 # two at a time; without it the tables are written from what is there. whether a run is made
 # again is talus' own decision (`talus run --reuse`, a sweep's own check), never the script's.
@@ -17,9 +19,9 @@ target=${1:-}
 [ $# -gt 0 ] && shift
 case "$target" in
   verification) exec tools/verification.sh "$@" ;;
-  paper | calibration | ensemble | campaign | convergence) ;;
+  paper | calibration | ensemble | campaign | convergence | structures) ;;
   *)
-    echo "usage: tools/reproduce.sh {paper|calibration|ensemble|campaign|verification|convergence} [--run] [--full] [--seeds-only] [RESULTS]" >&2
+    echo "usage: tools/reproduce.sh {paper|calibration|ensemble|campaign|verification|convergence|structures} [--run] [--full] [--seeds-only] [RESULTS]" >&2
     exit 2
     ;;
 esac
@@ -215,6 +217,37 @@ convergence() {
     --doc docs/convergence.md --figure docs/images/convergence.png \
     --seeds-figure docs/images/convergence-seeds.png
   echo "reproduce: docs/convergence.md and its figures written"
+}
+
+structures() {
+  # the rigid end wall is the calibrated 8-seed ensemble kept in data/; the plate and the net
+  # stand where the other stops the flow, 20 cm upstream of the wall, 20 cm high; 4 seeds each.
+  local plate="$results/L44-H15-a40-plate-ensemble" net="$results/L44-H15-a40-net-ensemble"
+  local every=(--seeds 4 --jobs 2 --threads 1)
+  local make_plate=("$talus" ensemble scenarios/L44-H15-a40.toml --out "$plate" "${every[@]}"
+                    --set "flume.barriers.x=[1.99]" --set "flume.barriers.height=[0.2]")
+  local make_net=("$talus" ensemble scenarios/L44-H15-a40-net.toml --out "$net" "${every[@]}")
+  # the net's mass scaling on a small sample: its nodes at 10, 30 (the scenario's) and 100 times
+  # the wire lumped at them.
+  local small=(--set sample.length=0.14 --set sample.height=0.05 --set run.flow_time=1.5)
+  local scales=(10 30 100) scale flags=()
+  if [ "$run" = 1 ]; then
+    "${make_plate[@]}"
+    "${make_net[@]}"
+    for scale in "${scales[@]}"; do
+      "$talus" ensemble scenarios/L44-H15-a40-net.toml --out "$results/net-mass-scale-$scale" \
+        "${every[@]}" "${small[@]}" --set "flume.nets[0].node_mass_scale=$scale"
+    done
+  fi
+  for scale in "${scales[@]}"; do
+    [ -d "$results/net-mass-scale-$scale" ] && flags+=(--scale "$scale=$results/net-mass-scale-$scale")
+  done
+  "$TALUS_PYTHON" tools/structures_tables.py --wall data/ensemble-L44-H15-a40-calibrated \
+    --plate "$plate" --net "$net" "${flags[@]}" --doc docs/structures.md \
+    --out "$results/structures-tables.md"
+  local first="$net/cases/seed1/figures/net.png"
+  [ -f "$first" ] && cp "$first" docs/images/L44-H15-a40-net.png
+  echo "reproduce: docs/structures.md and $results/structures-tables.md written"
 }
 
 "$target"
