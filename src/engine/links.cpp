@@ -3,6 +3,14 @@
 #include <cmath>
 
 namespace talus {
+namespace {
+
+// below this many links (or linked bodies) a pass runs on one thread: waking the team costs
+// a few microseconds, the arithmetic of some thousands of links. the bytes are the same
+// either way: each link's arithmetic is its own and each body sums in link order.
+constexpr long parallel_from = 4096;
+
+}  // namespace
 
 void build_link_incidence(LinkArrays& l, size_t body_count) {
   const size_t m = l.size(), anchors = l.anchor_position.size();
@@ -77,7 +85,7 @@ void link_forces(State& state, const WireTable& table) {
   const WireTableView view(table);
   int breaks = 0;
   // one link's arithmetic is its own; selects, no branches (the wire law's too).
-#pragma omp parallel for schedule(static) reduction(+ : breaks)
+#pragma omp parallel for schedule(static) reduction(+ : breaks) if (m >= parallel_from)
   for (long k = 0; k < m; ++k) {
     const Vec3* other = to_anchor[k] ? anchor : position;
     const double* xa = position[end_a[k]].data();
@@ -106,7 +114,7 @@ void link_forces(State& state, const WireTable& table) {
     for (long k = 0; k < m; ++k) l.broken_energy += l.released[k];
   }
   const long linked = static_cast<long>(l.linked_body.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (linked >= parallel_from)
   for (long i = 0; i < linked; ++i) {
     double f[3] = {0, 0, 0};
     for (Index q = l.body_begin[i]; q < l.body_begin[i + 1]; ++q) {

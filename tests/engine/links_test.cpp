@@ -234,14 +234,14 @@ struct NetRun {
   long touching;       // sphere pairs in contact at the end
 };
 
-NetRun run_on_a_net(int threads, bool sort_midway) {
+NetRun run_on_a_net(int threads, bool sort_midway, int n = 6) {
   const int was = omp_get_max_threads();
   omp_set_num_threads(threads);
   Model m = net_model();
   m.gravity = Vec3(0, 0, -9.81);
   World world(m);
   world.set_time_step(1e-5);
-  square_net(world, 6, 0.05, 0.05);
+  square_net(world, n, 0.05, 0.05);
   // a grain dropped on it, larger than the mesh: contacts and links on the same bodies.
   BodyPose pose;
   pose.position = Vec3(0.12, 0.13, 0.04);
@@ -279,6 +279,15 @@ TEST(Links, TheSameBytesForAnyThreadCountAndStorageOrder) {
   EXPECT_EQ(one.bytes, run_on_a_net(2, false).bytes);
   EXPECT_EQ(one.bytes, run_on_a_net(2, true).bytes);
   EXPECT_EQ(one.bytes, run_on_a_net(1, true).bytes);
+}
+
+// a net large enough for the stage's passes to run on every thread (8,320 links on 4,096
+// nodes): the same bytes as on one.
+TEST(Links, ALargeNetGivesTheSameBytesOnTwoThreads) {
+  const NetRun one = run_on_a_net(1, false, 64);
+  EXPECT_LT(one.grain_speed, 1.95);
+  EXPECT_EQ(one.bytes, run_on_a_net(2, false, 64).bytes);
+  EXPECT_EQ(one.bytes, run_on_a_net(2, true, 64).bytes);
 }
 
 // unit: J; the springs of the sphere pairs in contact, 1/2 k_n overlap^2 (no friction here).
