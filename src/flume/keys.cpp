@@ -89,6 +89,11 @@ Key net_key() {
                     "m, its foot on the base, downstream of the gate (required)", 0, inf, false,
                     false, {}, &N::x),
           length("height", "m, its top edge above the base", &N::height),
+          entry_key("top", KeyKind::text,
+                    "its top edge: \"clamped\" (held fixed, as the sides and the base) or "
+                    "\"cable\" (free, held by its border wire, a support cable anchored at the "
+                    "side walls)",
+                    -inf, inf, false, false, {"clamped", "cable"}, &N::top),
           entry_key("inclination_deg", KeyKind::number,
                     "degree, its face against the downslope base: 90 normal to it, < 90 leaning "
                     "downslope",

@@ -81,7 +81,8 @@ PlacedNet place_net(const NetSpec& n, const FlumeSpec& flume, size_t i) {
   const std::vector<WireSpec> wires = net_wires(n);
   p.young_modulus =
       n.young_modulus.value_or(wires[0].curve.front().stress / wires[0].curve.front().strain);
-  // the edge nodes become anchors, in the order bottom, left, right, top (a corner once).
+  // the edge nodes become anchors, in the order bottom, left, right, top (a corner once); a
+  // cable top leaves its nodes free but for the corners, which the sides hold.
   std::vector<long> anchor_of(net.node.size(), -1);
   auto to_flume = [&](const Vec3& q) {
     return Vec3(p.foot + q.x() * Vec3::UnitY() + q.y() * p.up);
@@ -90,6 +91,7 @@ PlacedNet place_net(const NetSpec& n, const FlumeSpec& flume, size_t i) {
                             {&net.left, "left"},
                             {&net.right, "right"},
                             {&net.top, "top"}}) {
+    if (edge == &net.top && n.top == "cable") continue;
     for (const std::uint32_t k : *edge) {
       if (anchor_of[k] >= 0) continue;
       anchor_of[k] = static_cast<long>(p.anchor.size());

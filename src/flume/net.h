@@ -3,7 +3,8 @@
 // fitted to the flume's width and the net's height, laid on its face (the plane through its
 // foot line at its inclination, as a barrier's), its edge nodes made anchors (the clamp) and
 // the rest node spheres; the wires in three kinds, mesh, twist (the mesh wire's double twist)
-// and border. pure: add_net hands the pieces to a World.
+// and border. its top edge is clamped too, or left free on its border wire (a support cable
+// between the side walls' anchors). pure: add_net hands the pieces to a World.
 #include <string>
 #include <vector>
 

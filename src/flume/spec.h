@@ -47,23 +47,25 @@ struct ObstacleSpec {
 // fitted so that the top edge is at height. nodes are spheres the grains touch (the contact
 // law, with the net's stiffness); the wires are links (wire_law.h).
 struct NetSpec {
-  std::string name = "net";             // name: its columns in anchors.csv and net.csv
-  std::optional<double> x;              // x, m: its foot on the base (required)
-  double height = 0.15;                 // height, m: its top edge above the base
-  double inclination_deg = 90;          // inclination_deg, degree: as flume.barriers'
-  double mesh_opening = 0.03;           // mesh_opening, m: between two twists of a row, nominal
-  double twist_length = 0.015;          // twist_length, m: of a double twist
-  double rise = 0.015;                  // rise, m: a single wire's climb between rows, nominal
-  double wire_diameter = 0.0027;        // wire_diameter, m: of the mesh wire
-  double border_diameter = 0.0034;      // border_diameter, m: of the border wire
-  double node_diameter = 0.01;          // node_diameter, m: of the node spheres
-  double wire_density = 7850;           // wire_density, kg/m^3: the wire lumped at the nodes
-  double node_mass_scale = 1;           // node_mass_scale: the nodes' mass times this (>= 1)
-  std::vector<double> strain;           // strain: the wire's curve after (0, 0) (unset: steel)
-  std::vector<double> stress;           // stress, Pa: at each strain (unset: steel)
-  double lambda_eps = 0.4;              // lambda_eps: the double twist's strain factor
-  double lambda_k = 0.66;               // lambda_k: the double twist's stiffness weight
-  double poisson = 0.3;                 // poisson: the wire's, in the double twist's stiffness
+  std::string name = "net";         // name: its columns in anchors.csv and net.csv
+  std::optional<double> x;          // x, m: its foot on the base (required)
+  std::string top = "clamped";      // top: "clamped" (held fixed) or "cable" (its border wire free
+                                    // between the side walls' anchors)
+  double height = 0.15;             // height, m: its top edge above the base
+  double inclination_deg = 90;      // inclination_deg, degree: as flume.barriers'
+  double mesh_opening = 0.03;       // mesh_opening, m: between two twists of a row, nominal
+  double twist_length = 0.015;      // twist_length, m: of a double twist
+  double rise = 0.015;              // rise, m: a single wire's climb between rows, nominal
+  double wire_diameter = 0.0027;    // wire_diameter, m: of the mesh wire
+  double border_diameter = 0.0034;  // border_diameter, m: of the border wire
+  double node_diameter = 0.01;      // node_diameter, m: of the node spheres
+  double wire_density = 7850;       // wire_density, kg/m^3: the wire lumped at the nodes
+  double node_mass_scale = 1;       // node_mass_scale: the nodes' mass times this (>= 1)
+  std::vector<double> strain;       // strain: the wire's curve after (0, 0) (unset: steel)
+  std::vector<double> stress;       // stress, Pa: at each strain (unset: steel)
+  double lambda_eps = 0.4;          // lambda_eps: the double twist's strain factor
+  double lambda_k = 0.66;           // lambda_k: the double twist's stiffness weight
+  double poisson = 0.3;             // poisson: the wire's, in the double twist's stiffness
   std::optional<double> young_modulus;  // young_modulus, Pa: the nodes' contact stiffness E
                                         // (unset: the curve's initial slope)
 };
