@@ -13,6 +13,9 @@
 //                     const Constants&, double friction, double dt, double spring[3],
 //                     double force[3]);
 // force runs inside the vectorised loop over a block of pairs: no branches, only selects.
+// a law that World::set_energy_tracking may run with also has
+//   static void force_dissipating(..., as force ..., double& dissipated);
+// which writes the energy the step dissipates (J); the kernels built with Track call it.
 #include <concepts>
 #include <cstring>
 #include <type_traits>

@@ -55,6 +55,15 @@ struct ViscoElasticLaw {
                                law.weighted_entry};
     contact_force_in_place(n, overlap, u, params, dt, spring, force);
   }
+  // the same, and the energy the step dissipates (J, step_dissipation): for energy tracking.
+  static void force_dissipating(const double n[3], double overlap, const double u[3],
+                                const Pair& pair, const Constants& law, double friction, double dt,
+                                double spring[3], double force[3], double& dissipated) {
+    const double kn = pair.normal_stiffness;
+    const ContactParams params{kn, law.tangential_ratio * kn, pair.normal_damping, friction,
+                               law.weighted_entry};
+    contact_force_in_place<true>(n, overlap, u, params, dt, spring, force, &dissipated);
+  }
 };
 
 static_assert(ContactLawType<ViscoElasticLaw>);
