@@ -56,6 +56,7 @@ add_library(talus_engine
   src/engine/restitution.cpp
   src/engine/neighbours.cpp
   src/engine/contacts.cpp
+  src/engine/dissipation.cpp
   src/engine/divergence.cpp
   src/engine/gather.cpp
   src/engine/hexagonal_net.cpp

@@ -60,14 +60,16 @@ constexpr int pair_block = 16;
 // the block's pairs are listed in `pairs` (touching ones: pairs apart never reach the law).
 // the law's constants go into lanes by component as the rest, and are put back into its Pair
 // in the vector loop: a Pair of doubles is scalars to the compiler, so the loop reads lanes.
-template <class Law>
+// Track: each pair's dissipated energy (J, Law::force_dissipating) into dissipated[k].
+template <class Law, bool Track>
 void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, SpherePairs& p,
                          ContactLoads& loads, const typename Law::Constants& law, double dt,
-                         const long* pairs, int count) {
+                         const long* pairs, int count, double* dissipated) {
   constexpr int B = pair_block, n = pair_doubles<Law>;
   alignas(64) double xa[3][B], xb[3][B], va[3][B], vb[3][B], wa[3][B], wb[3][B];
   alignas(64) double ra[B], rb[B], constants[n][B], spring[3][B];
   alignas(64) double force[3][B], torque_a[3][B], torque_b[3][B];
+  [[maybe_unused]] alignas(64) double lost[Track ? B : 1];  // unit: J, by lane
   for (int j = 0; j < count; ++j) {
     const long k = pairs[j];
     const Index a = p.a[k], b = p.b[k];
@@ -108,8 +110,12 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
     double u[3];
     for (int c = 0; c < 3; ++c) u[c] = (vb[c][j] + spin_b[c]) - (va[c][j] + spin_a[c]);
     double f[3], sp[3] = {spring[0][j], spring[1][j], spring[2][j]};
-    Law::force(normal, overlap, u, lane_pair<Law>(constants, j), law, law.grain_friction, dt, sp,
-               f);
+    if constexpr (Track)
+      Law::force_dissipating(normal, overlap, u, lane_pair<Law>(constants, j), law,
+                             law.grain_friction, dt, sp, f, lost[j]);
+    else
+      Law::force(normal, overlap, u, lane_pair<Law>(constants, j), law, law.grain_friction, dt, sp,
+                 f);
     const double ta[3] = {arm_a[2] * f[1] - arm_a[1] * f[2], arm_a[0] * f[2] - arm_a[2] * f[0],
                           arm_a[1] * f[0] - arm_a[0] * f[1]};  // arm_a x (-f)
     const double tb[3] = {arm_b[1] * f[2] - arm_b[2] * f[1], arm_b[2] * f[0] - arm_b[0] * f[2],
@@ -126,6 +132,7 @@ void sphere_sphere_block(const SphereArrays& s, const std::vector<Vec3>& omega, 
     Load& on_a = loads.slot[p.slot_a[k]];
     Load& on_b = loads.slot[p.slot_b[k]];
     p.touching[k] = 1;
+    if constexpr (Track) dissipated[k] = lost[j];
     for (int c = 0; c < 3; ++c) {
       p.spring[k][c] = spring[c][j];
       on_b.force[c] = force[c][j];
@@ -166,8 +173,9 @@ inline void forget(SpherePairs& p, ContactLoads& loads, long k) {
 // each thread takes a contiguous range of pairs and fills blocks with its touching ones: in a
 // flow most candidate pairs are apart, and the law's vector loop then runs on full blocks. the
 // ranges follow the threads' times (thread_split.h).
-template <class Law>
-void sphere_sphere_forces(State& state, const typename Law::Constants& law, double dt) {
+template <class Law, bool Track>
+void sphere_sphere_forces(State& state, const typename Law::Constants& law, double dt,
+                          double* dissipated) {
   using namespace contact_detail;
   SpherePairs& p = state.pairs;
   split_for(state.splits.pairs, static_cast<long>(p.size()), [&](long begin, long end) {
@@ -185,8 +193,8 @@ void sphere_sphere_forces(State& state, const typename Law::Constants& law, doub
       count += !off;
       count_away += off;
       if (count == pair_block) {
-        sphere_sphere_block<Law>(state.spheres, state.bodies.angular_velocity, p, state.loads, law,
-                                 dt, touching, count);
+        sphere_sphere_block<Law, Track>(state.spheres, state.bodies.angular_velocity, p,
+                                        state.loads, law, dt, touching, count, dissipated);
         count = 0;
       }
       if (count_away == pair_block) {
@@ -196,8 +204,8 @@ void sphere_sphere_forces(State& state, const typename Law::Constants& law, doub
     }
     for (int j = 0; j < count_away; ++j) forget(p, state.loads, away[j]);
     if (count > 0)
-      sphere_sphere_block<Law>(state.spheres, state.bodies.angular_velocity, p, state.loads, law,
-                               dt, touching, count);
+      sphere_sphere_block<Law, Track>(state.spheres, state.bodies.angular_velocity, p, state.loads,
+                                      law, dt, touching, count, dissipated);
   });
 }
 
@@ -209,9 +217,11 @@ namespace contact_detail {
 // the overlap is r + depth.
 // `every_pair`: the walls are all of this type (the flume's rectangles), so list[j] is j
 // and wall w is frames[w]: the loop then reads neither list, as before there were types.
-template <class Law, class Frame, bool every_pair = false>
+// Track: each pair's dissipated energy (J) into dissipated[rank], by rank as its force.
+template <class Law, class Frame, bool every_pair = false, bool Track = false>
 void wall_kernel(State& state, const std::vector<Frame>& frames, const std::vector<Index>& list,
-                 const typename Law::Constants& law, double dt, ThreadSplit& split) {
+                 const typename Law::Constants& law, double dt, ThreadSplit& split,
+                 double* dissipated) {
   const SphereArrays& s = state.spheres;
   const std::vector<Vec3>& omega = state.bodies.angular_velocity;
   WallPairs& p = state.wall_pairs;
@@ -264,7 +274,11 @@ void wall_kernel(State& state, const std::vector<Frame>& frames, const std::vect
       constexpr size_t width = pair_doubles<Law>;
       const typename Law::Pair pair = load_pair<Law>(&p.constants[k * width]);
       double f[3];
-      Law::force(n, overlap, u, pair, law, wall.friction, dt, spring, f);
+      if constexpr (Track)
+        Law::force_dissipating(n, overlap, u, pair, law, wall.friction, dt, spring, f,
+                               dissipated[rank]);
+      else
+        Law::force(n, overlap, u, pair, law, wall.friction, dt, spring, f);
       cross(arm, f, torque);
       double* point = p.contact_point[rank].data();
       for (int c = 0; c < 3; ++c) {
@@ -281,8 +295,9 @@ void drop_seam_duplicates(State& state);
 }  // namespace contact_detail
 
 // each type's pairs through its own kernel, then the seam rule over the triangles' pairs.
-template <class Law>
-void sphere_wall_forces(State& state, const typename Law::Constants& law, double dt) {
+template <class Law, bool Track>
+void sphere_wall_forces(State& state, const typename Law::Constants& law, double dt,
+                        double* dissipated) {
   using namespace contact_detail;
   WallPairs& p = state.wall_pairs;
   const WallFrames& f = p.frames;
@@ -291,18 +306,21 @@ void sphere_wall_forces(State& state, const typename Law::Constants& law, double
   auto& splits = state.splits.walls;
   ThreadSplit& rectangle_split = splits[static_cast<int>(WallType::rectangle)];
   if (f.rectangles.size() == f.type.size()) {
-    wall_kernel<Law, RectangleFrame, true>(state, f.rectangles, rectangles, law, dt,
-                                           rectangle_split);
+    wall_kernel<Law, RectangleFrame, true, Track>(state, f.rectangles, rectangles, law, dt,
+                                                  rectangle_split, dissipated);
     return;
   }
   if (!rectangles.empty())
-    wall_kernel<Law>(state, f.rectangles, rectangles, law, dt, rectangle_split);
+    wall_kernel<Law, RectangleFrame, false, Track>(state, f.rectangles, rectangles, law, dt,
+                                                   rectangle_split, dissipated);
   if (!by_type[static_cast<int>(WallType::box)].empty())
-    wall_kernel<Law>(state, f.boxes, by_type[static_cast<int>(WallType::box)], law, dt,
-                     splits[static_cast<int>(WallType::box)]);
+    wall_kernel<Law, BoxFrame, false, Track>(state, f.boxes,
+                                             by_type[static_cast<int>(WallType::box)], law, dt,
+                                             splits[static_cast<int>(WallType::box)], dissipated);
   if (!by_type[static_cast<int>(WallType::triangle)].empty()) {
-    wall_kernel<Law>(state, f.triangles, by_type[static_cast<int>(WallType::triangle)], law, dt,
-                     splits[static_cast<int>(WallType::triangle)]);
+    wall_kernel<Law, TriangleFrame, false, Track>(
+        state, f.triangles, by_type[static_cast<int>(WallType::triangle)], law, dt,
+        splits[static_cast<int>(WallType::triangle)], dissipated);
     if (!p.seam_spheres.empty()) drop_seam_duplicates(state);
   }
 }

@@ -82,10 +82,12 @@ void drop_seam_duplicates(State& state) {
 }  // namespace contact_detail
 
 // the kernels of every law of ContactLawKind.
-#define TALUS_LAW_KERNELS(kind, Law)                                              \
-  template void set_pair_constants<Law>(State&, const Law::Constants&);           \
-  template void sphere_sphere_forces<Law>(State&, const Law::Constants&, double); \
-  template void sphere_wall_forces<Law>(State&, const Law::Constants&, double);
+#define TALUS_LAW_KERNELS(kind, Law)                                                              \
+  template void set_pair_constants<Law>(State&, const Law::Constants&);                           \
+  template void sphere_sphere_forces<Law, false>(State&, const Law::Constants&, double, double*); \
+  template void sphere_sphere_forces<Law, true>(State&, const Law::Constants&, double, double*);  \
+  template void sphere_wall_forces<Law, false>(State&, const Law::Constants&, double, double*);   \
+  template void sphere_wall_forces<Law, true>(State&, const Law::Constants&, double, double*);
 TALUS_LAWS(TALUS_LAW_KERNELS)
 #undef TALUS_LAW_KERNELS
 

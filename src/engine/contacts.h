@@ -18,16 +18,28 @@ namespace talus {
 template <class Law>
 void set_pair_constants(State& state, const typename Law::Constants& law);
 
-template <class Law>
-void sphere_sphere_forces(State& state, const typename Law::Constants& law, double dt);
-template <class Law>
-void sphere_wall_forces(State& state, const typename Law::Constants& law, double dt);
+// Track (World::set_energy_tracking): each touching pair's dissipated energy over the step
+// (J, step_dissipation of contact_law.h) written to `dissipated`, sphere pair k's at [k],
+// wall pair k's at [rank[k]]; sized to the pairs by the caller. off: nothing is written, and
+// the kernels are those built without it.
+template <class Law, bool Track = false>
+void sphere_sphere_forces(State& state, const typename Law::Constants& law, double dt,
+                          double* dissipated = nullptr);
+template <class Law, bool Track = false>
+void sphere_wall_forces(State& state, const typename Law::Constants& law, double dt,
+                        double* dissipated = nullptr);
 
 // built once, in contacts.cpp, for each law of the list (laws.h).
-#define TALUS_LAW_KERNELS(kind, Law)                                                     \
-  extern template void set_pair_constants<Law>(State&, const Law::Constants&);           \
-  extern template void sphere_sphere_forces<Law>(State&, const Law::Constants&, double); \
-  extern template void sphere_wall_forces<Law>(State&, const Law::Constants&, double);
+#define TALUS_LAW_KERNELS(kind, Law)                                                           \
+  extern template void set_pair_constants<Law>(State&, const Law::Constants&);                 \
+  extern template void sphere_sphere_forces<Law, false>(State&, const Law::Constants&, double, \
+                                                        double*);                              \
+  extern template void sphere_sphere_forces<Law, true>(State&, const Law::Constants&, double,  \
+                                                       double*);                               \
+  extern template void sphere_wall_forces<Law, false>(State&, const Law::Constants&, double,   \
+                                                      double*);                                \
+  extern template void sphere_wall_forces<Law, true>(State&, const Law::Constants&, double,    \
+                                                     double*);
 TALUS_LAWS(TALUS_LAW_KERNELS)
 #undef TALUS_LAW_KERNELS
 

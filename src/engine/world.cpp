@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/contacts.h"
+#include "engine/dissipation.h"
 #include "engine/gather.h"
 #include "engine/integrate.h"
 #include "engine/neighbours.h"
@@ -234,8 +235,17 @@ void World::compute_forces_with() {
   }
   {
     StageTimer timer(stage_seconds_, Stage::contacts);
-    sphere_sphere_forces<Law>(state_, law<Law>(), dt_);
-    sphere_wall_forces<Law>(state_, law<Law>(), dt_);
+    if (track_energy_) {
+      // the kernels built with the count, picked here once a step, not tested in the pair loop.
+      const size_t pairs = state_.pairs.size();
+      contact_loss_.resize(pairs + state_.wall_pairs.size());
+      sphere_sphere_forces<Law, true>(state_, law<Law>(), dt_, contact_loss_.data());
+      sphere_wall_forces<Law, true>(state_, law<Law>(), dt_, contact_loss_.data() + pairs);
+      contact_dissipation_ += summed_dissipation(state_, contact_loss_);
+    } else {
+      sphere_sphere_forces<Law>(state_, law<Law>(), dt_);
+      sphere_wall_forces<Law>(state_, law<Law>(), dt_);
+    }
   }
   {
     StageTimer timer(stage_seconds_, Stage::gather);

@@ -72,6 +72,17 @@ class World {
     complete_step();
     numerical_damping_ = damping;
   }
+  // opt-in: count the energy the contacts dissipate (the dashpot and coulomb slip, of
+  // sphere-sphere and sphere-wall pairs), from the next force pass on; off (the default) the
+  // contact stage runs the kernels built without it, so a run that never switches it on is
+  // the same bytes and speed as before it existed. switching off keeps the count.
+  void set_energy_tracking(bool on) { track_energy_ = on; }
+  bool energy_tracking() const { return track_energy_; }
+  // unit: J; the energy dissipated in contacts since tracking was first switched on in this
+  // world (dissipation.h): a running sum of each step's, summed in a fixed order. it is not
+  // part of State, so checkpoints do not hold it and a restored world goes on counting from
+  // what it had (0 in a fresh one): it reaches no output file.
+  double contact_dissipation() const { return contact_dissipation_; }
 
   void step();
 
@@ -116,6 +127,9 @@ class World {
   double numerical_damping_ = 0;
   bool forces_current_ = false;
   bool pair_constants_stale_ = true;
+  bool track_energy_ = false;
+  double contact_dissipation_ = 0;    // unit: J
+  std::vector<double> contact_loss_;  // unit: J, per pair, the step's (dissipation.h)
   mutable bool second_half_owed_ = false;
   mutable std::array<double, stage_names.size()> stage_seconds_{};
   // the owed second half of the last step, if any.
