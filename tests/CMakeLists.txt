@@ -34,6 +34,7 @@ talus_test(engine_tests
   engine/spatial_sort_test.cpp
   engine/thread_split_test.cpp
   engine/sensors_test.cpp
+  engine/dissipation_test.cpp
   engine/divergence_test.cpp
   engine/wall_grid_test.cpp)
 # the net barrier's wires: the law, the link stage, the net's geometry.
