@@ -332,6 +332,100 @@ TEST(Links, ABlockCaughtByANetLosesWhatTheWiresTake) {
   EXPECT_LT(worst, 1e-3 * start);  // 6e-5 of it, measured
 }
 
+// unit: J; the sphere pairs' springs in contact: 1/2 k_n overlap^2 and the tangential
+// spring's |s|^2 / (2 k_t).
+double contact_spring_energy(const State& s, double tangential_ratio) {
+  double e = contact_energy(s);
+  for (size_t k = 0; k < s.pairs.size(); ++k) {
+    const double kt = tangential_ratio * s.pairs.constants[k * pair_doubles<ViscoElasticLaw>];
+    e += s.pairs.touching[k] ? s.pairs.spring[k].squaredNorm() / (2 * kt) : 0.0;
+  }
+  return e;
+}
+
+struct Catch {
+  double brought;     // unit: J, the kinetic energy and the most potential energy released
+  double worst;       // unit: J, the balance's largest residual, every 250 steps
+  double dissipated;  // unit: J, in contacts
+  LinkEnergies wires;
+  long broken;
+  double rebound;  // unit: m/s, the block's vertical speed at the end
+};
+
+// the block of (c) dropped at `speed` (m/s) with gravity into the net through ordinary
+// contacts (restitution 0.3, friction 30 degrees), the contacts' losses counted
+// (World::set_energy_tracking), for 0.05 s; `weak`: the wire that fails at 5 %.
+Catch catch_block(double speed, bool weak) {
+  const OneThread one;
+  Model m = net_model();
+  m.gravity = Vec3(0, 0, -9.81);
+  m.contact.restitution = 0.3;
+  m.grain.friction_deg = 30;
+  if (weak) m.wires[0].curve.resize(3);
+  World world(m);
+  world.set_time_step(2e-6);
+  world.set_energy_tracking(true);
+  const int n = 7;
+  const double spacing = 0.05;
+  square_net(world, n, spacing, 0.02);
+  BodyPose pose;
+  pose.position = Vec3(3 * spacing, 3 * spacing, 0.06);
+  pose.velocity = Vec3(0, 0, -speed);
+  const Index block = world.add_body(testing::sphere_shape, 0.1, pose);
+  auto potential = [&] {  // unit: J, -sum m g . x
+    const State& s = world.state();
+    double e = 0;
+    for (size_t i = 0; i < s.bodies.size(); ++i)
+      e -= s.bodies.mass[i] * m.gravity.dot(s.bodies.position[i]);
+    return e;
+  };
+  const double start = kinetic_energy(world.state()).translational, start_potential = potential();
+  Catch c{start, 0, 0, {}, 0, 0};
+  for (int i = 1; i <= 25000; ++i) {
+    world.step();
+    if (i % 250 != 0) continue;
+    const KineticEnergy k = kinetic_energy(world.state());
+    const LinkEnergies w = world.link_energies();
+    const double lost = start - k.translational - k.rotational + start_potential - potential();
+    const double held = w.elastic + w.plastic + w.broken +
+                        contact_spring_energy(world.state(), m.contact.tangential_ratio) +
+                        world.contact_dissipation();
+    c.brought = std::max(c.brought, start + start_potential - potential());
+    c.worst = std::max(c.worst, std::abs(lost - held));
+  }
+  c.dissipated = world.contact_dissipation();
+  c.wires = world.link_energies();
+  c.broken = std::count(world.state().links.broken.begin(), world.state().links.broken.end(),
+                        std::uint8_t{1});
+  c.rebound = world.state().bodies.velocity[index_by_id(world.state().bodies.id)[block]].z();
+  std::printf(
+      "%.0f m/s: brought %.4f J; wires elastic %.4f, plastic %.4f, broken %.4f (%ld); "
+      "contacts dissipated %.4f J; worst residual %.3e J (%.4f %%); block at %.3f m/s\n",
+      speed, c.brought, c.wires.elastic, c.wires.plastic, c.wires.broken, c.broken, c.dissipated,
+      c.worst, 100 * c.worst / c.brought, c.rebound);
+  return c;
+}
+
+// (d) the kinetic and potential energy lost is what the wires hold, dissipated and took with
+// them as they broke, what the contacts hold and what they dissipated, over the whole catch:
+// at 5 m/s the net throws the block back (no wire breaks), at 15 m/s it tears through.
+// within 1 % asked; 0.033 % and 0.025 % of the energy brought in, measured. the contacts'
+// count is 2.2 % and 2.6 % of it: without it the balance would not close to 1 %.
+TEST(Links, ABlockCaughtByANetThroughDissipativeContactsLosesWhatTheWiresAndContactsTake) {
+  const Catch caught = catch_block(5, false);
+  EXPECT_EQ(caught.broken, 0);
+  EXPECT_GT(caught.rebound, 1.0);  // thrown back up
+  EXPECT_GT(caught.wires.plastic, 0.3 * caught.brought);
+  EXPECT_GT(caught.dissipated, 0.015 * caught.brought);
+  EXPECT_LT(caught.worst, 1e-3 * caught.brought);
+  const Catch torn = catch_block(15, true);
+  EXPECT_GT(torn.broken, 0);
+  EXPECT_GT(torn.wires.broken, 0.0);
+  EXPECT_LT(torn.rebound, -5.0);  // through the net
+  EXPECT_GT(torn.dissipated, 0.015 * torn.brought);
+  EXPECT_LT(torn.worst, 1e-3 * torn.brought);
+}
+
 TEST(Links, NodesTouchGrainsButNotEachOther) {
   World world(net_model());
   BodyPose a, b, c;
