@@ -47,6 +47,15 @@ void BM_step(benchmark::State& state) {
   for (auto _ : state) world.step();
   per_sphere(state, world);
 }
+// the step with the contacts' dissipation counted (World::set_energy_tracking): its cost
+// against BM_step's.
+void BM_step_counting_dissipation(benchmark::State& state) {
+  World& world = settled_heap();
+  world.set_energy_tracking(true);
+  for (auto _ : state) world.step();
+  world.set_energy_tracking(false);
+  per_sphere(state, world);
+}
 void BM_integrate_first_half(benchmark::State& state) {
   World& world = settled_heap();
   // a real dt so the rotor does its work; the heap drifts by < 3 cm over the iterations.
@@ -105,6 +114,7 @@ void BM_gather(benchmark::State& state) {
 }
 
 BENCHMARK(BM_step);
+BENCHMARK(BM_step_counting_dissipation);
 BENCHMARK(BM_integrate_first_half);
 BENCHMARK(BM_integrate_second_half);
 BENCHMARK(BM_integrate_second_and_first_half);

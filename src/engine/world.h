@@ -2,8 +2,8 @@
 // a simulation: the model, the state, and the step as a fixed list of named, timed stages:
 //   integrate (first half; with the last step's owed second half first) -> refresh
 //   neighbours (if a left-out pair could touch; first a spatial sort when
-//   Model::sort_interval steps have passed) -> contacts -> gather -> links (a net's wires;
-//   skipped without any) -> sensors
+//   Model::sort_interval steps have passed) -> contacts (and the energy they dissipate, with
+//   set_energy_tracking) -> gather -> links (a net's wires; skipped without any) -> sensors
 // a step leaves its second half (the kick with the new forces) owed: the next step does it in
 // the pass of its first half (one load and store of each body instead of two), and anything
 // that looks at the state (state(), a setter) has it done first, so that it always sees the
