@@ -384,7 +384,14 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
   const SphereArrays& s = state.spheres;
   const Index n = static_cast<Index>(s.size());
   WallPairs fresh;
-  fresh.frames = wall_frames(state.walls);
+  // the last build's frames while the walls are those they were made of; the old pairs need
+  // none of them below (their springs are carried by sphere and wall index).
+  WallPairs& last = state.wall_pairs;
+  if (last.frames_of == state.walls_changes && last.frames.type.size() == state.walls.size())
+    fresh.frames = std::move(last.frames);
+  else
+    fresh.frames = wall_frames(state.walls);
+  fresh.frames_of = state.walls_changes;
   const WallFrames& frames = fresh.frames;
   fresh.sphere_begin.assign(n + 1, 0);
   // a sphere tests the walls of its cell only, ascending: the pairs a test of every wall finds.

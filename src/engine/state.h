@@ -91,7 +91,10 @@ struct WallPairs {
   std::vector<Index> slot;          // where the sphere's share goes in ContactLoads
   std::vector<double> constants;    // the law's per-pair constants, as SpherePairs'
   std::vector<Index> sphere_begin;  // per sphere s: [sphere_begin[s], sphere_begin[s+1])
-  WallFrames frames;                // per wall, by type, set at each build
+  // per wall, by type: made at the first build after the walls change (frames_of, the
+  // State's walls_changes they were made for; -1 none), carried from build to build else.
+  WallFrames frames;
+  long long frames_of = -1;
   // per wall type: its pairs, ascending, set at each build; each type's kernel runs over its own
   // list, so that no loop switches over types. the storage order above stays (sphere, wall).
   std::array<std::vector<Index>, wall_type_count> by_type;
@@ -136,6 +139,9 @@ struct State {
   long long step = 0;
   long long neighbour_builds = 0;
   long long sorted_at_step = -1;  // the last spatial sort's step (-1: none since the start)
+  // counts the changes of `walls` (World::set_walls): a build makes the walls' frames again
+  // only when it has moved, not at every build (a mesh has one a facet).
+  long long walls_changes = 0;
   bool neighbours_stale = true;
   // unit: m; the middle of the members' displacements at the last rebuild check, about which
   // the next check measures them (neighbours_need_refresh). speed only, zero at each build.

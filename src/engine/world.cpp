@@ -187,6 +187,7 @@ void World::set_walls(std::vector<Wall> walls, std::vector<Sensor> sensors) {
       throw std::invalid_argument("wall '" + w.name + "': a box needs half extents > 0");
   }
   state_.walls = std::move(walls);
+  ++state_.walls_changes;  // the next build makes their frames
   // wall pairs are keyed by wall index: a wall that vanished takes its springs with it at the
   // rebuild, and walls that stay keep their index.
   state_.neighbours_stale = true;
@@ -201,6 +202,9 @@ void World::restore_state(State saved) {
                                   ", which the model lacks");
   second_half_owed_ = false;  // the saved state is a whole step
   saved.walls = state_.walls;
+  // the saved pairs' frames (none, from a file) are not this world's walls': made again.
+  saved.walls_changes = state_.walls_changes;
+  saved.wall_pairs.frames_of = -1;
   state_ = std::move(saved);
   state_.neighbours_stale = true;
   state_.links.incidence_stale = true;

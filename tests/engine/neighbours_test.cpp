@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -193,6 +195,44 @@ TEST(Neighbours, SpinningClumpTriggersARebuildWithoutMovingItsCentre) {
   for (int i = 0; i < 1000; ++i) world.step();
   EXPECT_GT(world.state().neighbour_builds, builds);
   EXPECT_LT(world.state().bodies.position[0].norm(), 1e-15);
+}
+
+// a build makes the walls' frames only after the walls changed (set_walls, or a restored state
+// on this world's walls): else it carries the last build's, the very same arrays.
+TEST(Neighbours, WallFramesAreMadeAgainOnlyWhenTheWallsChange) {
+  Model model = test_model();
+  model.skin = 0.002;
+  World world(model);
+  world.set_walls({floor_wall(1.0, 21)});
+  BodyPose pose;
+  pose.position = Vec3(0, 0, 0.006);  // r 5 mm: 1 mm above the floor, within the skin
+  world.add_body(sphere_shape, 0.01, pose);
+  State& state = world.state();
+  refresh_neighbours(state, model);
+  const State saved = state;
+  ASSERT_EQ(state.wall_pairs.size(), 1u);
+  ASSERT_EQ(state.wall_pairs.frames.rectangles.size(), 1u);
+  const double tan21 = std::tan(21 * std::numbers::pi / 180);
+  EXPECT_DOUBLE_EQ(state.wall_pairs.frames.rectangles[0].friction, tan21);
+  const RectangleFrame* made = state.wall_pairs.frames.rectangles.data();
+  refresh_neighbours(state, model);
+  EXPECT_EQ(state.wall_pairs.frames.rectangles.data(), made);  // carried, not made again
+  EXPECT_DOUBLE_EQ(state.wall_pairs.frames.rectangles[0].friction, tan21);
+
+  world.set_walls({end_wall(0.3), floor_wall(1.0, 30)});
+  refresh_neighbours(world.state(), model);
+  const double tan30 = std::tan(30 * std::numbers::pi / 180);
+  ASSERT_EQ(world.state().wall_pairs.frames.rectangles.size(), 2u);
+  EXPECT_DOUBLE_EQ(world.state().wall_pairs.frames.rectangles[1].friction, tan30);
+  ASSERT_EQ(world.state().wall_pairs.size(), 1u);
+  EXPECT_EQ(world.state().wall_pairs.wall[0], 1u);  // the floor, now the second wall
+
+  // the saved state's frames are of the one floor at 21 degrees: the build makes this world's.
+  world.restore_state(saved);
+  refresh_neighbours(world.state(), model);
+  ASSERT_EQ(world.state().wall_pairs.frames.rectangles.size(), 2u);
+  EXPECT_DOUBLE_EQ(world.state().wall_pairs.frames.rectangles[1].friction, tan30);
+  EXPECT_EQ(world.state().wall_pairs.wall[0], 1u);
 }
 
 }  // namespace
