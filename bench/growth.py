@@ -224,9 +224,8 @@ def run_once(o, stage, size, threads, repeat):
                "--threads", str(threads), "--out", str(out), "--force",
                "--set", f"settling.max_time={o.settle}", "--set", f"run.flow_time={o.flow}"]
     if stage == "dense":
-        packing = growth_folder(o) / f"packing-x{size:g}.csv"
-        if not packing.is_file():
-            tiled_packing(settled_packing(o), size, packing)
+        # laid again for every run: a file left by a run from another --packing is not reused.
+        packing = tiled_packing(settled_packing(o), size, growth_folder(o) / f"packing-x{size:g}.csv")
         command += ["--set", f"sample.packing={packing}"]
     for key, value in scaled_keys(size).items():
         command += ["--set", f"{key}={value:.6f}"]
@@ -242,6 +241,8 @@ def run_once(o, stage, size, threads, repeat):
                   process_s, load)
     if not o.keep:
         shutil.rmtree(out)
+        if stage == "dense":
+            packing.unlink()
     return row
 
 
