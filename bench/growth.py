@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""how talus' cost grows with the size of the flume: the paper's scenario (scenarios/L44-H15-a40.toml,
-11,416 spheres) with its sample and flume scaled to 1x, 4x, 16x and 64x the grains, each run
-short, read from what talus writes; and a strong-scaling table of one large flume.
+"""how talus' cost grows with the size of the flume: the paper's scenario
+(scenarios/L44-H15-a40.toml, 11,416 spheres) with its sample and flume scaled to 1x, 4x, 16x and
+64x the grains, each run short, read from what talus writes; and a strong-scaling table of one
+large flume. docs/performance.md, "how cost grows with size", has its figures read.
   bench/growth.py                                   # 1x 4x 16x 64x on 1 and 2 threads, strong
   bench/growth.py --sizes "1 4" --stages growth --repeat 1 --no-append   # a quick check
   bench/growth.py --stages strong --strong-size 20 --strong-threads "1 2"
@@ -18,7 +19,8 @@ from each run: timing.json (wall s of setup = placing the sample, settling and f
 stage timers; neighbour builds; the thread governor's share on all threads), run.json (grains,
 spheres, steps of each phase) and /proc/PID/status (talus' own peak rss, VmHWM, read every
 50 ms: /usr/bin/time's figure would be the report's python child's); the process' wall time
-counts the results and the report written too. ns per sphere-step = wall s * 1e9 / (spheres * steps).
+counts the results and the report written too.
+ns per sphere-step = wall s * 1e9 / (spheres * steps).
 memory: peak rss / spheres and / grains, and the rss added per added sphere against the
 smallest size (what the arrays cost, without the program's fixed share).
 
@@ -31,18 +33,19 @@ stages:
            tiles' seams are not settled, so it is a cost, not a flow to read physics from.
 
 options:
-  --sizes "1 4 16 64"     size factors of the growth stage
+  --sizes "1 4 16 64"     size factors of the growth and dense stages
   --threads LIST          thread counts of the growth stage ("1 2"; "all": every core)
   --strong-size K         size factor of the strong-scaling stage (20: ~228,000 spheres)
   --strong-threads LIST   thread counts of the strong stage ("1 2 all"; repeats dropped)
-  --stages "growth strong"
+  --stages LIST           "growth strong" (dense: on its own, it needs a settled sample)
   --settle S              settling.max_time in s (0.01)
   --flow S                run.flow_time in s (0.01)
-  --repeat N              runs of every point; the table, csv and figure keep the fastest
+  --repeat N              runs of every point (1); the table, csv and figure keep the fastest
                           (least stepping wall time): the load of a shared machine only slows
   --build-dir DIR         cmake build folder with talus built (build)
   --csv FILE              rows appended (bench/growth.csv)
-  --figure FILE           the growth stage's figure (docs/images/growth.png); "" for none
+  --figure FILE           the growth stage's figure (docs/images/growth.png; dense: FILE with
+                          -dense before .png); "" for none
   --no-append             print the tables, leave the csv alone
   --keep                  keep each run's results folder (build/bench/growth/...)
   --packing FILE          stage dense: the 1x scenario's settled_grains.csv (unset: settled
@@ -136,7 +139,8 @@ def parse_options(argv):
             p.error(f"--{name.replace('_', '-')} must be > 0, not {getattr(o, name)}")
     o.talus = o.build_dir / "talus"
     if not os.access(o.talus, os.X_OK):
-        p.error(f"--build-dir: no talus in {o.build_dir} (cmake --build {o.build_dir} --target talus)")
+        p.error(f"--build-dir: no talus in {o.build_dir} "
+                f"(cmake --build {o.build_dir} --target talus)")
     return o
 
 
@@ -189,7 +193,7 @@ def settled_packing(o):
     if not (out / "settled_grains.csv").is_file():
         note(f"settling the paper's sample once (up to 1 s simulated) into {out}")
         command = [str(o.talus), "run", SCENARIO, "--out", str(out), "--force",
-                   "--set", "settling.max_time=1", "--set", "run.flow_time=0.001"]
+                   "--set", "settling.max_time=1", "--set", "run.flow_time=0.005"]
         with open(str(out) + ".log", "w") as log:
             if subprocess.run(command, stdout=log, stderr=subprocess.STDOUT).returncode != 0:
                 raise Failed(f"the settling run failed: see {out}.log")
@@ -225,7 +229,8 @@ def run_once(o, stage, size, threads, repeat):
                "--set", f"settling.max_time={o.settle}", "--set", f"run.flow_time={o.flow}"]
     if stage == "dense":
         # laid again for every run: a file left by a run from another --packing is not reused.
-        packing = tiled_packing(settled_packing(o), size, growth_folder(o) / f"packing-x{size:g}.csv")
+        packing = tiled_packing(settled_packing(o), size,
+                                growth_folder(o) / f"packing-x{size:g}.csv")
         command += ["--set", f"sample.packing={packing}"]
     for key, value in scaled_keys(size).items():
         command += ["--set", f"{key}={value:.6f}"]
@@ -285,7 +290,8 @@ def best_of(o, stage, size, threads):
         note(f"{stage}: x{size:g} on {threads} threads, run {r + 1} of {o.repeat}")
         rows.append(run_once(o, stage, size, threads, r))
         note(f"  {rows[-1]['spheres']} spheres, {rows[-1]['ns_step']:.1f} ns a sphere-step, "
-             f"setup {rows[-1]['setup_s']:.2f} s, peak rss {rows[-1]['peak_rss_kb'] / 1024:.0f} MiB")
+             f"setup {rows[-1]['setup_s']:.2f} s, "
+             f"peak rss {rows[-1]['peak_rss_kb'] / 1024:.0f} MiB")
     return min(rows, key=lambda row: row["settling_s"] + row["flow_s"])
 
 
@@ -339,8 +345,8 @@ def machine():
     for line in Path("/proc/cpuinfo").read_text().splitlines():
         key, _, value = line.partition(":")
         found.setdefault(key.strip(), value.strip())
-    return (f"{os.uname().nodename} {found.get('model name', '')} fam {found.get('cpu family', '')} "
-            f"model {found.get('model', '')}").replace(",", " ")
+    return (f"{os.uname().nodename} {found.get('model name', '')} "
+            f"fam {found.get('cpu family', '')} model {found.get('model', '')}").replace(",", " ")
 
 
 def text_of(value):
