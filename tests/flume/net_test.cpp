@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
@@ -104,6 +105,19 @@ TEST(PlacedNet, SpansTheWidthAndReachesItsHeightOnItsFace) {
   EXPECT_EQ(net.links.size() + net.left_out, mesh.link.size());
   EXPECT_EQ(net.position.size() + net.anchor.size(), mesh.node.size());
   EXPECT_NEAR(net.up.dot(net.normal), 0, 1e-15);
+}
+
+// a cable top: the top edge's nodes free but for its two corners, which the sides hold; the
+// border wire along the top now joins free nodes.
+TEST(PlacedNet, ACableTopLeavesTheTopEdgeFree) {
+  const PlacedNet clamped = place_nets(parse(leaning)).front();
+  const PlacedNet cable = place_nets(parse(leaning + "top = \"cable\"\n")).front();
+  const long top = std::count(clamped.anchor_edge.begin(), clamped.anchor_edge.end(), "top");
+  EXPECT_EQ(top, clamped.mesh.columns - 2);  // its corners are the sides'
+  EXPECT_EQ(std::count(cable.anchor_edge.begin(), cable.anchor_edge.end(), "top"), 0);
+  EXPECT_EQ(cable.anchor.size() + top, clamped.anchor.size());
+  EXPECT_EQ(cable.position.size(), clamped.position.size() + top);
+  EXPECT_EQ(cable.left_out + top + 1, clamped.left_out);  // the top border wire's columns - 1
 }
 
 // (d) a load on a net: clamped across the flume, sagging under its own weight, its anchors
