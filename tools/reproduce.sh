@@ -227,6 +227,11 @@ structures() {
   local make_plate=("$talus" ensemble scenarios/L44-H15-a40.toml --out "$plate" "${every[@]}"
                     --set "flume.barriers.x=[1.99]" --set "flume.barriers.height=[0.2]")
   local make_net=("$talus" ensemble scenarios/L44-H15-a40-net.toml --out "$net" "${every[@]}")
+  # the same net of 2 mm wire (4 times as strong and as stiff, 4 times the mass), 2 seeds.
+  local strong="$results/L44-H15-a40-net2mm-ensemble"
+  local make_strong=("$talus" ensemble scenarios/L44-H15-a40-net.toml --out "$strong" --seeds 2
+                     --jobs 2 --threads 1 --set "flume.nets[0].wire_diameter=0.002"
+                     --set "flume.nets[0].border_diameter=0.004")
   # the net's mass scaling on a small sample: its nodes at 10, 30 (the scenario's) and 100 times
   # the wire lumped at them.
   local small=(--set sample.length=0.14 --set sample.height=0.05 --set run.flow_time=1.5)
@@ -234,16 +239,17 @@ structures() {
   if [ "$run" = 1 ]; then
     "${make_plate[@]}"
     "${make_net[@]}"
+    "${make_strong[@]}"
     for scale in "${scales[@]}"; do
       "$talus" ensemble scenarios/L44-H15-a40-net.toml --out "$results/net-mass-scale-$scale" \
-        "${every[@]}" "${small[@]}" --set "flume.nets[0].node_mass_scale=$scale"
+        --seeds 3 --jobs 2 --threads 1 "${small[@]}" --set "flume.nets[0].node_mass_scale=$scale"
     done
   fi
   for scale in "${scales[@]}"; do
     [ -d "$results/net-mass-scale-$scale" ] && flags+=(--scale "$scale=$results/net-mass-scale-$scale")
   done
   "$TALUS_PYTHON" tools/structures_tables.py --wall data/ensemble-L44-H15-a40-calibrated \
-    --plate "$plate" --net "$net" "${flags[@]}" --doc docs/structures.md \
+    --plate "$plate" --net "$net" --strong-net "$strong" "${flags[@]}" --doc docs/structures.md \
     --out "$results/structures-tables.md"
   local first="$net/cases/seed1/figures/net.png"
   [ -f "$first" ] && cp "$first" docs/images/L44-H15-a40-net.png

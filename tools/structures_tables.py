@@ -3,7 +3,8 @@
 flexible net in front of the wall, seed by seed from each ensemble's case summaries (mean and the
 95 % interval of the mean), and the net's mass scaling on a small sample.
 
-usage: structures_tables.py --wall DIR --plate DIR --net DIR [--scale LABEL=DIR ...]
+usage: structures_tables.py --wall DIR --plate DIR --net DIR [--strong-net DIR]
+                            [--scale LABEL=DIR ...]
                             [--width M] [--doc docs/structures.md] [--out FILE]
 each DIR is an ensemble folder (cases/seed*/summary.json)."""
 import argparse
@@ -57,6 +58,7 @@ def net(s, what):
 def comparison(args):
     w = args.width
     walls, plates, nets = summaries(args.wall), summaries(args.plate), summaries(args.net)
+    strong = summaries(args.strong_net) if args.strong_net else []
     rows = [
         "| structure | seeds | peak load (N) | its time (s) | residual load (N) | end wall "
         "behind it, peak (N) | mass past (kg) | deflection, peak (mm) |",
@@ -78,15 +80,18 @@ def comparison(args):
             f"| {interval([end_wall(s, w, 'peak') for s in plates])} "
             f"| {interval([s['barriers'][0].get('overflow_final_kg') for s in plates])} | 0 |"
         )
-    if nets:
+    for label, group in (("net 20 cm high, x = 1.99 m, 1 mm wire", nets),
+                         ("the same net of 2 mm wire", strong)):
+        if not group:
+            continue
         rows.append(
-            f"| net 20 cm high, x = 1.99 m | {len(nets)} "
-            f"| {interval([net(s, 'peak') for s in nets])} "
-            f"| {interval([net(s, 'peak_time_s') for s in nets])} "
-            f"| {interval([net(s, 'residual') for s in nets])} "
-            f"| {interval([end_wall(s, w, 'peak') for s in nets])} "
-            f"| {interval([s['net']['mass_past_kg'] for s in nets])} "
-            f"| {interval([1000 * s['net']['deflection_peak_m'] for s in nets])} |"
+            f"| {label} | {len(group)} "
+            f"| {interval([net(s, 'peak') for s in group])} "
+            f"| {interval([net(s, 'peak_time_s') for s in group])} "
+            f"| {interval([net(s, 'residual') for s in group])} "
+            f"| {interval([end_wall(s, w, 'peak') for s in group])} "
+            f"| {interval([s['net']['mass_past_kg'] for s in group])} "
+            f"| {interval([1000 * s['net']['deflection_peak_m'] for s in group])} |"
         )
     text = [
         "Loads in N over the flume's 0.30 m width (the walls' N/m times the width; the net's: "
@@ -95,19 +100,22 @@ def comparison(args):
         "the mean over the seeds.",
         "",
     ] + rows
-    if nets:
+    for label, group in (("The 1 mm net", nets), ("The 2 mm net", strong)):
+        if not group:
+            continue
         text += [
             "",
-            "The net, further (same seeds): its anchors' downslope share F_x peaks at "
-            f"{interval([s['net']['anchor_force_x']['peak'] for s in nets])} N; its wires' "
-            f"plastic work at the end {interval([s['net']['wire_plastic_J'] for s in nets])} J; "
-            f"broken wires {interval([s['net']['broken_wires'] for s in nets])}.",
+            f"{label}, further (same seeds): its anchors' downslope share F_x peaks at "
+            f"{interval([s['net']['anchor_force_x']['peak'] for s in group])} N; its wires' "
+            f"plastic work at the end {interval([s['net']['wire_plastic_J'] for s in group])} J; "
+            f"broken wires {interval([s['net']['broken_wires'] for s in group])}; deflection at "
+            f"the end {interval([1000 * s['net']['deflection_final_m'] for s in group])} mm.",
         ]
         if plates:
-            ratio = mean([net(s, "peak") for s in nets]) / mean([plate(s, w, "peak") for s in plates])
-            text.append(
-                f"The net's anchors carry {ratio:.2f} × the rigid plate's peak load (means)."
+            ratio = mean([net(s, "peak") for s in group]) / mean(
+                [plate(s, w, "peak") for s in plates]
             )
+            text.append(f"Its anchors carry {ratio:.2f} × the rigid plate's peak load (means).")
     return text
 
 
@@ -142,6 +150,7 @@ def main():
     p.add_argument("--wall", required=True)
     p.add_argument("--plate", required=True)
     p.add_argument("--net", required=True)
+    p.add_argument("--strong-net", help="the same net of 2 mm wire")
     p.add_argument("--scale", action="append", default=[])
     p.add_argument("--width", type=float, default=0.30)
     p.add_argument("--doc")
