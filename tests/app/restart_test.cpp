@@ -127,6 +127,34 @@ TEST_F(Restart, AStopInsideAnIntervalResumesToTheSameBytes) {
     EXPECT_TRUE(file_bytes(out / name) == file_bytes(whole / name)) << name;
 }
 
+// a flume with a wire net: its links and anchors, its start positions and its files resume
+// to the bytes of a run that was never stopped, on another thread count.
+TEST_F(Restart, ARunWithANetResumesToTheSameBytes) {
+  const fs::path scenario = work / "net.toml";
+  std::ofstream(scenario) << "[flume]\nlength = 0.3\n[sample]\nlength = 0.10\nheight = 0.04\n"
+                             "[settling]\nmax_time = 0.1\n[run]\nflow_time = 0.2\n"
+                             "[[flume.nets]]\nname = \"n\"\nx = 0.2\nheight = 0.06\n"
+                             "mesh_opening = 0.02\ntwist_length = 0.01\nrise = 0.01\n"
+                             "wire_diameter = 0.001\nnode_diameter = 0.008\n"
+                             "node_mass_scale = 30\n";
+  const fs::path whole = work / "net-whole", out = work / "net";
+  ASSERT_EQ(finish(start({"run", scenario.string(), "--out", whole.string(), "--threads", "1"},
+                         work / "net-whole.log")),
+            0)
+      << file_bytes(work / "net-whole.log");
+  const pid_t pid = start({"run", scenario.string(), "--out", out.string(), "--threads", "1",
+                           "--checkpoint-every", "0.15"},
+                          work / "net.log");
+  wait_for([&] { return fs::exists(out / "checkpoint.bin"); });
+  kill(pid, SIGTERM);
+  ASSERT_EQ(finish(pid), 128 + SIGTERM) << file_bytes(work / "net.log");
+  ASSERT_EQ(finish(start({"resume", out.string(), "--threads", "2"}, work / "net-resume.log")), 0)
+      << file_bytes(work / "net-resume.log");
+  for (const char* name : {"anchors.csv", "net.csv", "wall_forces.csv", "energy.csv", "run.json"})
+    EXPECT_TRUE(file_bytes(out / name) == file_bytes(whole / name)) << name;
+  EXPECT_NE(file_bytes(whole / "net.csv").find("n_deflection_m"), std::string::npos);
+}
+
 TEST_F(Restart, KillNineLosesOnlyTheWorkSinceThePeriodicCheckpoint) {
   const fs::path out = work / "nine";
   const pid_t pid = start({"run", scenario().string(), "--out", out.string(), "--threads", "1",
