@@ -63,6 +63,8 @@ import sys
 import time
 from pathlib import Path
 
+from workloads import commit, machine  # the csv's commit and machine columns, as its rows
+
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIO = "scenarios/L44-H15-a40.toml"
 PAPER = {"sample.length": 0.44, "flume.width": 0.3, "flume.length": 2.19}  # m
@@ -329,24 +331,6 @@ def print_strong(rows):
         print(f"{r['threads']:>7} {r['spheres']:>8} {stepped:>10.2f} {r['ns_step']:>11.1f} "
               f"{speedup:>8.2f} {speedup * one['threads'] / r['threads']:>10.2f} "
               f"{r['share_all_threads']:>7.2f}")
-
-
-def commit():
-    head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
-    if head.returncode != 0:
-        return "unknown"
-    clean = subprocess.run(["git", "diff-index", "--quiet", "HEAD", "--"]).returncode == 0
-    return head.stdout.strip() + ("" if clean else "-dirty")
-
-
-def machine():
-    """the host and its cpu (family and model tell the vm's cpu generations apart)."""
-    found = {}
-    for line in Path("/proc/cpuinfo").read_text().splitlines():
-        key, _, value = line.partition(":")
-        found.setdefault(key.strip(), value.strip())
-    return (f"{os.uname().nodename} {found.get('model name', '')} "
-            f"fam {found.get('cpu family', '')} model {found.get('model', '')}").replace(",", " ")
 
 
 def text_of(value):

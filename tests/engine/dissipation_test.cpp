@@ -14,6 +14,7 @@
 #include "engine/contact_law.h"
 #include "engine/integrate.h"
 #include "engine/sensors.h"
+#include "one_thread.h"
 #include "scene.h"
 
 namespace talus {
@@ -23,16 +24,7 @@ using testing::floor_wall;
 using testing::sphere_shape;
 using testing::test_model;
 
-// one ball or two on one thread: a team's barriers cost more than their work, and many times
-// more on a busy machine. thread counts have a test of their own.
-class OneThread {
- public:
-  OneThread() : was_(omp_get_max_threads()) { omp_set_num_threads(1); }
-  ~OneThread() { omp_set_num_threads(was_); }
-
- private:
-  int was_;
-};
+using testing::OneThread;
 
 double kinetic(const World& world) {
   const KineticEnergy k = kinetic_energy(world.state());
@@ -160,8 +152,8 @@ TEST(Dissipation, ABallSlidingToAStopLosesToFrictionMuMGTimesItsSlip) {
       world.state().bodies.velocity[0].norm());
   EXPECT_LT(world.state().bodies.velocity[0].norm(), 1e-3 * v);
   EXPECT_NEAR(travel, v * v / (2 * mu * 9.81), 2e-4 * travel);  // 5e-5 of it, measured
-  EXPECT_NEAR(before, 1.75 * mass * v * v, 1e-9 * before);  // 1/2 m v^2 + 1/2 (2/5 m r^2) w^2
-  EXPECT_NEAR(counted, lost, 1e-4 * lost);  // 1.3e-6 of it, measured
+  EXPECT_NEAR(before, 1.75 * mass * v * v, 1e-9 * before);      // 1/2 m v^2 + 1/2 (2/5 m r^2) w^2
+  EXPECT_NEAR(counted, lost, 1e-4 * lost);                      // 1.3e-6 of it, measured
   EXPECT_NEAR(counted, mu * mass * 9.81 * 3.5 * travel, 5e-4 * counted);  // 5e-5
 }
 

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "engine/spatial_sort.h"
+#include "one_thread.h"
 #include "scene.h"
 #include "steel_wire.h"
 
@@ -19,16 +20,7 @@ using talus::testing::steel_wire;
 
 constexpr Index node_shape = 2;
 
-// the physics checks run small worlds on one thread: a team's barriers cost more than their
-// work, and many times more on a busy machine. thread counts have a test of their own.
-class OneThread {
- public:
-  OneThread() : was_(omp_get_max_threads()) { omp_set_num_threads(1); }
-  ~OneThread() { omp_set_num_threads(was_); }
-
- private:
-  int was_;
-};
+using testing::OneThread;
 
 Model net_model() {
   Model m = testing::test_model();
