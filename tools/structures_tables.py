@@ -61,15 +61,15 @@ def comparison(args):
     strong = summaries(args.strong_net) if args.strong_net else []
     rows = [
         "| structure | seeds | peak load (N) | its time (s) | residual load (N) | end wall "
-        "behind it, peak (N) | mass past (kg) | deflection, peak (mm) |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
+        "behind it, peak (N) | its residual (N) | mass past (kg) | deflection, peak (mm) |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     if walls:
         rows.append(
             f"| rigid end wall, x = 2.19 m | {len(walls)} "
             f"| {interval([end_wall(s, w, 'peak') for s in walls])} "
             f"| {interval([s['curves']['F_total']['peak_time_s'] for s in walls])} "
-            f"| {interval([end_wall(s, w, 'residual') for s in walls])} | – | – | 0 |"
+            f"| {interval([end_wall(s, w, 'residual') for s in walls])} | – | – | – | 0 |"
         )
     if plates:
         rows.append(
@@ -78,6 +78,7 @@ def comparison(args):
             f"| {interval([s['barriers'][0]['curves']['F_total']['peak_time_s'] for s in plates])} "
             f"| {interval([plate(s, w, 'residual') for s in plates])} "
             f"| {interval([end_wall(s, w, 'peak') for s in plates])} "
+            f"| {interval([end_wall(s, w, 'residual') for s in plates])} "
             f"| {interval([s['barriers'][0].get('overflow_final_kg') for s in plates])} | 0 |"
         )
     for label, group in (("net 20 cm high, x = 1.99 m, 1 mm wire", nets),
@@ -90,6 +91,7 @@ def comparison(args):
             f"| {interval([net(s, 'peak_time_s') for s in group])} "
             f"| {interval([net(s, 'residual') for s in group])} "
             f"| {interval([end_wall(s, w, 'peak') for s in group])} "
+            f"| {interval([end_wall(s, w, 'residual') for s in group])} "
             f"| {interval([s['net']['mass_past_kg'] for s in group])} "
             f"| {interval([1000 * s['net']['deflection_peak_m'] for s in group])} |"
         )
