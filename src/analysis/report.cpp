@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "analysis/curve_files.h"
@@ -12,6 +13,7 @@
 #include "io/atomic_write.h"
 #include "io/python.h"
 #include "io/share_dir.h"
+#include "scenario/spec.h"
 
 namespace talus::analysis {
 namespace {
@@ -115,6 +117,16 @@ RunAnalysis analyse_run(const fs::path& dir, RunRecord run, const ReportOptions&
     na.geometry = run.net->geometry;
     na.anchor_force = curve_metrics(n + "_F", t, magnitude, impact_options(options));
     na.anchor_force_x = curve_metrics(n + "_Fx", t, fx, impact_options(options));
+    // the nodes' weight in the flume's frame: g (sin a, 0, -cos a) (run.json's net).
+    const double a = run.slope_deg.get() * std::numbers::pi / 180;
+    const double weight =
+        run.net->geometry.value("node_mass_kg", 0.0) * scenario::standard_gravity;  // N
+    std::vector<double> grains(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double gx = fx[i] - weight * std::sin(a), gz = fz[i] + weight * std::cos(a);
+      grains[i] = std::sqrt(gx * gx + fy[i] * fy[i] + gz * gz);
+    }
+    na.grain_load = curve_metrics(n + "_F_grains", t, grains, impact_options(options));
     const auto peak = std::max_element(deflection.begin(), deflection.end());
     na.deflection_peak_m = *peak;
     na.deflection_peak_time_s = t[peak - deflection.begin()];

@@ -55,6 +55,9 @@ struct NetAnalysis {
   nlohmann::json geometry;      // run.json's entry: the fitted mesh, its counts and mass
   CurveMetrics anchor_force;    // |sum of the anchors' loads|, N
   CurveMetrics anchor_force_x;  // its downslope component, N
+  // |sum of the anchors' loads - the nodes' weight|, N: what the grains (and the net's own
+  // motion) put on it, apart from the weight a mass-scaled net carries
+  CurveMetrics grain_load;
   double deflection_peak_m = 0, deflection_peak_time_s = 0, deflection_final_m = 0;
   double mass_past_kg = 0;                                     // at the end
   double elastic_j = 0, plastic_j = 0, broken_j = 0;           // at the end

@@ -225,6 +225,8 @@ std::string report_html(const ordered_json& s) {
     line("its time (s)", "/net/anchor_force/peak_time_s");
     line("anchor load residual (N)", "/net/anchor_force/residual");
     line("downslope anchor load peak (N)", "/net/anchor_force_x/peak");
+    line("the grains' load, the nodes' weight taken off, peak (N)", "/net/grain_load/peak");
+    line("its residual (N)", "/net/grain_load/residual");
     line("deflection peak (m)", "/net/deflection_peak_m");
     line("deflection at the end (m)", "/net/deflection_final_m");
     line("mass past the net (kg)", "/net/mass_past_kg");

@@ -180,6 +180,7 @@ ordered_json net_json(const NetAnalysis& n) {
   return {{"name", n.name},
           {"anchor_force", curve(n.anchor_force)},
           {"anchor_force_x", curve(n.anchor_force_x)},
+          {"grain_load", curve(n.grain_load)},
           {"deflection_peak_m", reported(n.deflection_peak_m)},
           {"deflection_peak_time_s", reported(n.deflection_peak_time_s)},
           {"deflection_final_m", reported(n.deflection_final_m)},

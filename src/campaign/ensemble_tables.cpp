@@ -120,7 +120,7 @@ std::vector<Metric> metrics_of(const ordered_json& summary) {
   m.push_back({"design.k_hydrostatic", "-"});
   // a net's: its anchors' load, deflection, the mass past it, its wires.
   if (summary.contains("net")) {
-    for (const char* c : {"anchor_force", "anchor_force_x"}) {
+    for (const char* c : {"anchor_force", "anchor_force_x", "grain_load"}) {
       m.push_back({std::string("net.") + c + ".peak", "N"});
       m.push_back({std::string("net.") + c + ".peak_time_s", "s"});
       m.push_back({std::string("net.") + c + ".residual", "N"});

@@ -241,6 +241,11 @@ TEST_F(Report, GivesEachObstaclesPeakForceItsTimeAndResidual) {
 // its downslope share, the deflection's peak and end, the mass past and the wires at the end.
 TEST_F(Report, GivesTheNetsAnchorLoadDeflectionAndMassPast) {
   const fs::path dir = make_run(temp_root() / "net" / "L44-H15-a40", {});
+  json run = json::parse(read_text(dir / "run.json"));
+  // the anchors carry the nodes' 2 kg too: the grains' load is the record less that weight.
+  const double a =
+      run.at("/scenario/flume/slope_deg"_json_pointer).get<double>() * std::numbers::pi / 180;
+  const double wx = 2 * 9.81 * std::sin(a), wz = -2 * 9.81 * std::cos(a);  // unit: N
   std::string rows =
       "t,n_deflection_m,n_Fx,n_Fy,n_Fz,n_F_bottom,n_F_left,n_F_right,n_F_top,n_E_elastic,"
       "n_E_plastic,n_E_broken,n_broken_wires,n_mass_past_kg\n";
@@ -250,20 +255,23 @@ TEST_F(Report, GivesTheNetsAnchorLoadDeflectionAndMassPast) {
     if (f > peak) peak = f, peak_time = t;
     const double deflection = t < 0.4 ? 0.1 * t : std::max(0.03, 0.04 - 0.05 * (t - 0.4));
     rows += fmt::format("{},{:.9g},{:.9g},0,{:.9g},{:.9g},0,0,0,0.5,{:.9g},0,{},{:.9g}\n", t,
-                        deflection, 0.6 * f, -0.8 * f, f, 2 * t, k / 400, t > 0.5 ? t - 0.5 : 0);
+                        deflection, 0.6 * f + wx, -0.8 * f + wz, f, 2 * t, k / 400,
+                        t > 0.5 ? t - 0.5 : 0);
   }
   write(dir / "net.csv", rows);
-  json run = json::parse(read_text(dir / "run.json"));
-  run["net"] = {{"name", "n"}, {"files", {"anchors.csv", "net.csv"}}};
+  run["net"] = {{"name", "n"}, {"node_mass_kg", 2.0}, {"files", {"anchors.csv", "net.csv"}}};
   write(dir / "run.json", run.dump(2));
   write_report(dir);
   const json summary = json::parse(read_text(dir / "summary.json"));
   const json& n = summary.at("net");
   EXPECT_EQ(n.at("name"), "n");
-  EXPECT_NEAR(n.at("/anchor_force/peak"_json_pointer).get<double>(), peak, 0.01 * peak);
-  EXPECT_NEAR(n.at("/anchor_force/peak_time_s"_json_pointer).get<double>(), peak_time, 0.005);
-  EXPECT_NEAR(n.at("/anchor_force/residual"_json_pointer).get<double>(), 150, 1.5);
-  EXPECT_NEAR(n.at("/anchor_force_x/peak"_json_pointer).get<double>(), 0.6 * peak, 0.01 * peak);
+  EXPECT_NEAR(n.at("/grain_load/peak"_json_pointer).get<double>(), peak, 0.01 * peak);
+  EXPECT_NEAR(n.at("/grain_load/peak_time_s"_json_pointer).get<double>(), peak_time, 0.005);
+  EXPECT_NEAR(n.at("/grain_load/residual"_json_pointer).get<double>(), 150, 1.5);
+  EXPECT_NEAR(n.at("/anchor_force_x/peak"_json_pointer).get<double>(), 0.6 * peak + wx,
+              0.01 * peak);
+  // the record's magnitude, weight and all: larger than the grains' load alone.
+  EXPECT_GT(n.at("/anchor_force/residual"_json_pointer).get<double>(), 151.5);
   EXPECT_NEAR(n.at("deflection_peak_m").get<double>(), 0.04, 1e-4);
   EXPECT_NEAR(n.at("deflection_peak_time_s").get<double>(), 0.4, 0.0015);
   EXPECT_NEAR(n.at("deflection_final_m").get<double>(), 0.03, 1e-9);
