@@ -52,7 +52,8 @@ def plate(s, width, what):
 
 
 def net(s, what):
-    return s["net"]["anchor_force"][what]
+    # the grains' load on the anchors: their sum less the nodes' (mass-scaled) weight.
+    return s["net"]["grain_load"][what]
 
 
 def comparison(args):
@@ -97,9 +98,11 @@ def comparison(args):
         )
     text = [
         "Loads in N over the flume's 0.30 m width (the walls' N/m times the width; the net's: "
-        "the magnitude of the sum of its anchors' loads, each the wires' pull at the interval's "
-        "last step), smoothed as the paper's curves (λ = 1e-4 s³); mean ± the 95 % interval of "
-        "the mean over the seeds.",
+        "the magnitude of the sum of its anchors' loads less its nodes' weight, each load the "
+        "wires' pull at the interval's last step), smoothed as the paper's curves "
+        "(λ = 1e-4 s³); mean ± the 95 % interval of the mean over the seeds. Mass past: a "
+        "plate's, the grains downslope of its plane at the end; a net's, those beyond every "
+        "one of its nodes.",
         "",
     ] + rows
     for label, group in (("The 1 mm net", nets), ("The 2 mm net", strong)):
@@ -107,8 +110,10 @@ def comparison(args):
             continue
         text += [
             "",
-            f"{label}, further (same seeds): its anchors' downslope share F_x peaks at "
-            f"{interval([s['net']['anchor_force_x']['peak'] for s in group])} N; its wires' "
+            f"{label}, further (same seeds): its anchors' load, its weight and all, peaks at "
+            f"{interval([s['net']['anchor_force']['peak'] for s in group])} N, its downslope "
+            f"share F_x at {interval([s['net']['anchor_force_x']['peak'] for s in group])} N; "
+            "its wires' "
             f"plastic work at the end {interval([s['net']['wire_plastic_J'] for s in group])} J; "
             f"broken wires {interval([s['net']['broken_wires'] for s in group])}; deflection at "
             f"the end {interval([1000 * s['net']['deflection_final_m'] for s in group])} mm.",
@@ -125,7 +130,7 @@ def scaling(args):
     if not args.scale:
         return []
     rows = [
-        "| node_mass_scale | seeds | net mass (kg) | step (µs) | anchor peak (N) | residual (N) "
+        "| node_mass_scale | seeds | net mass (kg) | step (µs) | grain load peak (N) | residual (N) "
         "| deflection, peak (mm) | mass past (kg) |",
         "|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
