@@ -250,9 +250,10 @@ structures() {
   done
   "$TALUS_PYTHON" tools/structures_tables.py --wall data/ensemble-L44-H15-a40-calibrated \
     --plate "$plate" --net "$net" --strong-net "$strong" "${flags[@]}" --doc docs/structures.md \
+    --open-wall "$results/L44-H15-a40-ensemble" --figure docs/images/L44-H15-a40-structures.png \
     --out "$results/structures-tables.md"
   local first="$net/cases/seed1/figures/net.png"
-  [ -f "$first" ] && cp "$first" docs/images/L44-H15-a40-net.png
+  if [ -f "$first" ]; then cp "$first" docs/images/L44-H15-a40-net.png; fi
   echo "reproduce: docs/structures.md and $results/structures-tables.md written"
 }
 

@@ -152,6 +152,44 @@ def scaling(args):
     return ["", "The net's mass scaling, on L14-H5-α40 (the same net, 1.5 s of flow):", ""] + rows
 
 
+def figure(args, path):
+    """each structure's load against time, seed 1 of each (its report's plot data)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    def plot_data(folder):
+        f = os.path.join(folder, "cases", "seed1", "figures", "plot_data.json")
+        return load(f)["runs"][0] if os.path.isfile(f) else None
+
+    w = args.width
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    wall = plot_data(args.open_wall) if args.open_wall else None
+    if wall:
+        total = next(c for c in wall["curves"] if c["name"] == "F_total")
+        ax.plot(wall["t_s"], [w * v for v in total["smoothed"]], color="black",
+                label="rigid end wall alone")
+    plate = plot_data(args.plate)
+    if plate:
+        b = plate["barriers"][0]
+        ax.plot(b["t_s"], [w * v for v in b["smoothed"]], color="C0", label="rigid plate")
+    for folder, label, color in ((args.net, "net, 1 mm wire", "C3"),
+                                 (args.strong_net, "net, 2 mm wire", "C1")):
+        run = plot_data(folder) if folder else None
+        if run and "smoothed_grains" in run.get("net", {}):
+            ax.plot(run["net"]["t_s"], run["net"]["smoothed_grains"], color=color, label=label)
+    ax.set_xlabel("t from gate removal (s)")
+    ax.set_ylabel("load on the structure (N)")
+    ax.set_title("L44-H15-α40, seed 1: the structure 20 cm upstream of the end wall, 20 cm high")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    fig.savefig(path + ".part.png", dpi=120)
+    plt.close(fig)
+    os.replace(path + ".part.png", path)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--wall", required=True)
@@ -160,12 +198,16 @@ def main():
     p.add_argument("--strong-net", help="the same net of 2 mm wire")
     p.add_argument("--scale", action="append", default=[])
     p.add_argument("--width", type=float, default=0.30)
+    p.add_argument("--open-wall", help="an ensemble of the open flume with its cases' figures")
+    p.add_argument("--figure", help="the loads against time, seed 1 of each, as a png")
     p.add_argument("--doc")
     p.add_argument("--out")
     args = p.parse_args()
     lines = [BEGIN, "<!-- written by tools/reproduce.sh structures: do not edit by hand -->", ""]
     lines += comparison(args) + scaling(args) + ["", END, ""]
     write_block("\n".join(lines), BEGIN, END, args.doc, args.out, "structures_tables.py")
+    if args.figure:
+        figure(args, args.figure)
 
 
 if __name__ == "__main__":

@@ -73,6 +73,7 @@ ordered_json plot_run_json(const RunAnalysis& a) {
                   {"raw", a.net->raw_force},
                   {"smoothed", a.net->anchor_force.smoothed},
                   {"smoothed_x", a.net->anchor_force_x.smoothed},
+                  {"smoothed_grains", a.net->grain_load.smoothed},
                   {"deflection_m", a.net->deflection_m},
                   {"mass_past_kg", a.net->mass_past_series_kg}};
   return out;
