@@ -245,8 +245,18 @@ structures() {
         --seeds 3 --jobs 2 --threads 1 "${small[@]}" --set "flume.nets[0].node_mass_scale=$scale"
     done
   fi
+  # every case analysed by this build (a case finished by an older one lacks what it added).
+  local folder case
+  for folder in "$plate" "$net" "$strong" "$results"/net-mass-scale-*; do
+    [ -d "$folder/cases" ] || continue
+    for case in $(find "$folder/cases" -name summary.json | sort); do
+      "$talus" report "$(dirname "$case")" >/dev/null
+    done
+  done
   for scale in "${scales[@]}"; do
-    [ -d "$results/net-mass-scale-$scale" ] && flags+=(--scale "$scale=$results/net-mass-scale-$scale")
+    if [ -d "$results/net-mass-scale-$scale" ]; then
+      flags+=(--scale "$scale=$results/net-mass-scale-$scale")
+    fi
   done
   "$TALUS_PYTHON" tools/structures_tables.py --wall data/ensemble-L44-H15-a40-calibrated \
     --plate "$plate" --net "$net" --strong-net "$strong" "${flags[@]}" --doc docs/structures.md \
