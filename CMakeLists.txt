@@ -60,6 +60,8 @@ add_library(talus_engine
   src/engine/divergence.cpp
   src/engine/gather.cpp
   src/engine/hexagonal_net.cpp
+  src/engine/net_mesh.cpp
+  src/engine/square_net.cpp
   src/engine/integrate.cpp
   src/engine/links.cpp
   src/engine/sensors.cpp

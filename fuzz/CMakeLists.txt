@@ -24,6 +24,8 @@ add_library(talus_readers STATIC
   ${src}/flume/keys.cpp
   ${src}/flume/key_rules.cpp
   ${src}/engine/hexagonal_net.cpp
+  ${src}/engine/net_mesh.cpp
+  ${src}/engine/square_net.cpp
   ${src}/engine/wire_law.cpp
   ${src}/flume/net.cpp
   ${src}/flume/net_rules.cpp

@@ -38,7 +38,8 @@ talus_test(engine_tests
   engine/divergence_test.cpp
   engine/wall_grid_test.cpp)
 # the net barrier's wires: the law, the link stage, the net's geometry.
-talus_test(link_tests engine/wire_law_test.cpp engine/links_test.cpp engine/hexagonal_net_test.cpp)
+talus_test(link_tests engine/wire_law_test.cpp engine/links_test.cpp engine/hexagonal_net_test.cpp
+           engine/square_net_test.cpp)
 
 set(TALUS_TEST_LIBS talus_scenario)
 talus_test(scenario_tests scenario/stl_test.cpp)

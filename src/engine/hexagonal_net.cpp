@@ -32,10 +32,10 @@ std::string hexagonal_net_error(const HexagonalNetSpec& s, const std::string& na
   return "";
 }
 
-HexagonalNet hexagonal_net(const HexagonalNetSpec& s) {
+NetMesh hexagonal_net(const HexagonalNetSpec& s) {
   const std::string error = hexagonal_net_error(s, "net");
   if (!error.empty()) throw std::invalid_argument(error);
-  HexagonalNet net;
+  NetMesh net;
   const double a = s.twist_length, pitch = s.twist_length + s.rise;  // unit: m
   // the first twist of each row: its bottom node is 2 first[r], its top one 2 first[r] + 1.
   std::vector<std::uint32_t> first(s.rows + 1, 0);
@@ -86,17 +86,9 @@ HexagonalNet hexagonal_net(const HexagonalNetSpec& s) {
   for (const std::vector<std::uint32_t>* edge : {&net.left, &net.right})
     for (size_t k = 1; k + 1 < edge->size(); k += 2)
       join((*edge)[k], (*edge)[k + 1], NetWire::border);
-  net.mass.assign(net.node.size(), 0);
   const double mesh_area = std::numbers::pi * s.wire_diameter * s.wire_diameter / 4;
   const double border_area = std::numbers::pi * s.border_diameter * s.border_diameter / 4;
-  for (const NetLink& l : net.link) {
-    const double area = l.wire == NetWire::twist    ? 2 * mesh_area
-                        : l.wire == NetWire::single ? mesh_area
-                                                    : border_area;    // unit: m^2
-    const double half = 0.5 * s.wire_density * area * l.rest_length;  // unit: kg
-    net.mass[l.a] += half;
-    net.mass[l.b] += half;
-  }
+  lump_wire_mass(net, mesh_area, border_area, s.wire_density);
   net.width = (s.columns - 1) * s.mesh_opening;
   net.height = last * pitch + a;
   return net;

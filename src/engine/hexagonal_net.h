@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/vec.h"
+#include "engine/net_mesh.h"
 
 namespace talus {
 
@@ -29,24 +29,7 @@ struct HexagonalNetSpec {
 // "" when the net can be built, else a message naming the field (after `name`) and its value.
 std::string hexagonal_net_error(const HexagonalNetSpec& spec, const std::string& name);
 
-enum class NetWire : std::uint8_t { twist, single, border };
-
-struct NetLink {
-  std::uint32_t a, b;  // node indices
-  double rest_length;  // unit: m, the nodes' distance in the flat net
-  NetWire wire;
-};
-
-struct HexagonalNet {
-  std::vector<Vec3> node;     // unit: m
-  std::vector<double> mass;   // unit: kg, per node, the wire lumped at it
-  std::vector<NetLink> link;  // twists (by row, then x), singles (by row, then x), border
-  // the nodes on each edge, in order along it: where a net is clamped.
-  std::vector<std::uint32_t> left, right, bottom, top;
-  double width = 0, height = 0;  // unit: m
-};
-
 // throws std::invalid_argument for a spec hexagonal_net_error refuses.
-HexagonalNet hexagonal_net(const HexagonalNetSpec& spec);
+NetMesh hexagonal_net(const HexagonalNetSpec& spec);
 
 }  // namespace talus

@@ -89,6 +89,10 @@ Key net_key() {
                     "m, its foot on the base, downstream of the gate (required)", 0, inf, false,
                     false, {}, &N::x),
           length("height", "m, its top edge above the base", &N::height),
+          entry_key("mesh", KeyKind::text,
+                    "\"hexagonal\" (double twist: twist_length, rise) or \"square\" (a grid of "
+                    "single wires mesh_opening apart both ways, fitted to the width and the face)",
+                    -inf, inf, false, false, {"hexagonal", "square"}, &N::mesh),
           entry_key("top", KeyKind::text,
                     "its top edge: \"clamped\" (held fixed, as the sides and the base) or "
                     "\"cable\" (free, held by its border wire, a support cable anchored at the "

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "engine/square_net.h"
 #include "engine/wire_law.h"
 
 namespace talus::flume {
@@ -39,16 +40,9 @@ std::string field(size_t i, const char* leaf) {
   return fmt::format("flume.nets[{}].{}", i, leaf);
 }
 
-}  // namespace
-
-PlacedNet place_net(const NetSpec& n, const FlumeSpec& flume, size_t i) {
-  PlacedNet p;
-  p.name = n.name;
-  const double a = n.inclination_deg * std::numbers::pi / 180;
-  p.up = Vec3(std::cos(a), 0, std::sin(a));
-  p.normal = Vec3(std::sin(a), 0, -std::cos(a));
-  p.foot = Vec3(n.x.value_or(0), 0, 0);
-  p.face_length = n.height / std::sin(a);
+// the hexagonal mesh fitted to the flume's width and the net's face (p.mesh), checked.
+NetMesh fitted_hexagonal(const NetSpec& n, const FlumeSpec& flume, PlacedNet& p, double a,
+                         size_t i) {
   // across: the twists the width holds at the nominal opening, the opening fitted to the sides.
   HexagonalNetSpec& m = p.mesh;
   m.columns = std::max(2, static_cast<int>(std::lround(flume.width / n.mesh_opening)) + 1);
@@ -76,7 +70,47 @@ PlacedNet place_net(const NetSpec& n, const FlumeSpec& flume, size_t i) {
         "{} = {:g} m: the node spheres must be smaller than the mesh (its fitted opening {:.4g} m "
         "and its twist length x sin(inclination) {:.4g} m)",
         field(i, "node_diameter"), n.node_diameter, m.mesh_opening, n.twist_length * std::sin(a)));
-  const HexagonalNet net = hexagonal_net(m);
+  return hexagonal_net(m);
+}
+
+// the square mesh: as many nodes across and up as the width and the face hold at the nominal
+// opening, the spacings fitted to both; p.mesh holds them (mesh_opening across, rise up).
+NetMesh fitted_square(const NetSpec& n, const FlumeSpec& flume, PlacedNet& p, double a, size_t i) {
+  SquareNetSpec q;
+  q.columns = std::max(2, static_cast<int>(std::lround(flume.width / n.mesh_opening)) + 1);
+  q.rows = std::max(2, static_cast<int>(std::lround(p.face_length / n.mesh_opening)) + 1);
+  q.opening_x = flume.width / (q.columns - 1);
+  q.opening_y = p.face_length / (q.rows - 1);
+  q.wire_diameter = n.wire_diameter;
+  q.border_diameter = n.border_diameter;
+  q.wire_density = n.wire_density;
+  const double clear = std::min(q.opening_x, q.opening_y * std::sin(a));
+  if (!(n.node_diameter < clear))
+    throw std::invalid_argument(fmt::format(
+        "{} = {:g} m: the node spheres must be smaller than the mesh (its fitted openings {:.4g} "
+        "m across and {:.4g} m up its face x sin(inclination))",
+        field(i, "node_diameter"), n.node_diameter, q.opening_x, q.opening_y * std::sin(a)));
+  p.mesh.columns = q.columns;
+  p.mesh.rows = q.rows;
+  p.mesh.mesh_opening = q.opening_x;
+  p.mesh.rise = q.opening_y;
+  p.mesh.twist_length = 0;
+  return square_net(q);
+}
+
+}  // namespace
+
+PlacedNet place_net(const NetSpec& n, const FlumeSpec& flume, size_t i) {
+  PlacedNet p;
+  p.name = n.name;
+  p.kind = n.mesh;
+  const double a = n.inclination_deg * std::numbers::pi / 180;
+  p.up = Vec3(std::cos(a), 0, std::sin(a));
+  p.normal = Vec3(std::sin(a), 0, -std::cos(a));
+  p.foot = Vec3(n.x.value_or(0), 0, 0);
+  p.face_length = n.height / std::sin(a);
+  const NetMesh net =
+      n.mesh == "square" ? fitted_square(n, flume, p, a, i) : fitted_hexagonal(n, flume, p, a, i);
   p.node_diameter = n.node_diameter;
   const std::vector<WireSpec> wires = net_wires(n);
   p.young_modulus =

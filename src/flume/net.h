@@ -39,17 +39,19 @@ struct NetAnchorLink {
 
 struct PlacedNet {
   std::string name;
-  HexagonalNetSpec mesh;                 // as fitted: opening, rise, columns, rows
-  Vec3 foot{0, 0, 0};                    // unit: m, a point of the foot line (y = 0)
-  Vec3 up{0, 0, 1};                      // unit vector up the face
-  Vec3 normal{1, 0, 0};                  // unit vector of the face's normal, downslope
-  double face_length = 0;                // unit: m, foot to top edge along the face
-  double node_diameter = 0;              // unit: m
-  double young_modulus = 0;              // unit: Pa, of the nodes' contacts
-  std::vector<Vec3> position;            // unit: m, the free nodes, in the flume's frame
-  std::vector<double> mass;              // unit: kg, per free node, scaled
-  double wire_mass = 0;                  // unit: kg, the whole net's before scaling
-  std::vector<Vec3> anchor;              // unit: m, the clamped edge nodes
+  std::string kind = "hexagonal";  // its mesh: "hexagonal" or "square"
+  HexagonalNetSpec mesh;           // as fitted: opening, rise, columns, rows (square: the spacings
+                                   // across and up, no twist)
+  Vec3 foot{0, 0, 0};              // unit: m, a point of the foot line (y = 0)
+  Vec3 up{0, 0, 1};                // unit vector up the face
+  Vec3 normal{1, 0, 0};            // unit vector of the face's normal, downslope
+  double face_length = 0;          // unit: m, foot to top edge along the face
+  double node_diameter = 0;        // unit: m
+  double young_modulus = 0;        // unit: Pa, of the nodes' contacts
+  std::vector<Vec3> position;      // unit: m, the free nodes, in the flume's frame
+  std::vector<double> mass;        // unit: kg, per free node, scaled
+  double wire_mass = 0;            // unit: kg, the whole net's before scaling
+  std::vector<Vec3> anchor;        // unit: m, the clamped edge nodes
   std::vector<std::string> anchor_edge;  // per anchor: "bottom", "left", "right" or "top"
   std::vector<NetAnchorLink> links;      // the mesh's links, those between two anchors left out
   int left_out = 0;                      // links between two anchors

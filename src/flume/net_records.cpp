@@ -84,6 +84,7 @@ nlohmann::json net_json(const PlacedNet& net, double time_scale_s) {
   double mass = 0;
   for (double x : net.mass) mass += x;
   return {{"name", net.name},
+          {"mesh", net.kind},
           {"foot_x_m", net.foot.x()},
           {"face_length_m", net.face_length},
           {"normal", {net.normal.x(), net.normal.y(), net.normal.z()}},

@@ -49,6 +49,8 @@ struct ObstacleSpec {
 struct NetSpec {
   std::string name = "net";         // name: its columns in anchors.csv and net.csv
   std::optional<double> x;          // x, m: its foot on the base (required)
+  std::string mesh = "hexagonal";   // mesh: "hexagonal" (double twist) or "square" (a grid of
+                                    // single wires, mesh_opening both ways)
   std::string top = "clamped";      // top: "clamped" (held fixed) or "cable" (its border wire free
                                     // between the side walls' anchors)
   double height = 0.15;             // height, m: its top edge above the base

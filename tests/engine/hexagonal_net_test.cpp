@@ -22,7 +22,7 @@ HexagonalNetSpec mesh_8x10() {
 }
 
 TEST(HexagonalNet, CountsOfNodesAndLinks) {
-  const HexagonalNet net = hexagonal_net(mesh_8x10());
+  const NetMesh net = hexagonal_net(mesh_8x10());
   // 3 full rows of 4 twists, 2 shifted rows of 3: 18 twists, two nodes each.
   EXPECT_EQ(net.node.size(), 36u);
   int twists = 0, singles = 0, borders = 0;
@@ -44,7 +44,7 @@ TEST(HexagonalNet, CountsOfNodesAndLinks) {
 }
 
 TEST(HexagonalNet, LinkLengthsByWire) {
-  const HexagonalNet net = hexagonal_net(mesh_8x10());
+  const NetMesh net = hexagonal_net(mesh_8x10());
   const double single = std::hypot(0.04, 0.03);       // half an opening across, a rise up
   const double side = 0.04 + 2 * 0.03, along = 0.08;  // border: up a side, along an edge
   for (const NetLink& l : net.link) {
@@ -65,7 +65,7 @@ TEST(HexagonalNet, LinkLengthsByWire) {
 }
 
 TEST(HexagonalNet, EveryInnerNodeHasATwistAndTwoSingleWires) {
-  const HexagonalNet net = hexagonal_net(mesh_8x10());
+  const NetMesh net = hexagonal_net(mesh_8x10());
   std::vector<int> twist(net.node.size()), single(net.node.size());
   for (const NetLink& l : net.link) {
     for (std::uint32_t n : {l.a, l.b}) {
@@ -92,7 +92,7 @@ TEST(HexagonalNet, EveryInnerNodeHasATwistAndTwoSingleWires) {
 
 TEST(HexagonalNet, TheWiresMassIsLumpedAtTheNodes) {
   const HexagonalNetSpec s = mesh_8x10();
-  const HexagonalNet net = hexagonal_net(s);
+  const NetMesh net = hexagonal_net(s);
   const double mesh = std::numbers::pi * 0.0027 * 0.0027 / 4;
   const double border = std::numbers::pi * 0.0034 * 0.0034 / 4;
   // every wire's length by kind: 18 twists of two wires, 24 singles, the border.

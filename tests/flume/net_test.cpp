@@ -101,10 +101,24 @@ TEST(PlacedNet, SpansTheWidthAndReachesItsHeightOnItsFace) {
     EXPECT_GT(x.z(), 0.005);
   }
   // every mesh link kept or left out between two anchors: 2 n_twists - ... counted by the mesh.
-  const HexagonalNet mesh = hexagonal_net(net.mesh);
+  const NetMesh mesh = hexagonal_net(net.mesh);
   EXPECT_EQ(net.links.size() + net.left_out, mesh.link.size());
   EXPECT_EQ(net.position.size() + net.anchor.size(), mesh.node.size());
   EXPECT_NEAR(net.up.dot(net.normal), 0, 1e-15);
+}
+
+// a square mesh: a grid fitted to the width and the face, the edges anchored, the rest free.
+TEST(PlacedNet, ASquareMeshIsAGridFittedToTheWidthAndTheFace) {
+  const PlacedNet net = place_nets(parse(leaning + "mesh = \"square\"\n")).front();
+  const double face = 0.12 / std::sin(std::numbers::pi / 3);
+  EXPECT_EQ(net.kind, "square");
+  EXPECT_EQ(net.mesh.columns, 9);  // 0.30 / 0.04 = 7.5: 8 spacings of 3.75 cm
+  EXPECT_NEAR(net.mesh.mesh_opening, 0.3 / 8, 1e-15);
+  EXPECT_EQ(net.mesh.rows, 4);  // 0.139 / 0.04 = 3.5: 3 spacings up the face
+  EXPECT_NEAR(net.mesh.rise, face / 3, 1e-15);
+  EXPECT_EQ(net.anchor.size(), 2u * 9 + 2u * 2);               // the edges, corners once
+  EXPECT_EQ(net.position.size(), 9u * 4 - net.anchor.size());  // the inner nodes
+  for (const Vec3& x : net.position) EXPECT_NEAR((x - net.foot).dot(net.normal), 0, 1e-12);
 }
 
 // a cable top: the top edge's nodes free but for its two corners, which the sides hold; the
