@@ -35,6 +35,53 @@ ImpactOptions impact_options(const ReportOptions& options) {
   return o;
 }
 
+// |(fx, fy, fz) - (ox, 0, oz)| row by row: a force's magnitude, less a steady part in the
+// x-z plane (a net's weight).
+std::vector<double> magnitudes(const std::vector<double>& fx, const std::vector<double>& fy,
+                               const std::vector<double>& fz, double ox = 0, double oz = 0) {
+  std::vector<double> out(fx.size());
+  for (std::size_t i = 0; i < fx.size(); ++i) {
+    const double x = fx[i] - ox, z = fz[i] - oz;
+    out[i] = std::sqrt(x * x + fy[i] * fy[i] + z * z);
+  }
+  return out;
+}
+
+// a net of run.json's "net" from net.csv: the anchors' load as a wall's curve, its weight
+// taken off for the grains' share, the rest read off its rows.
+NetAnalysis analyse_net(const fs::path& dir, const BarrierEntry& entry, double slope_deg,
+                        const ImpactOptions& options) {
+  const io::CsvTable table = io::read_csv(dir / "net.csv");
+  const std::string& n = entry.name;
+  const std::vector<double> t = table.column("t"), fx = table.column(n + "_Fx"),
+                            fy = table.column(n + "_Fy"), fz = table.column(n + "_Fz");
+  NetAnalysis na;
+  na.name = n;
+  na.geometry = entry.geometry;
+  na.t_s = t;
+  na.raw_force = magnitudes(fx, fy, fz);
+  na.anchor_force = curve_metrics(n + "_F", t, na.raw_force, options);
+  na.anchor_force_x = curve_metrics(n + "_Fx", t, fx, options);
+  // the nodes' weight in the flume's frame: g (sin a, 0, -cos a) (run.json's net).
+  const double a = slope_deg * std::numbers::pi / 180;
+  const double weight = entry.geometry.value("node_mass_kg", 0.0) * scenario::standard_gravity;
+  na.grain_load =
+      curve_metrics(n + "_F_grains", t,
+                    magnitudes(fx, fy, fz, weight * std::sin(a), -weight * std::cos(a)), options);
+  na.deflection_m = table.column(n + "_deflection_m");
+  const auto peak = std::max_element(na.deflection_m.begin(), na.deflection_m.end());
+  na.deflection_peak_m = *peak;
+  na.deflection_peak_time_s = t[peak - na.deflection_m.begin()];
+  na.deflection_final_m = na.deflection_m.back();
+  na.mass_past_series_kg = table.column(n + "_mass_past_kg");
+  na.mass_past_kg = na.mass_past_series_kg.back();
+  na.elastic_j = table.column(n + "_E_elastic").back();
+  na.plastic_j = table.column(n + "_E_plastic").back();
+  na.broken_j = table.column(n + "_E_broken").back();
+  na.broken_wires = table.column(n + "_broken_wires").back();
+  return na;
+}
+
 RunAnalysis analyse_run(const fs::path& dir, RunRecord run, const ReportOptions& options) {
   io::CsvTable wall_forces = io::read_csv(dir / "wall_forces.csv");
   ImpactMetrics impact = impact_metrics(wall_forces, impact_options(options));
@@ -89,59 +136,17 @@ RunAnalysis analyse_run(const fs::path& dir, RunRecord run, const ReportOptions&
     const io::CsvTable table = io::read_csv(dir / "obstacles.csv");
     const std::vector<double> t = table.column("t");
     for (const BarrierEntry& entry : run.obstacles) {
-      const std::vector<double> fx = table.column(entry.name + "_Fx"),
-                                fy = table.column(entry.name + "_Fy"),
-                                fz = table.column(entry.name + "_Fz");
-      std::vector<double> magnitude(t.size());
-      for (std::size_t i = 0; i < t.size(); ++i)
-        magnitude[i] = std::sqrt(fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i]);
+      const std::vector<double> magnitude =
+          magnitudes(table.column(entry.name + "_Fx"), table.column(entry.name + "_Fy"),
+                     table.column(entry.name + "_Fz"));
       obstacles.push_back(
           {entry.name, entry.geometry,
            curve_metrics(entry.name + "_F", t, magnitude, impact_options(options))});
     }
   }
 
-  // a net: the anchors' load as a wall's curve, the rest read off net.csv's rows.
   std::optional<NetAnalysis> net;
-  if (run.net) {
-    const io::CsvTable table = io::read_csv(dir / "net.csv");
-    const std::string& n = run.net->name;
-    const std::vector<double> t = table.column("t"), fx = table.column(n + "_Fx"),
-                              fy = table.column(n + "_Fy"), fz = table.column(n + "_Fz"),
-                              deflection = table.column(n + "_deflection_m");
-    std::vector<double> magnitude(t.size());
-    for (std::size_t i = 0; i < t.size(); ++i)
-      magnitude[i] = std::sqrt(fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i]);
-    NetAnalysis na;
-    na.name = n;
-    na.geometry = run.net->geometry;
-    na.anchor_force = curve_metrics(n + "_F", t, magnitude, impact_options(options));
-    na.anchor_force_x = curve_metrics(n + "_Fx", t, fx, impact_options(options));
-    // the nodes' weight in the flume's frame: g (sin a, 0, -cos a) (run.json's net).
-    const double a = run.slope_deg.get() * std::numbers::pi / 180;
-    const double weight =
-        run.net->geometry.value("node_mass_kg", 0.0) * scenario::standard_gravity;  // N
-    std::vector<double> grains(t.size());
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const double gx = fx[i] - weight * std::sin(a), gz = fz[i] + weight * std::cos(a);
-      grains[i] = std::sqrt(gx * gx + fy[i] * fy[i] + gz * gz);
-    }
-    na.grain_load = curve_metrics(n + "_F_grains", t, grains, impact_options(options));
-    const auto peak = std::max_element(deflection.begin(), deflection.end());
-    na.deflection_peak_m = *peak;
-    na.deflection_peak_time_s = t[peak - deflection.begin()];
-    na.deflection_final_m = deflection.back();
-    na.t_s = t;
-    na.deflection_m = deflection;
-    na.mass_past_series_kg = table.column(n + "_mass_past_kg");
-    na.raw_force = magnitude;
-    na.mass_past_kg = table.column(n + "_mass_past_kg").back();
-    na.elastic_j = table.column(n + "_E_elastic").back();
-    na.plastic_j = table.column(n + "_E_plastic").back();
-    na.broken_j = table.column(n + "_E_broken").back();
-    na.broken_wires = table.column(n + "_broken_wires").back();
-    net = std::move(na);
-  }
+  if (run.net) net = analyse_net(dir, *run.net, run.slope_deg.get(), impact_options(options));
 
   RunAnalysis a{dir,
                 folder_name(dir),

@@ -52,17 +52,21 @@ ordered_json flow_state_json(const flume::FlowState& s, bool requested) {
           {"profile", profile}};
 }
 
+// one smoothed curve's metrics, in `unit`.
+ordered_json curve_json(const CurveMetrics& c, const std::string& unit) {
+  return {{"unit", unit},
+          {"peak", reported(c.peak)},
+          {"peak_time_s", reported(c.peak_time_s)},
+          {"first_load_time_s", reported(c.first_load_time_s)},
+          {"residual", reported(c.residual)},
+          {"residual_rows", c.residual_rows},
+          {"lambda_s3", reported(c.lambda_s3)},
+          {"degrees_of_freedom", reported(c.degrees_of_freedom)}};
+}
+
 ordered_json curves_json(const ImpactMetrics& impact) {
   ordered_json curves = ordered_json::object();
-  for (const auto& c : impact.curves)
-    curves[c.name] = {{"unit", curve_unit(c.name)},
-                      {"peak", reported(c.peak)},
-                      {"peak_time_s", reported(c.peak_time_s)},
-                      {"first_load_time_s", reported(c.first_load_time_s)},
-                      {"residual", reported(c.residual)},
-                      {"residual_rows", c.residual_rows},
-                      {"lambda_s3", reported(c.lambda_s3)},
-                      {"degrees_of_freedom", reported(c.degrees_of_freedom)}};
+  for (const auto& c : impact.curves) curves[c.name] = curve_json(c, curve_unit(c.name));
   return curves;
 }
 
@@ -167,20 +171,10 @@ ordered_json obstacles_json(const RunAnalysis& a) {
 
 // the net: its anchors' load (N) as curves, its deflection, the mass past it, its wires.
 ordered_json net_json(const NetAnalysis& n) {
-  auto curve = [](const CurveMetrics& c) {
-    return ordered_json{{"unit", "N"},
-                        {"peak", reported(c.peak)},
-                        {"peak_time_s", reported(c.peak_time_s)},
-                        {"first_load_time_s", c.first_load_time_s ? reported(*c.first_load_time_s)
-                                                                  : ordered_json(nullptr)},
-                        {"residual", reported(c.residual)},
-                        {"residual_rows", c.residual_rows},
-                        {"lambda_s3", reported(c.lambda_s3)}};
-  };
   return {{"name", n.name},
-          {"anchor_force", curve(n.anchor_force)},
-          {"anchor_force_x", curve(n.anchor_force_x)},
-          {"grain_load", curve(n.grain_load)},
+          {"anchor_force", curve_json(n.anchor_force, "N")},
+          {"anchor_force_x", curve_json(n.anchor_force_x, "N")},
+          {"grain_load", curve_json(n.grain_load, "N")},
           {"deflection_peak_m", reported(n.deflection_peak_m)},
           {"deflection_peak_time_s", reported(n.deflection_peak_time_s)},
           {"deflection_final_m", reported(n.deflection_final_m)},
