@@ -66,14 +66,28 @@ void accumulate_sensors(const State& state, SensorSums& sums) {
   ++sums.steps;
 }
 
-KineticEnergy kinetic_energy(const State& state) {
+namespace {
+
+template <class Keep>
+KineticEnergy kinetic_energy_of(const State& state, Keep keep) {
   const BodyArrays& b = state.bodies;
   KineticEnergy e;
   for (const Index i : index_by_id(b.id)) {
+    if (!keep(i)) continue;
     e.translational += 0.5 * b.mass[i] * b.velocity[i].squaredNorm();
     e.rotational += 0.5 * b.angular_velocity[i].dot(b.angular_momentum[i]);
   }
   return e;
+}
+
+}  // namespace
+
+KineticEnergy kinetic_energy(const State& state) {
+  return kinetic_energy_of(state, [](Index) { return true; });
+}
+
+KineticEnergy kinetic_energy(const State& state, Index shape) {
+  return kinetic_energy_of(state, [&](Index i) { return state.bodies.shape[i] == shape; });
 }
 
 }  // namespace talus

@@ -63,5 +63,7 @@ struct KineticEnergy {
 
 // summed in body-id order.
 KineticEnergy kinetic_energy(const State& state);
+// the same over the bodies of one shape (a flume's grains beside a net's nodes).
+KineticEnergy kinetic_energy(const State& state, Index shape);
 
 }  // namespace talus

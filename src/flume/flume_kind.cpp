@@ -387,7 +387,7 @@ class FlumeKind : public ScenarioKind {
       parts[part++]->stream() << row(t, net_values);
     }
     sums.reset();
-    const KineticEnergy e = grain_kinetic_energy(state);
+    const KineticEnergy e = kinetic_energy(state, grain_shape);
     parts[energy_part]->stream() << row(t, {e.translational, e.rotational});
     parts[overflow_part]->stream() << row(t, overflow(state, barriers_));
     if (k % window_every == 0)

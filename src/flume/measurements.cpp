@@ -18,17 +18,6 @@ double fastest_speed(const State& s) {
   return std::sqrt(fastest2);
 }
 
-KineticEnergy grain_kinetic_energy(const State& s) {
-  const BodyArrays& b = s.bodies;
-  KineticEnergy e;
-  for (const Index i : index_by_id(b.id)) {
-    if (b.shape[i] != grain_shape) continue;
-    e.translational += 0.5 * b.mass[i] * b.velocity[i].squaredNorm();
-    e.rotational += 0.5 * b.angular_velocity[i].dot(b.angular_momentum[i]);
-  }
-  return e;
-}
-
 double momentum_x(const State& s) {
   double p = 0;  // in id order
   for (const Index i : index_by_id(s.bodies.id)) p += s.bodies.mass[i] * s.bodies.velocity[i].x();

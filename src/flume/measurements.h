@@ -22,9 +22,6 @@ inline constexpr double window_interval = 0.005;                                
 // m/s, the fastest grain's speed: settling ends when it falls below settling.speed_threshold.
 double fastest_speed(const State& s);
 
-// the grains' kinetic energy (sensors.h's over the grains alone), in id order.
-KineticEnergy grain_kinetic_energy(const State& s);
-
 // kg m/s, sum m v_x over the bodies: the grains and a net's nodes.
 double momentum_x(const State& s);
 
