@@ -244,12 +244,17 @@ void wall_kernel(State& state, const std::vector<Frame>& frames, const std::vect
       double* torque = state.loads.slot[p.slot[k]].torque.data();
       double* share = state.loads.slot[p.slot[k]].force.data();
       const bool apart = !inside && dist2 >= r * r;
-      p.touching[rank] = !apart;
       if (apart) {
+        // apart the step before too: its force, spring and slot hold zeros already (a build
+        // marks the pairs that carry a spring touching, assign_load_slots). a byte read, no
+        // scattered stores.
+        if (!p.touching[rank]) continue;
+        p.touching[rank] = 0;
         for (int c = 0; c < 3; ++c) share[c] = 0;
         for (int c = 0; c < 3; ++c) force[c] = spring[c] = torque[c] = 0;
         continue;
       }
+      p.touching[rank] = 1;
       const double dist = std::sqrt(dist2);
       const double signed_dist = inside ? -dist : dist;  // unit: m, < 0 inside a solid
       double n[3];

@@ -71,6 +71,11 @@ void assign_load_slots(State& state) {
       w.ranked_wall[r] = w.wall[k];
     }
   }
+  // a pair that carries a spring from the last build counts as touching until the wall kernel
+  // sees it: one apart just after the build must still lose its spring. every other pair's
+  // force and slot are zero (the kernel skips the stores of a pair apart twice running).
+  w.touching.assign(w.size(), 0);
+  for (size_t k = 0; k < w.size(); ++k) w.touching[w.rank[k]] = w.spring[k] != Vec3::Zero();
   // zeros for every slot (a pair apart stores none), in parallel: 2.7 mb in the paper test.
   loads.slot.resize(loads.begin[n]);
   Load* slot = loads.slot.data();
