@@ -13,6 +13,10 @@ and how each code maps it are stated in the three files.
 stage "flow": `talus run scenarios/L44-H15-a40.toml` with settling cut to 0.05 s and a short
 flow (--flow-time); its timing.json's ns_per_sphere_step covers settling + flow together, and
 the grains (dyads) are the scenario's, not the box's.
+stage "full" (not in the default stages; tools/bench-workloads.sh runs it): the full paper test,
+`talus run scenarios/L44-H15-a40.toml --set sample.mass_basis=eq6` as tools/run-paper-test.sh
+runs it (settling + 4 s of flow), on each thread count, --full-runs times (1 then 2 threads in
+each run, so that a pair sees the same hour of the vm); wall s is timing.json's total.
 stage "scaling": talus alone on the settled box copied 1x1, 2x2 and 4x4 times side by side in
 one box that holds them (10k, 40k and 160k spheres for the default box), on 1 thread; prints
 ns per sphere-step and peak RSS of each, and the RSS growth per added sphere.
@@ -29,6 +33,8 @@ options:
                        run of median wall time (3: this VM drifts by up to 25 % run to run)
   --flow-time S        stage flow: run.flow_time in s (0.2)
   --flow-settle S      stage flow: settling.max_time in s (0.05)
+  --full-runs N        stage full: runs on each thread count (1); the speed-up target is
+                       read on every run's pair
   --build-dir DIR      cmake build folder (build)
   --no-build           use the binaries in DIR as they are
   --no-install         skip yade or lammps when missing, instead of apt-get install
@@ -38,8 +44,11 @@ options:
   --jobs N             build jobs (all cores)
 bench/results.csv: date,commit,machine,workload,code,threads,spheres,steps,dt_s,wall_s,
 ns_per_sphere_step (commit gets "-dirty" when tracked files differ from it).
-after the tables it prints issue 13's targets against this run's figures, met or not (linear
-in N is read as: the cost per sphere-step at the largest size within 20 % of the smallest).
+after the tables it prints issue 36's targets against this run's figures, met or not: the full
+test (this run's stage full, else the last tools/run-paper-test.sh in results/) <= 90 s on 2
+threads, 2 threads >= 1.8x 1 thread on every pair of full runs, the box >= 2x lammps on 1
+thread and >= 1.5x on 2; and issue 13's scaling ones (linear in N is read as: the cost per
+sphere-step at the largest size within 20 % of the smallest).
 exit codes: 0 done, 1 a build failed or no figure came out, 2 a bad option.
 """
 import argparse
@@ -96,6 +105,7 @@ def parse_options(argv):
     p.add_argument("--repeat", default="3")
     p.add_argument("--flow-time", default="0.2")
     p.add_argument("--flow-settle", default="0.05")
+    p.add_argument("--full-runs", default="1")
     p.add_argument("--build-dir", default="build")
     p.add_argument("--no-build", dest="build", action="store_false")
     p.add_argument("--no-install", dest="install", action="store_false")
@@ -114,6 +124,11 @@ def parse_options(argv):
               file=sys.stderr)
         sys.exit(2)
     o.repeat_text, o.repeat = o.repeat, int(o.repeat)
+    if not re.fullmatch(r"[0-9]+", o.full_runs) or int(o.full_runs) == 0:
+        print(f"workloads: --full-runs {o.full_runs}: expected a whole number >= 1",
+              file=sys.stderr)
+        sys.exit(2)
+    o.full_runs = int(o.full_runs)
     o.threads, o.codes, o.stages = o.threads.split(), o.codes.split(), o.stages.split()
     o.jobs = o.jobs or cores()
     o.build_dir = Path(o.build_dir)
@@ -182,7 +197,7 @@ def tail(path, lines):
 
 
 def build(o, logs):
-    targets = ["box_workload"] + (["talus"] if "flow" in o.stages else [])
+    targets = ["box_workload"] + (["talus"] if {"flow", "full"} & set(o.stages) else [])
     if not (o.build_dir / "CMakeCache.txt").is_file():
         rc = subprocess.run(["tools/setup.sh"]).returncode
         if rc != 0:
@@ -522,6 +537,37 @@ def stage_flow(o, out, logs):
     return rows
 
 
+def stage_full(o, out, logs):
+    """the full paper test on each thread count, o.full_runs times: (rows, runs), runs a list of
+    {threads: wall s} a run, for the speed-up on every pair."""
+    rows, runs = [], []
+    for r in range(o.full_runs):
+        walls = {}
+        for t in o.threads:
+            folder, log = out / f"full-t{t}", logs / f"full-t{t}-run{r + 1}.log"
+            note(f"talus full paper test (L44-H15-a40), {t} threads, run {r + 1} of {o.full_runs}")
+            ok = run_logged([str(o.build_dir / "talus"), "run", "scenarios/L44-H15-a40.toml",
+                             "--out", str(folder), "--threads", t, "--force", "--set",
+                             "sample.mass_basis=eq6"], log, with_threads(t))
+            timing = folder / "timing.json"
+            if not ok and not (timing.is_file() and timing.stat().st_size > 0):
+                note(f"talus full test failed, see {log}")
+                continue
+            try:
+                data = json.loads(timing.read_text())
+                run = json.loads((folder / "run.json").read_text())
+                wall = str(data["wall_seconds"]["total"])
+                spheres, steps = str(run["spheres"]), str(data["steps"])
+                rows.append(Row("full-L44-H15-a40", "talus", str(data["threads"]), spheres, steps,
+                                str(run["dt_s"]), wall, ns_per_sphere_step(wall, spheres, steps),
+                                "-"))
+                walls[str(data["threads"])] = wall
+            except (OSError, ValueError, KeyError, TypeError):
+                note(f"talus full test: cannot read {timing}")
+        runs.append(walls)
+    return rows, runs
+
+
 # ---- medians: of each figure's repeats, the run of median wall time ----------------------------
 
 def medians(items, key, value):
@@ -598,8 +644,8 @@ def print_full_test(full):
     threads = str(timing["threads"])
     seconds = str(round(timing["wall_seconds"]["total"]))
     if threads == "2":
-        target("full paper test, wall s on 2 threads (<= 180; stretch 120)", seconds,
-               lambda x: x <= 180)
+        target("full paper test, wall s on 2 threads (<= 90; goal 60)", seconds,
+               lambda x: x <= 90)
     else:
         # tools/reproduce.sh paper makes this folder on 1 thread too: the target is for 2.
         print(f"  {'full paper test, wall s on ' + threads + ' threads':<56} {seconds:>10}  "
@@ -609,23 +655,41 @@ def print_full_test(full):
           f"{run.get('talus_version', '?')}, written {written})")
 
 
-def print_targets(rows, sizes):
+def print_full_runs(rows, runs):
+    """this run's stage full: the median 2-thread wall time and the speed-up of every pair."""
+    full2 = [r for r in rows if r.workload == "full-L44-H15-a40" and r.threads == "2"]
+    if full2:
+        target("full paper test, wall s on 2 threads (<= 90; goal 60)",
+               fixed(as_number(full2[0].wall), 1), lambda x: x <= 90)
+    pairs = [ratio(w["1"], w["2"]) for w in runs if "1" in w and "2" in w]
+    pairs = [p for p in pairs if p]
+    if pairs:
+        target(f"full test, 2 threads / 1, the slowest of {len(pairs)} run(s) (>= 1.8)",
+               min(pairs, key=as_number), lambda x: x >= 1.8)
+        print(f"    (each run: {', '.join(pairs)})")
+
+
+def print_targets(rows, sizes, runs):
     print()
-    print("targets of issue 13 (the full test from the last tools/run-paper-test.sh --threads 2;")
-    print("with one core busy, 2 threads against 1: bench/under-load.sh):")
+    print("targets of issue 36 (the full test from this run's stage full, else from the last")
+    print("tools/run-paper-test.sh --threads 2 in results/):")
     f1 = ns_of(rows, "flow-L44-H15-a40", "talus", "1")
     f2 = ns_of(rows, "flow-L44-H15-a40", "talus", "2")
     b1, b2 = ns_of(rows, "box", "talus", "1"), ns_of(rows, "box", "talus", "2")
     l1, l2 = ns_of(rows, "box", "lammps", "1"), ns_of(rows, "box", "lammps-mpi", "2")
     y1 = ns_of(rows, "box", "yade", "1")
     full = Path("results/L44-H15-a40")
-    if (full / "timing.json").is_file():
+    if runs:
+        print_full_runs(rows, runs)
+    elif (full / "timing.json").is_file():
         print_full_test(full)
     target("box, LAMMPS / talus per sphere-step at one dt, 1 thread (>= 2)", ratio(l1, b1),
            lambda x: x >= 2)
-    target("box, LAMMPS / talus, 2 threads against 2 ranks (>= 2)", ratio(l2, b2),
-           lambda x: x >= 2)
-    target("flow, speed-up on 2 threads (>= 1.7)", ratio(f1, f2), lambda x: x >= 1.7)
+    target("box, LAMMPS / talus, 2 threads against 2 ranks (>= 1.5)", ratio(l2, b2),
+           lambda x: x >= 1.5)
+    flow = ratio(f1, f2)
+    if flow:
+        print(f"  {'short flow, speed-up on 2 threads':<56} {flow:>10}  (no target)")
     yade = ratio(y1, b1)
     if yade:
         print(f"  {'box, YADE / talus, 1 thread':<56} {yade:>10}  (no target)")
@@ -699,6 +763,10 @@ def main(argv):
         rows += scaled
     if "flow" in o.stages and "talus" in codes:
         rows += stage_flow(o, out, logs)
+    runs = []
+    if "full" in o.stages and "talus" in codes:
+        full_rows, runs = stage_full(o, out, logs)
+        rows += full_rows
     rows = medians(rows, key=lambda r: r[:3], value=lambda r: r.wall)
     sizes = medians(sizes, key=lambda s: s.spheres, value=lambda s: s.ns)
 
@@ -709,7 +777,7 @@ def main(argv):
     if sizes:
         print_scaling(o, sizes)
     print(f"{os.uname().nodename}, {cores()} cores; lammps-mpi: threads = mpi ranks")
-    print_targets(rows, sizes)
+    print_targets(rows, sizes, runs)
     if o.append:
         append_rows(o.csv, rows)
     return 0
