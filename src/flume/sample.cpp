@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <unordered_map>
 
 #include "scenario/keys.h"
 
@@ -146,8 +145,21 @@ Sample build_sample(const ScenarioSpec& s, double bounding_per_d) {
   double top = bounding_volume / (0.25 * gate * width);
   const double biggest = bounding_per_d * diameters.front();
   const double cell = 2 * biggest;
-  std::unordered_map<long long, std::vector<int>> grid;
-  auto key = [&](long long ix, long long iy, long long iz) { return (iz * 4096 + iy) * 4096 + ix; };
+  // the grains placed so far by cell, each cell's centres and bounding radii in its own array:
+  // an attempt reads 27 short runs in sequence, not grain records scattered over the sample
+  // (at 365,000 grains a miss each). cells are dense over x and y (from -1 to one past the
+  // sample, for the attempts' neighbours) and grow upwards with the roof, z outermost.
+  struct Placed {
+    Vec3 position;    // unit: m
+    double bounding;  // unit: m, bounding radius
+  };
+  const long long nx = static_cast<long long>(std::floor(gate / cell)) + 3;
+  const long long ny = static_cast<long long>(std::floor(width / cell)) + 3;
+  std::vector<std::vector<Placed>> grid;
+  auto at = [&](long long ix, long long iy, long long iz) -> std::vector<Placed>* {
+    const long long index = ((iz + 1) * ny + (iy + 1)) * nx + (ix + 1);
+    return index < static_cast<long long>(grid.size()) ? &grid[index] : nullptr;
+  };
   Sample sample;
   sample.cloud_top = 0;
   for (double d : diameters) {
@@ -172,11 +184,10 @@ Sample build_sample(const ScenarioSpec& s, double bounding_per_d) {
       for (long long z = iz - 1; z <= iz + 1 && free; ++z)
         for (long long y = iy - 1; y <= iy + 1 && free; ++y)
           for (long long xx = ix - 1; xx <= ix + 1 && free; ++xx) {
-            auto it = grid.find(key(xx, y, z));
-            if (it == grid.end()) continue;
-            for (int other : it->second) {
-              const Grain& g = sample.grains[other];
-              const double reach = b + bounding_per_d * g.diameter;
+            const std::vector<Placed>* placed = at(xx, y, z);
+            if (placed == nullptr) continue;
+            for (const Placed& g : *placed) {
+              const double reach = b + g.bounding;
               if ((g.position - x).squaredNorm() < reach * reach) {
                 free = false;
                 break;
@@ -184,7 +195,9 @@ Sample build_sample(const ScenarioSpec& s, double bounding_per_d) {
             }
           }
       if (free) {
-        grid[key(ix, iy, iz)].push_back(static_cast<int>(sample.grains.size()));
+        // room for the cell and the layer above it, which the next attempts look into.
+        grid.resize(std::max<size_t>(grid.size(), static_cast<size_t>((iz + 3) * ny * nx)));
+        at(ix, iy, iz)->push_back({x, bounding_per_d * d});
         break;
       }
     }
