@@ -193,38 +193,46 @@ Grid build_grid(const SphereArrays& s, const std::vector<double>& family,
   return g;
 }
 
-// partners of sphere a with a larger stable id, by storage index: the first n of `out`, n
-// returned. `out` and `hit` (scratch) only grow, so that they are not filled anew for each
-// sphere.
-size_t collect_partners(const Grid& g, const SphereArrays& s, const std::vector<double>& family,
-                        Index a, double skin, std::vector<Index>& out, std::vector<long>& hit) {
+// the partners of grid member m (sphere a = members[m]) in the forward half of its 27 cells:
+// the members after it in its own cell and the next cell along x, then the row of three cells
+// at y + 1 and the nine at z + 1, each a run of members (cells are numbered along x). every
+// pair of neighbouring spheres is in exactly one of the two's forward half, and the test is
+// symmetric to the bit (d and -d, r_a + r_b), so the pairs are those of the whole 27 cells
+// tested from the side of the smaller id, half the tests. the partners, as storage indices,
+// are the first n of `out`, n returned; `out` and `hit` (scratch) only grow.
+size_t collect_forward_partners(const Grid& g, long m, const SphereArrays& s, double skin,
+                                std::vector<Index>& out, std::vector<long>& hit) {
+  const Index a = g.members[m];
   int ix, iy, iz;
   g.cell_of(s.position[a], ix, iy, iz);
-  const double xa = s.position[a].x(), ya = s.position[a].y(), za = s.position[a].z();
-  const double ra = s.radius[a];
-  const double id_a = s.id[a], family_a = family.empty() ? s.body[a] : family[a];
-  // a row of three cells is one run of members (cells are numbered along x): the runs first,
-  // so that the lists are sized once, not once a row.
-  Index first[9], last[9];
+  const double xa = g.x[m], ya = g.y[m], za = g.z[m];
+  const double ra = g.radius[m], family_a = g.family[m];
+  Index first[6], last[6];
   int rows = 0;
   size_t total = 0;
-  for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.nz - 1); ++z) {
-    for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.ny - 1); ++y) {
-      const int row = (z * g.ny + y) * g.nx;
-      first[rows] = g.cell_begin[row + std::max(ix - 1, 0)];
-      last[rows] = g.cell_begin[row + std::min(ix + 1, g.nx - 1) + 1];
-      total += last[rows] - first[rows];
-      ++rows;
-    }
-  }
+  auto add_row = [&](int z, int y, int x_from) {
+    const int row = (z * g.ny + y) * g.nx;
+    first[rows] = g.cell_begin[row + std::max(x_from, 0)];
+    last[rows] = g.cell_begin[row + std::min(ix + 1, g.nx - 1) + 1];
+    total += last[rows] - first[rows];
+    ++rows;
+  };
+  // its own cell from the member after it, and the cell at x + 1.
+  first[0] = static_cast<Index>(m + 1);
+  last[0] = g.cell_begin[(iz * g.ny + iy) * g.nx + std::min(ix + 1, g.nx - 1) + 1];
+  total = last[0] - first[0];
+  rows = 1;
+  if (iy + 1 < g.ny) add_row(iz, iy + 1, ix - 1);
+  if (iz + 1 < g.nz)
+    for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.ny - 1); ++y)
+      add_row(iz + 1, y, ix - 1);
   if (out.size() < total) out.resize(total);
   if (hit.size() < total) hit.resize(total);
   const double *px = g.x.data(), *py = g.y.data(), *pz = g.z.data();
-  const double *pr = g.radius.data(), *pid = g.id.data(), *pfamily = g.family.data();
+  const double *pr = g.radius.data(), *pfamily = g.family.data();
   long* h = hit.data();
   // the tests, a row at a time in a vector loop: 1 or 0 for each member, as a long (the width
-  // of a double lane). about 3 % of the members tested are partners (a larger id, another
-  // clump, in reach).
+  // of a double lane).
   for (int r = 0; r < rows; ++r) {
     const long from = first[r], count = last[r] - first[r];
     // vectorised (checked): the search's tests, 4 members an avx2 instruction.
@@ -232,8 +240,7 @@ size_t collect_partners(const Grid& g, const SphereArrays& s, const std::vector<
       const long k = from + j;
       const double d0 = px[k] - xa, d1 = py[k] - ya, d2 = pz[k] - za;
       const double reach = ra + pr[k] + skin;
-      const bool partner = (pid[k] > id_a) & (pfamily[k] != family_a) &
-                           (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach);
+      const bool partner = (pfamily[k] != family_a) & (d0 * d0 + d1 * d1 + d2 * d2 < reach * reach);
       h[j] = partner;
     }
     h += count;
@@ -248,7 +255,6 @@ size_t collect_partners(const Grid& g, const SphereArrays& s, const std::vector<
       count += hit[j];
     }
   }
-  std::sort(partner, partner + count);
   return count;
 }
 
@@ -309,41 +315,53 @@ void build_sphere_pairs(State& state, const Model& model, const std::vector<char
   const Index n = static_cast<Index>(s.size());
   const std::vector<double> family = sphere_family(state, model);
   const Grid grid = build_grid(s, family, tracked, skin);
+  const long members = static_cast<long>(grid.members.size());
   const int threads = omp_get_max_threads();
+  // each pair as found, (a, b) with a the sphere of the smaller stable id, in per-thread lists;
+  // then grouped by a and each group sorted by b: the list sorted by storage (a, b), the same
+  // for any thread count and any order of finding.
   std::vector<std::vector<Index>> local_a(threads), local_b(threads);
-  std::vector<Index> count(n + 1, 0);
-  // contiguous ranges of a per thread; concatenated in thread order the list is sorted by
-  // (a, b) for any thread count.
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
     const int used = omp_get_num_threads();
-    const Index begin = static_cast<Index>(static_cast<size_t>(n) * t / used);
-    const Index end = static_cast<Index>(static_cast<size_t>(n) * (t + 1) / used);
+    const long begin = members * t / used, end = members * (t + 1) / used;
     std::vector<Index> partners;
     std::vector<long> hit;
-    for (Index a = begin; a < end; ++a) {
-      if (!tracked[a]) {
-        count[a + 1] = 0;
-        continue;
-      }
-      const size_t found = collect_partners(grid, s, family, a, skin, partners, hit);
-      count[a + 1] = static_cast<Index>(found);
+    const std::vector<Index>& id = s.id;
+    for (long m = begin; m < end; ++m) {
+      const Index a = grid.members[m];
+      const size_t found = collect_forward_partners(grid, m, s, skin, partners, hit);
       for (size_t j = 0; j < found; ++j) {
-        local_a[t].push_back(a);
-        local_b[t].push_back(partners[j]);
+        const Index b = partners[j];
+        const bool a_first = id[a] < id[b];
+        local_a[t].push_back(a_first ? a : b);
+        local_b[t].push_back(a_first ? b : a);
       }
     }
   }
-  SpherePairs fresh;
   std::vector<size_t> offset(threads + 1, 0);
   for (int t = 0; t < threads; ++t) offset[t + 1] = offset[t] + local_a[t].size();
-  fresh.a.resize(offset[threads]);
-  fresh.b.resize(offset[threads]);
+  std::vector<Index> found_a(offset[threads]), found_b(offset[threads]);
 #pragma omp parallel for schedule(static, 1) num_threads(threads)
   for (int t = 0; t < threads; ++t) {
-    std::copy(local_a[t].begin(), local_a[t].end(), fresh.a.begin() + offset[t]);
-    std::copy(local_b[t].begin(), local_b[t].end(), fresh.b.begin() + offset[t]);
+    std::copy(local_a[t].begin(), local_a[t].end(), found_a.begin() + offset[t]);
+    std::copy(local_b[t].begin(), local_b[t].end(), found_b.begin() + offset[t]);
+  }
+  SpherePairs fresh;
+  std::vector<Index> by_a;
+  stable_counting_sort(found_a, n, fresh.outgoing_begin, by_a);
+  const long m_pairs = static_cast<long>(by_a.size());
+  fresh.a.resize(m_pairs);
+  fresh.b.resize(m_pairs);
+#pragma omp parallel for schedule(static)
+  for (Index a = 0; a < n; ++a) {
+    const Index from = fresh.outgoing_begin[a], to = fresh.outgoing_begin[a + 1];
+    for (Index k = from; k < to; ++k) {
+      fresh.a[k] = a;
+      fresh.b[k] = found_b[by_a[k]];
+    }
+    std::sort(fresh.b.begin() + from, fresh.b.begin() + to);
   }
   const SpherePairs& old = state.pairs;
   fresh.spring = carry_springs(old.a, old.b, old.spring, fresh.a, fresh.b);
@@ -353,9 +371,6 @@ void build_sphere_pairs(State& state, const Model& model, const std::vector<char
   fresh.touching.resize(m);
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < m; ++k) fresh.touching[k] = fresh.spring[k] != Vec3::Zero();
-  fresh.outgoing_begin.assign(n + 1, 0);
-  for (Index i = 0; i < n; ++i)
-    fresh.outgoing_begin[i + 1] = fresh.outgoing_begin[i] + count[i + 1];
   // incoming lists: a counting sort over b, stable in pair order, hence ascending in a.
   stable_counting_sort(fresh.b, n, fresh.incoming_begin, fresh.incoming);
   state.pairs = std::move(fresh);
