@@ -598,7 +598,8 @@ def print_rows(o, rows):
         wall = long_double_fixed(r.wall, 3)
         print(f"{r.workload:<18} {r.code:<11} {r.threads:>7} {r.spheres:>8} {r.steps:>6} "
               f"{wall:>10} {r.ns:>14} {ratio_text:>10} {r.ke:>11}")
-    print(f"(each row: the run of median wall time of {o.repeat_text})")
+    print(f"(each row: the run of median wall time of {o.repeat_text}"
+          + (f"; full: of {o.full_runs}" if "full" in o.stages else "") + ")")
     if "flow" in o.stages:
         print("(flow: ns/sphere-step and wall s cover settling + flow of talus run)")
     if "box" in o.stages:
