@@ -123,10 +123,10 @@ struct Grid {
   int nx = 1, ny = 1, nz = 1;
   std::vector<Index> cell_begin;  // (n_cells + 1)
   std::vector<Index> members;     // sphere indices, by cell, ascending within a cell
-  // the members' position, radius, id and family (sphere_family) by component, copied in
-  // member order and all as doubles (ids below 2^53 are exact): the partner search tests a row
-  // of cells in one vector loop. unit: m for x, y, z, radius.
-  std::vector<double> x, y, z, radius, id, family;
+  // the members' position, radius and family (sphere_family) by component, copied in
+  // member order and all as doubles (a family, a body id, below 2^53 is exact): the partner search
+  // tests a row of cells in one vector loop. unit: m for x, y, z, radius.
+  std::vector<double> x, y, z, radius, family;
 
   int clamp_axis(double x, double lo, int n) const {
     const int c = static_cast<int>(std::floor((x - lo) / cell));
@@ -181,13 +181,13 @@ Grid build_grid(const SphereArrays& s, const std::vector<double>& family,
   }
   stable_counting_sort(cell_of, cells, g.cell_begin, g.members);
   const long tracked_count = static_cast<long>(g.members.size());
-  for (auto* v : {&g.x, &g.y, &g.z, &g.radius, &g.id, &g.family}) v->resize(tracked_count);
+  for (auto* v : {&g.x, &g.y, &g.z, &g.radius, &g.family}) v->resize(tracked_count);
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < tracked_count; ++k) {
     const Index b = g.members[k];
     const double* x = s.position[b].data();
     g.x[k] = x[0], g.y[k] = x[1], g.z[k] = x[2];
-    g.radius[k] = s.radius[b], g.id[k] = s.id[b];
+    g.radius[k] = s.radius[b];
     g.family[k] = family.empty() ? s.body[b] : family[b];
   }
   return g;
