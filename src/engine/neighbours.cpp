@@ -446,7 +446,7 @@ void build_wall_pairs(State& state, const std::vector<char>& tracked, double ski
   fresh.spring = carry_springs(old.sphere, old.wall, old.spring, fresh.sphere, fresh.wall);
   const size_t m = fresh.size();
   fresh.force.assign(m, Vec3::Zero());
-  fresh.touching.assign(m, 0);
+  // touching, by rank, is set with the ranks (assign_load_slots).
   fresh.contact_point.assign(m, Vec3::Zero());
   for (Index k = 0; k < m; ++k)
     fresh.by_type[static_cast<int>(frames.type[fresh.wall[k]])].push_back(k);
