@@ -638,6 +638,11 @@ def target(text, measured, met):
         print(f"  {text:<56} {measured:>10}  {verdict}")
 
 
+def full_test_target(seconds):
+    """issue 36's target for the full paper test's wall time on 2 threads (s, text)."""
+    target("full paper test, wall s on 2 threads (<= 90; goal 60)", seconds, lambda x: x <= 90)
+
+
 def print_full_test(full):
     """the last full paper test in results/: its own step and version (it may be older)."""
     timing = json.loads((full / "timing.json").read_text())
@@ -645,8 +650,7 @@ def print_full_test(full):
     threads = str(timing["threads"])
     seconds = str(round(timing["wall_seconds"]["total"]))
     if threads == "2":
-        target("full paper test, wall s on 2 threads (<= 90; goal 60)", seconds,
-               lambda x: x <= 90)
+        full_test_target(seconds)
     else:
         # tools/reproduce.sh paper makes this folder on 1 thread too: the target is for 2.
         print(f"  {'full paper test, wall s on ' + threads + ' threads':<56} {seconds:>10}  "
@@ -660,8 +664,7 @@ def print_full_runs(rows, runs):
     """this run's stage full: the median 2-thread wall time and the speed-up of every pair."""
     full2 = [r for r in rows if r.workload == "full-L44-H15-a40" and r.threads == "2"]
     if full2:
-        target("full paper test, wall s on 2 threads (<= 90; goal 60)",
-               fixed(as_number(full2[0].wall), 1), lambda x: x <= 90)
+        full_test_target(fixed(as_number(full2[0].wall), 1))
     pairs = [ratio(w["1"], w["2"]) for w in runs if "1" in w and "2" in w]
     pairs = [p for p in pairs if p]
     if pairs:
